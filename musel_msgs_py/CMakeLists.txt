@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.8)
+project(musel_msgs)
+
+find_package(ament_cmake REQUIRED)
+find_package(rosidl_default_generators REQUIRED)
+
+rosidl_generate_interfaces(${PROJECT_NAME}
+  "msg/PushResult.msg"
+  "msg/Experience.msg"
+  "msg/Evaluation.msg"
+  "msg/TrainingStatus.msg"
+  "msg/LearningProgressSnapshot.msg"
+  "srv/Push.srv"
+  "srv/PushBatch.srv"
+  "srv/DescribeTask.srv"
+  "srv/AddExperiences.srv"
+  "srv/Train.srv"
+  "srv/Predict.srv"
+  "srv/TrainingErrors.srv"
+  "srv/Reset.srv"
+  "srv/Checkpoint.srv"
+  "srv/Select.srv"
+)
+
+ament_export_dependencies(rosidl_default_runtime)
+ament_package()

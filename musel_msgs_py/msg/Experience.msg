@@ -1,0 +1,14 @@
+# One executed experience of the active-learning loop, as logged and published.
+uint32 iteration               # loop iteration (0 for the m_init random ones)
+string strategy                # selection strategy that chose the input
+float64[3] input_raw           # (alpha [rad], pos_x [m], pos_y [m])
+float64[4] input_encoded       # (sin alpha, cos alpha, x and y scaled to the unit box): what the model sees
+float64[2] effect              # (dx, dy) [m]
+float64 sigma                  # total predictive std at the pick [m]
+float64 min_distance           # MD: distance to the nearest training input (encoded space)
+float64 learning_progress      # LP of the pick's region, in [1e-4, 1]
+float64 model_uncertainty      # U_model = sigma * MD * LP
+bool settled                   # the push came to rest within the time cap
+float64 train_time             # wall time of the training round before the pick [s]
+float64 select_time            # wall time of the selection [s]
+float64 push_time              # wall time of the push [s]

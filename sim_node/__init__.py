@@ -1,0 +1,1 @@
+"""The sim_node package: the pybullet world served over ROS 2."""
