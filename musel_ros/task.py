@@ -91,20 +91,21 @@ class TaskSpace:
                 f"inputs must have shape (n, {INPUT_DIM}) as rows of (alpha, pos_x, pos_y), got shape {arr.shape}")
         if arr.shape[0] == 0:
             raise InvalidInputError("inputs are empty: at least one row of (alpha, pos_x, pos_y) is needed")
+        where = (lambda row: f"row {row}: ") if len(arr) > 1 else (lambda row: "")
         finite = np.isfinite(arr).all(axis=1)
         if not finite.all():
             row = int(np.argmin(finite))
-            raise InvalidInputError(f"row {row}: input {arr[row].tolist()} is not finite (NaN or inf)")
+            raise InvalidInputError(f"{where(row)}input {arr[row].tolist()} is not finite (NaN or inf)")
         a_lo, a_hi = self.alpha_range
         bad_alpha = (arr[:, 0] < a_lo) | (arr[:, 0] > a_hi)
         if bad_alpha.any():
             row = int(np.argmax(bad_alpha))
             raise InvalidInputError(
-                f"row {row}: alpha={arr[row, 0]:.6g} rad is outside the valid range [{a_lo:.6g}, {a_hi:.6g}] rad")
+                f"{where(row)}alpha={arr[row, 0]:.6g} rad is outside the valid range [{a_lo:.6g}, {a_hi:.6g}] rad")
         bad_pos = ~self.position_allowed(arr[:, 1:])
         if bad_pos.any():
             row = int(np.argmax(bad_pos))
-            raise InvalidInputError(f"row {row}: {self.describe_position_error(arr[row, 1:])}")
+            raise InvalidInputError(f"{where(row)}{self.describe_position_error(arr[row, 1:])}")
         return arr
 
     def describe_position_error(self, xy: np.ndarray) -> str:

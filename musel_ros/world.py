@@ -11,9 +11,6 @@ restore and re-issued motor targets (measured: without them 1-2 of 40 pushes dep
 """
 from __future__ import annotations
 
-import dataclasses
-import hashlib
-import json
 import math
 import os
 import tempfile
@@ -23,61 +20,61 @@ import numpy as np
 import pybullet
 import pybullet_data
 
+from musel_ros.settings import setting, settings_hash
 from musel_ros.task import EFFECT_DIM, TaskSpace
 
+SIM_VERSION = 1  # bump when a code change alters effects: it is part of the config hash that keys cached grids
 TASKS = ("one_sphere", "two_sphere")
 ARM_MODES = ("full", "fast")
 ARM_URDF = "kuka_iiwa/model.urdf"
 ARM_FLANGE_LINK = "lbr_iiwa_link_7"
 TOOL_DOWN = (0.0, math.pi, 0.0)          # roll, pitch, yaw of the flange with the pusher pointing down
 ARM_HOME = (0.0, 0.5, 0.0, -1.6, 0.0, 1.0, 0.0)  # joint angles [rad]: tool above the table, clear of it
+TABLE_HALF_Z = 0.02   # half thickness of the table box [m]; its top is z = 0
+PARKING_DISTANCE = 50.0  # [m]: far beyond every other body's bounding box
 
 
 @dataclass(frozen=True)
 class WorldConfig:
     """Everything that shapes an effect; its hash keys cached test grids. Lengths in m, times in s, angles in rad."""
 
-    task: str = "one_sphere"
-    arm_mode: str = "full"              # full: IK every control step; fast: sparse IK and an arm-less settle phase
-    # Arena: inner faces of the four walls, and the legs of the diagonal wall at the (x_max, y_max) corner.
-    # The arm reaches p_start and p_end with the tool pointing down at 0.36-0.80 m from its base (measured).
-    arena_x: tuple[float, float] = (0.34, 0.80)
-    arena_y: tuple[float, float] = (-0.26, 0.26)
-    diagonal_leg: float = 0.18
-    wall_height: float = 0.08
-    wall_thickness: float = 0.02
-    # Spheres and pusher.
-    sphere_radius: float = 0.03
-    sphere_mass: float = 0.1
-    second_sphere_xy: tuple[float, float] = (0.66, -0.06)
-    pusher_radius: float = 0.012
-    pusher_length: float = 0.08
-    push_distance: float = 0.07         # r of Eq. 9
-    wall_clearance: float = 0.01        # gap kept between the pusher circle and any wall or the second sphere
-    alpha_range: tuple[float, float] = (-math.pi / 3, math.pi / 3)
-    # Physics.
-    time_step: float = 1.0 / 240.0
-    solver_iterations: int = 50
-    lateral_friction: float = 0.3
-    rolling_friction: float = 1e-3      # without it spheres roll for > 15 s
-    spinning_friction: float = 1e-3
-    sphere_restitution: float = 0.6
-    wall_restitution: float = 0.8
-    # Push motion.
-    hold_time: float = 0.05             # settle the arm at p_start before the strike
-    strike_time: float = 0.20           # p_start -> p_end (0.7 m/s at r = 0.07: 2.9 mm per step, << sphere radius)
-    withdraw_height: float = 0.08
-    withdraw_time: float = 0.10
-    motor_force: float = 300.0          # [N m], the iiwa's joint effort limit
-    position_gain: float = 0.3
-    ik_iterations: int = 100            # per IK call when placing the arm at p_start
-    ik_residual: float = 1e-6
-    motion_ik_iterations: int = 3       # per control step: targets move < 3 mm per step from a seeded pose
-    fast_ik_stride: int = 8             # fast mode: IK at every 8th waypoint, joint targets interpolated between
-    # Rest rule: every sphere slower than rest_speed for rest_steps consecutive steps, or the cap (reported).
-    rest_speed: float = 1e-3
-    rest_steps: int = 10
-    max_settle_time: float = 10.0
+    task: str = setting("one_sphere", "one_sphere, or two_sphere (a second, fixed-start sphere moves under physics)")
+    arm_mode: str = setting("full", "full: IK every control step; fast: sparse IK and an arm-less settle phase")
+    # The arm reaches p_start and p_end with the tool pointing down at 0.36-0.80 m from its base (measured), so the
+    # arena sits in that band.
+    arena_x: tuple[float, float] = setting((0.34, 0.80), "x of the inner faces of the end walls [m]")
+    arena_y: tuple[float, float] = setting((-0.26, 0.26), "y of the inner faces of the side walls [m]")
+    diagonal_leg: float = setting(0.18, "length the diagonal wall cuts off both edges at the (x_max, y_max) corner [m]")
+    wall_height: float = setting(0.08, "wall height [m]")
+    wall_thickness: float = setting(0.02, "wall thickness [m]")
+    sphere_radius: float = setting(0.03, "radius of both spheres [m]")
+    sphere_mass: float = setting(0.1, "mass of each sphere [kg]")
+    second_sphere_xy: tuple[float, float] = setting((0.66, -0.06), "start of the second sphere (two_sphere) [m]")
+    pusher_radius: float = setting(0.012, "radius of the capsule pusher on the flange [m]")
+    pusher_length: float = setting(0.08, "length of the pusher's cylinder part [m]")
+    push_distance: float = setting(0.07, "r of Eq. 9: p_start/p_end = pos -/+ r (cos a, sin a) [m]")
+    wall_clearance: float = setting(0.01, "gap kept between the pusher's sweep and any wall or the second sphere [m]")
+    alpha_range: tuple[float, float] = setting((-math.pi / 3, math.pi / 3), "push angle range [rad]")
+    time_step: float = setting(1.0 / 240.0, "physics time step [s]")
+    solver_iterations: int = setting(50, "constraint solver iterations per step")
+    lateral_friction: float = setting(0.3, "sliding friction of table, walls, spheres and pusher")
+    rolling_friction: float = setting(2e-3, "rolling friction of the spheres (without it they roll for > 15 s)")
+    spinning_friction: float = setting(1e-3, "spinning friction of the spheres")
+    sphere_restitution: float = setting(0.6, "restitution of spheres, table and pusher")
+    wall_restitution: float = setting(0.8, "restitution of the walls")
+    hold_time: float = setting(0.05, "time the arm holds at p_start before the strike [s]")
+    strike_time: float = setting(0.50, "p_start -> p_end duration [s] (0.28 m/s: 1.2 mm per step, far below the radius)")
+    withdraw_height: float = setting(0.08, "lift of the pusher after the strike [m]")
+    withdraw_time: float = setting(0.10, "duration of the lift [s]")
+    motor_force: float = setting(300.0, "joint motor force limit [N m] (the iiwa's effort limit)")
+    position_gain: float = setting(0.3, "joint position-control gain")
+    ik_iterations: int = setting(100, "IK iterations per solve when placing the arm at p_start")
+    ik_residual: float = setting(1e-6, "IK residual threshold [m]")
+    motion_ik_iterations: int = setting(3, "IK iterations per control step (targets move < 3 mm from a seeded pose)")
+    fast_ik_stride: int = setting(8, "fast mode: IK at every n-th waypoint, joint targets interpolated between")
+    rest_speed: float = setting(1e-3, "rest rule: every sphere slower than this [m/s] ...")
+    rest_steps: int = setting(10, "... for this many consecutive steps")
+    max_settle_time: float = setting(10.0, "cap of the settle phase [s]; a capped push reports settled=false")
 
     def __post_init__(self):
         if self.task not in TASKS:
@@ -111,21 +108,9 @@ class WorldConfig:
             disks = np.array([[*self.second_sphere_xy, d + self.sphere_radius]])
         return TaskSpace(alpha_range=self.alpha_range, polygon=polygon, excluded_disks=disks)
 
-    def to_dict(self) -> dict:
-        return dataclasses.asdict(self)
-
     def config_hash(self) -> str:
         """Short content hash: equal configurations give equal effects, so they share cached grids."""
-        text = json.dumps(self.to_dict(), sort_keys=True)
-        return hashlib.sha256(text.encode()).hexdigest()[:16]
-
-    @classmethod
-    def from_dict(cls, values: dict) -> "WorldConfig":
-        fields = {f.name: f for f in dataclasses.fields(cls)}
-        unknown = set(values) - set(fields)
-        if unknown:
-            raise ValueError(f"unknown world settings: {sorted(unknown)}")
-        return cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in values.items()})
+        return settings_hash(self, salt=f"sim-v{SIM_VERSION}")
 
 
 @dataclass(frozen=True)
@@ -153,7 +138,7 @@ def _pusher_urdf(config: WorldConfig) -> str:
   <link name="pusher">
     <inertial><mass value="0.05"/><inertia ixx="1e-5" ixy="0" ixz="0" iyy="1e-5" iyz="0" izz="1e-5"/></inertial>
     <visual><geometry><capsule radius="{config.pusher_radius}" length="{config.pusher_length}"/></geometry>
-      <material name="Orange"><color rgba="1 0.5 0 1"/></material></visual>
+      <material name="Pusher"><color rgba="0.95 0.85 0.2 1"/></material></visual>
     <collision><geometry><capsule radius="{config.pusher_radius}" length="{config.pusher_length}"/></geometry></collision>
   </link>
   <joint name="pusher_tip_joint" type="fixed">
@@ -184,11 +169,9 @@ class _Scene:
         self._call(pybullet.setGravity, 0, 0, -9.81)
         self._call(pybullet.setPhysicsEngineParameter, fixedTimeStep=c.time_step,
                    numSolverIterations=c.solver_iterations, deterministicOverlappingPairs=1)
-        self.table = self._call(pybullet.loadURDF, "plane.urdf")
-        self._call(pybullet.changeDynamics, self.table, -1, lateralFriction=c.lateral_friction,
-                   restitution=c.sphere_restitution)
+        self.table = self._add_table()
         self.walls = [self._add_wall(*w) for w in self._wall_boxes()]
-        self.sphere = self._add_sphere((0.3, 0.6, 0.4, 1))
+        self.sphere = self._add_sphere((0.9, 0.25, 0.1, 1))
         self.second = self._add_sphere((0.2, 0.4, 0.9, 1)) if c.has_second_sphere else None
         self.arm = None
         if with_arm:
@@ -209,6 +192,10 @@ class _Scene:
                        lateralFriction=c.lateral_friction)
             for joint, angle in zip(self.arm_joints, ARM_HOME):
                 self._call(pybullet.resetJointState, self.arm, joint, angle)
+        # Save/restore is not compatible with Bullet's sleeping (bullet3 issue #3993): keep every body awake.
+        for body in self.spheres() + ([self.arm] if self.arm is not None else []):
+            self._call(pybullet.changeDynamics, body, -1,
+                       activationState=pybullet.ACTIVATION_STATE_DISABLE_SLEEPING)
         self.park_spheres()
 
     def _wall_boxes(self):
@@ -222,8 +209,22 @@ class _Scene:
         # The face on x + y = x1 + y1 - leg; the box sits behind it, towards the corner.
         normal = np.array([1.0, 1.0]) / math.sqrt(2)
         mid = np.array([x1 - leg / 2, y1 - leg / 2]) + normal * t / 2
-        boxes.append((tuple(mid), (leg / math.sqrt(2) + t, t / 2), -math.pi / 4))
+        boxes.append((tuple(mid), (leg / math.sqrt(2), t / 2), -math.pi / 4))
         return boxes
+
+    def _add_table(self):
+        """A finite box (not an infinite plane), so that parking the bodies far away drops every contact pair."""
+        c = self.config
+        margin = 2 * c.wall_thickness
+        half = [(c.arena_x[1] - c.arena_x[0]) / 2 + margin, (c.arena_y[1] - c.arena_y[0]) / 2 + margin, TABLE_HALF_Z]
+        centre = [np.mean(c.arena_x), np.mean(c.arena_y), -TABLE_HALF_Z]
+        shape = self._call(pybullet.createCollisionShape, pybullet.GEOM_BOX, halfExtents=half)
+        visual = self._call(pybullet.createVisualShape, pybullet.GEOM_BOX, halfExtents=half,
+                            rgbaColor=(0.85, 0.85, 0.8, 1))
+        body = self._call(pybullet.createMultiBody, 0, shape, visual, centre)
+        self._call(pybullet.changeDynamics, body, -1, lateralFriction=c.lateral_friction,
+                   restitution=c.sphere_restitution)
+        return body
 
     def _add_wall(self, centre, half_xy, yaw):
         c = self.config
@@ -261,7 +262,18 @@ class _Scene:
         self._call(pybullet.resetBaseVelocity, body, velocity[0], velocity[1])
 
     def restore(self):
+        """Back to the saved state, with contact manifolds rebuilt in a history-free order.
+
+        restoreState keeps Bullet's contact manifolds, and the solver visits them in creation order, so a push
+        would depend (in the last bits) on earlier pushes. Parking every moving body far apart first drops all
+        pairs; the collision pass after the restore recreates them in sorted order (deterministicOverlappingPairs).
+        """
+        for i, body in enumerate(self.spheres() + ([self.arm] if self.arm is not None else [])):
+            self._call(pybullet.resetBasePositionAndOrientation, body, [PARKING_DISTANCE * (i + 1), 0, 0],
+                       [0, 0, 0, 1])
+        self._call(pybullet.performCollisionDetection)
         self._call(pybullet.restoreState, self.state)
+        self._call(pybullet.performCollisionDetection)
 
     def spheres(self):
         return [b for b in (self.sphere, self.second) if b is not None]
@@ -365,13 +377,19 @@ class PushWorld:
         """Execute every row of an N x 3 raw input array; all rows are validated before the first push."""
         return [self._push(*row) for row in self.task_space.validate(raw)]
 
-    def _push(self, alpha, x, y) -> PushOutcome:
-        c, s = self.config, self.scene
+    def stage(self, alpha: float, x: float, y: float) -> tuple[np.ndarray, np.ndarray]:
+        """Restore the saved state, place the sphere at (x, y) and the pusher at p_start; return (p_start, p_end)."""
+        s = self.scene
         start, end = self._push_line(alpha, x, y)
         s.restore()
         s.place(s.sphere, (x, y))
         self._teleport_arm(self._tip_target(start))
         pybullet.performCollisionDetection(physicsClientId=s.client)
+        return start, end
+
+    def _push(self, alpha, x, y) -> PushOutcome:
+        c, s = self.config, self.scene
+        start, end = self.stage(alpha, x, y)
         initial = [s.xy(b) for b in s.spheres()]
 
         waypoints = self._waypoints(start, end)

@@ -1,0 +1,92 @@
+"""Test grids (paper Sec. 4.1): every push on a regular (alpha, x, y) grid over the allowed region.
+
+A grid is simulated once, with worker processes, and cached on disk keyed by the world configuration's hash and
+the grid shape, so every run and every seed evaluates against the same effects without re-simulating them.
+"""
+from __future__ import annotations
+
+import multiprocessing
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from musel_ros.settings import to_dict
+from musel_ros.world import PushWorld, WorldConfig
+
+PAPER_GRID_SHAPES = {"one_sphere": (25, 20, 20), "two_sphere": (20, 25, 25)}  # alpha x pos_x x pos_y
+CACHE_ENV = "MUSEL_CACHE_DIR"
+CHUNK_ROWS = 16  # pushes per worker task: small enough for a smooth progress bar
+
+
+@dataclass(frozen=True)
+class TestGrid:
+    """Grid inputs (N x 3 raw) with their simulated effects (N x 2) and whether each push came to rest."""
+
+    inputs: np.ndarray
+    effects: np.ndarray
+    settled: np.ndarray
+    path: Path
+
+
+def default_cache_dir() -> Path:
+    return Path(os.environ.get(CACHE_ENV, Path.home() / ".cache" / "musel"))
+
+
+def grid_path(config: WorldConfig, shape: tuple[int, int, int], cache_dir: Path | None = None) -> Path:
+    name = f"grid-{config.task}-{config.config_hash()}-{'x'.join(map(str, shape))}.npz"
+    return (cache_dir or default_cache_dir()) / name
+
+
+_worker_world: PushWorld | None = None
+
+
+def _init_worker(config: WorldConfig):
+    global _worker_world
+    _worker_world = PushWorld(config)
+
+
+def _push_chunk(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    outcomes = _worker_world.push_batch(rows)
+    return np.array([o.effect for o in outcomes]), np.array([o.settled for o in outcomes])
+
+
+def simulate(config: WorldConfig, inputs: np.ndarray, workers: int = 2, progress: bool = True,
+             desc: str = "pushes") -> tuple[np.ndarray, np.ndarray]:
+    """Push every row of inputs (N x 3) with `workers` processes; returns effects (N x 2) and settled (N,)."""
+    chunks = [inputs[i:i + CHUNK_ROWS] for i in range(0, len(inputs), CHUNK_ROWS)]
+    bar = tqdm(total=len(inputs), desc=desc, unit="push", disable=not progress, smoothing=0.05)
+    results = []
+    if workers <= 1:
+        _init_worker(config)
+        for chunk in chunks:
+            results.append(_push_chunk(chunk))
+            bar.update(len(chunk))
+    else:
+        # spawn: each worker starts its own pybullet client, independent of any state in this process.
+        with multiprocessing.get_context("spawn").Pool(workers, _init_worker, (config,)) as pool:
+            for chunk, result in zip(chunks, pool.imap(_push_chunk, chunks)):
+                results.append(result)
+                bar.update(len(chunk))
+    bar.close()
+    return np.concatenate([r[0] for r in results]), np.concatenate([r[1] for r in results])
+
+
+def load_or_create(config: WorldConfig, shape: tuple[int, int, int] | None = None, workers: int = 2,
+                   cache_dir: Path | None = None, progress: bool = True) -> TestGrid:
+    """The cached grid for this configuration and shape (the paper's shape by default), simulated if missing."""
+    shape = tuple(shape or PAPER_GRID_SHAPES[config.task])
+    path = grid_path(config, shape, cache_dir)
+    if path.exists():
+        with np.load(path) as data:
+            return TestGrid(data["inputs"], data["effects"], data["settled"], path)
+    inputs = config.task_space().grid(shape)
+    effects, settled = simulate(config, inputs, workers, progress, desc=f"test grid {'x'.join(map(str, shape))}")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp.npz")
+    np.savez(tmp, inputs=inputs, effects=effects, settled=settled, shape=np.array(shape),
+             config=np.array(str(to_dict(config))))
+    os.replace(tmp, path)  # atomic: a crash never leaves a half-written grid under the real name
+    return TestGrid(inputs, effects, settled, path)

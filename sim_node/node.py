@@ -1,0 +1,91 @@
+"""sim_node: serves the pybullet push task over ROS 2 (push, batch push, task description).
+
+The work happens in musel_ros.world; this node maps requests to it. A refused request answers success=false with
+the reason and the node keeps serving.
+"""
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.node import Node
+
+from musel_msgs.msg import PushResult
+from musel_msgs.srv import DescribeTask, Push, PushBatch
+from musel_ros.ros_util import NAMESPACE, declare_settings, flat, refuse_undeclared_parameters, rows, run_node
+from musel_ros.task import EFFECT_DIM, INPUT_DIM, InvalidInputError
+from musel_ros.world import PushWorld, WorldConfig
+
+
+class SimNode(Node):
+    def __init__(self, overrides: dict | None = None, **node_kwargs):
+        super().__init__("sim", namespace=NAMESPACE, **node_kwargs)
+        self.config = declare_settings(self, WorldConfig, overrides)
+        gui = self.declare_parameter("gui", False, ParameterDescriptor(
+            description="open pybullet's window (needs a display)", read_only=True)).value
+        refuse_undeclared_parameters(self)
+        self.world = PushWorld(self.config, gui=gui)
+        self.create_service(Push, "~/push", self.on_push)
+        self.create_service(PushBatch, "~/push_batch", self.on_push_batch)
+        self.create_service(DescribeTask, "~/describe_task", self.on_describe_task)
+        self.get_logger().info(f"serving task {self.config.task} ({self.config.arm_mode} arm), "
+                               f"config hash {self.config.config_hash()}")
+
+    def destroy_node(self):
+        self.world.close()
+        super().destroy_node()
+
+    def on_push(self, request, response):
+        try:
+            outcome = self.world.push(request.alpha, request.pos_x, request.pos_y)
+        except InvalidInputError as exc:
+            return self._refuse(response, exc)
+        response.result = PushResult(
+            alpha=request.alpha, pos_x=request.pos_x, pos_y=request.pos_y,
+            effect_dx=float(outcome.effect[0]), effect_dy=float(outcome.effect[1]),
+            second_dx=float(outcome.second_effect[0]), second_dy=float(outcome.second_effect[1]),
+            settled=outcome.settled, sim_time=outcome.sim_time)
+        response.success, response.message = True, "" if outcome.settled else "push hit the settle time cap"
+        return response
+
+    def on_push_batch(self, request, response):
+        try:
+            outcomes = self.world.push_batch(rows(request.inputs, request.rows, INPUT_DIM, "inputs"))
+        except (InvalidInputError, ValueError) as exc:
+            return self._refuse(response, exc)
+        response.effects = flat([o.effect for o in outcomes])
+        response.second_effects = flat([o.second_effect for o in outcomes])
+        response.settled = [o.settled for o in outcomes]
+        response.sim_times = [o.sim_time for o in outcomes]
+        capped = response.settled.count(False)
+        response.success, response.message = True, f"{capped} pushes hit the settle time cap" if capped else ""
+        return response
+
+    def on_describe_task(self, request, response):
+        space, config = self.world.task_space, self.config
+        response.task = config.task
+        response.alpha_min, response.alpha_max = space.alpha_range
+        response.region_polygon = flat(space.polygon)
+        response.excluded_disks = flat(space.excluded_disks)
+        response.region_bounds = flat(space.bounds)
+        response.sphere_radius = config.sphere_radius
+        response.push_distance = config.push_distance
+        response.second_sphere_xy = flat(config.second_sphere_xy if config.has_second_sphere
+                                         else (np.nan,) * EFFECT_DIM)
+        response.config_hash = config.config_hash()
+        response.success = True
+        return response
+
+    def _refuse(self, response, exc: Exception):
+        self.get_logger().warning(f"refused request: {exc}")
+        response.success, response.message = False, str(exc)
+        return response
+
+
+def main(args=None):
+    sys.exit(run_node(SimNode, args=args))
+
+
+if __name__ == "__main__":
+    main()
