@@ -1,0 +1,226 @@
+"""MUSEL sample selection (paper Sec. 3.4-3.5, Eqs. 3-8, Algorithm 1 lines 6-8) and its baselines.
+
+Model uncertainty U_model(x) = sigma(x) * l(x) * LP(x) (Eq. 8) is the total predictive std (Eq. 3) divided by the
+data-uncertainty estimate U_data = 1 / (l LP) (Eq. 4), with l the minimum distance to the training inputs (Eq. 5)
+and LP the region-wise learning progress (Eqs. 6-7). Every strategy is the product of a subset of these three
+factors, so that an ablation is one composition, not a copy:
+
+    musel: sigma*l*LP   sigma: sigma   lp: LP   md: l   random: 1 (ties broken at random = uniform choice)
+    musel-no-sigma: l*LP   musel-no-lp: sigma*l   musel-no-md: sigma*LP
+
+Shapes: C candidates, N training inputs, R = prod(bins) regions; raw inputs are rows of (alpha, x, y) and encoded
+inputs rows of (sin a, cos a, x, y on the unit box), see musel_ros.task.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from musel_ros.settings import setting
+from musel_ros.task import INPUT_DIM
+
+SIGMA, MIN_DISTANCE, LEARNING_PROGRESS = "sigma", "md", "lp"
+STRATEGY_FACTORS: dict[str, tuple[str, ...]] = {
+    "musel": (SIGMA, MIN_DISTANCE, LEARNING_PROGRESS),
+    "random": (),
+    "sigma": (SIGMA,),
+    "lp": (LEARNING_PROGRESS,),
+    "md": (MIN_DISTANCE,),
+    "musel-no-sigma": (MIN_DISTANCE, LEARNING_PROGRESS),
+    "musel-no-lp": (SIGMA, MIN_DISTANCE),
+    "musel-no-md": (SIGMA, LEARNING_PROGRESS),
+}
+STRATEGIES = tuple(STRATEGY_FACTORS)
+
+
+@dataclass(frozen=True)
+class SelectionConfig:
+    """Selection settings; defaults from the paper (Sec. 4.1)."""
+
+    strategy: str = setting("musel", f"selection strategy, one of: {', '.join(STRATEGIES)}")
+    m_cand: int = setting(500, "candidates sampled i.i.d. over the input space every iteration")
+    k: int = setting(1, "inputs selected per iteration (greedy top-k with MD updated after each pick)")
+    lp_bins: tuple[int, int, int] = setting((7, 7, 7), "LP regions per axis over raw (alpha, pos_x, pos_y)")
+    lp_window: int = setting(10, "p: error-history points per region used for the LP slope")
+    lp_floor: float = setting(1e-4, "LP when the error does not decrease (and the lower clamp)")
+
+    def __post_init__(self):
+        check_strategy(self.strategy)
+        if self.m_cand < 1:
+            raise ValueError(f"m_cand must be at least 1, got {self.m_cand}")
+        if not 1 <= self.k <= self.m_cand:
+            raise ValueError(f"k must be in [1, m_cand={self.m_cand}], got {self.k}")
+        if len(self.lp_bins) != INPUT_DIM or min(self.lp_bins) < 1:
+            raise ValueError(f"lp_bins must be {INPUT_DIM} positive integers, got {self.lp_bins}")
+        if self.lp_window < 2:
+            raise ValueError(f"lp_window must be at least 2 (a slope needs two points), got {self.lp_window}")
+        if not 0 < self.lp_floor <= 1:
+            raise ValueError(f"lp_floor must be in (0, 1], got {self.lp_floor}")
+
+
+def check_strategy(name: str) -> tuple[str, ...]:
+    """The factors of a strategy, or ValueError naming the valid strategies."""
+    try:
+        return STRATEGY_FACTORS[name]
+    except KeyError:
+        raise ValueError(f"unknown strategy {name!r}; valid: {', '.join(STRATEGIES)}") from None
+
+
+def min_distance(candidates: np.ndarray, train: np.ndarray) -> np.ndarray:
+    """l(x) of Eq. 5: C x D candidates, N x D training inputs (encoded) -> C distances to the nearest input.
+
+    The nearest neighbour is found with one matrix product (|c|^2 + |t|^2 - 2 c.t); the distance to it is then
+    recomputed directly, so the returned value is exact. With no training inputs every l is 1 (no preference)."""
+    candidates = np.asarray(candidates, dtype=float)
+    train = np.asarray(train, dtype=float)
+    if len(train) == 0:
+        return np.ones(len(candidates))
+    squared = (candidates ** 2).sum(1)[:, None] + (train ** 2).sum(1)[None, :] - 2.0 * candidates @ train.T
+    nearest = np.argmin(squared, axis=1)
+    return np.linalg.norm(candidates - train[nearest], axis=1)
+
+
+def lp_from_slope(slope: np.ndarray, floor: float) -> np.ndarray:
+    """Eq. 7: LP = -(2/pi) atan(m) for m <= 0, else the floor; clamped to [floor, 1]."""
+    slope = np.asarray(slope, dtype=float)
+    lp = np.where(slope <= 0, -(2.0 / math.pi) * np.arctan(slope), floor)
+    return np.clip(lp, floor, 1.0)
+
+
+def history_slope(history: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """Least-squares slope of E^t against t = 1..n per row; R x p history (oldest first), n = lengths (>= 2)."""
+    p = history.shape[1]
+    t = np.arange(1, p + 1, dtype=float)[None, :]
+    valid = np.arange(p)[None, :] < lengths[:, None]
+    n = np.maximum(lengths, 1)[:, None].astype(float)
+    t_mean = np.where(valid, t, 0).sum(1, keepdims=True) / n
+    e_mean = np.where(valid, history, 0).sum(1, keepdims=True) / n
+    dt = np.where(valid, t - t_mean, 0)
+    de = np.where(valid, history - e_mean, 0)
+    denominator = (dt ** 2).sum(1)
+    return np.divide((dt * de).sum(1), denominator, out=np.zeros(len(history)), where=denominator > 0)
+
+
+class LearningProgress:
+    """Region-wise learning progress (Sec. 3.4, Eqs. 6-7).
+
+    The raw input box is split into equal regions (bins per axis). After each training round, update() receives
+    the model's error on every executed input; each region that holds inputs appends E^t(r), their mean error, to
+    its history (the last `window` kept). LP(r) follows from the least-squares slope over t = 1..p; a region with
+    fewer than two history points has LP = 1 (nothing is known yet, so it is not discounted).
+
+    Args:
+        lower, upper: corners of the raw input box (alpha, x, y), shape (3,).
+        bins: regions per axis, shape (3,).
+        window: p, history points kept per region.
+        floor: LP for a non-decreasing error, and the lower clamp.
+    """
+
+    def __init__(self, lower, upper, bins=(7, 7, 7), window: int = 10, floor: float = 1e-4):
+        self.lower = np.asarray(lower, dtype=float)
+        self.upper = np.asarray(upper, dtype=float)
+        self.bins = np.asarray(bins, dtype=int)
+        self.window, self.floor = int(window), float(floor)
+        self.n_regions = int(np.prod(self.bins))
+        self.history = np.full((self.n_regions, self.window), np.nan)  # oldest first in [:length]
+        self.lengths = np.zeros(self.n_regions, dtype=int)
+        self.updates = 0
+
+    def regions(self, raw: np.ndarray) -> np.ndarray:
+        """N x 3 raw inputs -> N flat region indices (C order over alpha, x, y); edges fall into the last bin."""
+        raw = np.asarray(raw, dtype=float).reshape(-1, INPUT_DIM)
+        scaled = (raw - self.lower) / (self.upper - self.lower) * self.bins
+        index = np.clip(np.floor(scaled).astype(int), 0, self.bins - 1)
+        return np.ravel_multi_index(index.T, self.bins)
+
+    def update(self, raw: np.ndarray, errors: np.ndarray):
+        """Append E^t(r) for every region holding executed inputs (raw: N x 3, errors: N)."""
+        errors = np.asarray(errors, dtype=float).ravel()
+        region = self.regions(raw)
+        if len(region) != len(errors):
+            raise ValueError(f"{len(region)} inputs but {len(errors)} errors")
+        sums = np.bincount(region, weights=errors, minlength=self.n_regions)
+        counts = np.bincount(region, minlength=self.n_regions)
+        for r in np.flatnonzero(counts):
+            mean = sums[r] / counts[r]
+            if self.lengths[r] == self.window:
+                self.history[r, :-1] = self.history[r, 1:]
+                self.history[r, -1] = mean
+            else:
+                self.history[r, self.lengths[r]] = mean
+                self.lengths[r] += 1
+        self.updates += 1
+
+    def region_values(self) -> np.ndarray:
+        """LP of every region, shape (R,)."""
+        lp = lp_from_slope(history_slope(self.history, self.lengths), self.floor)
+        return np.where(self.lengths >= 2, lp, 1.0)
+
+    def __call__(self, raw: np.ndarray) -> np.ndarray:
+        """LP(x) for N x 3 raw inputs, shape (N,)."""
+        return self.region_values()[self.regions(raw)]
+
+    def latest_errors(self) -> np.ndarray:
+        """Latest E^t(r) per region (NaN where a region never held an input), shape (R,)."""
+        last = np.maximum(self.lengths - 1, 0)
+        return np.where(self.lengths > 0, self.history[np.arange(self.n_regions), last], np.nan)
+
+
+@dataclass(frozen=True)
+class Selection:
+    """The k picks and the factors they were chosen with, plus every candidate's scores before any pick.
+
+    picks: k indices into the candidates.  pick_*: k values each; pick_min_distance is l(x) at the time of the pick
+    (distance to the data and to the earlier picks of the batch).  candidate_*: C values each."""
+
+    picks: np.ndarray
+    pick_sigma: np.ndarray
+    pick_min_distance: np.ndarray
+    pick_learning_progress: np.ndarray
+    pick_utility: np.ndarray
+    candidate_min_distance: np.ndarray
+    candidate_utility: np.ndarray
+
+
+def utility(strategy: str, sigma: np.ndarray, distance: np.ndarray, lp: np.ndarray) -> np.ndarray:
+    """The strategy's score: the product of its factors (all ones for random), shape (C,)."""
+    factors = {SIGMA: sigma, MIN_DISTANCE: distance, LEARNING_PROGRESS: lp}
+    score = np.ones(len(distance))
+    for name in check_strategy(strategy):
+        score = score * factors[name]
+    return score
+
+
+def select_top_k(strategy: str, k: int, candidates_encoded: np.ndarray, train_encoded: np.ndarray,
+                 sigma: np.ndarray, lp: np.ndarray, rng: np.random.Generator) -> Selection:
+    """Greedy top-k by the strategy's utility (Algorithm 1, line 8).
+
+    After each pick, l(x) of the remaining candidates is lowered to their distance to the pick, so a batch does
+    not cluster where one point would have answered the question. Ties are broken by rng.
+
+    Args:
+        candidates_encoded: C x 4.  train_encoded: N x 4.  sigma, lp: C each.  k: 1 <= k <= C.
+    """
+    n = len(candidates_encoded)
+    if not 1 <= k <= n:
+        raise ValueError(f"k must be in [1, {n}] for {n} candidates, got {k}")
+    sigma, lp = np.asarray(sigma, dtype=float), np.asarray(lp, dtype=float)
+    initial_distance = min_distance(candidates_encoded, train_encoded)
+    distance = initial_distance.copy()
+    tie_order = rng.permutation(n)  # argmax over a random order picks uniformly among equal scores
+    available = np.ones(n, dtype=bool)
+    picks, pick_distance, pick_utility = [], [], []
+    for _ in range(k):
+        score = utility(strategy, sigma, distance, lp)
+        order = tie_order[available[tie_order]]
+        pick = int(order[np.argmax(score[order])])
+        picks.append(pick)
+        pick_distance.append(distance[pick])
+        pick_utility.append(score[pick])
+        available[pick] = False
+        distance = np.minimum(distance, np.linalg.norm(candidates_encoded - candidates_encoded[pick], axis=1))
+    picks = np.array(picks)
+    return Selection(picks, sigma[picks], np.array(pick_distance), lp[picks], np.array(pick_utility),
+                     initial_distance, utility(strategy, sigma, initial_distance, lp))

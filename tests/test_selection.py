@@ -1,0 +1,159 @@
+"""Selection core: LP (Eqs. 6-7), MD (Eq. 5), U_model (Eq. 8), the strategies and greedy top-k, without ROS."""
+import math
+
+import numpy as np
+import pytest
+
+from musel_ros.selection import (STRATEGIES, LearningProgress, SelectionConfig, check_strategy, history_slope,
+                                 lp_from_slope, min_distance, select_top_k, utility)
+
+LOWER, UPPER = np.array([-1.0, 0.0, 0.0]), np.array([1.0, 1.0, 1.0])
+
+
+def lp_after(errors_per_round, window=10):
+    """LP of one region (the whole box) after one update per listed error."""
+    lp = LearningProgress(LOWER, UPPER, bins=(1, 1, 1), window=window)
+    for e in errors_per_round:
+        lp.update([[0.0, 0.5, 0.5]], [e])
+    return lp.region_values()[0]
+
+
+def test_decreasing_error_gives_lp_from_the_slope():
+    # E = 1.0, 0.8, ..., slope -0.2 per round.
+    assert lp_after([1.0, 0.8, 0.6, 0.4]) == pytest.approx(-(2 / math.pi) * math.atan(-0.2))
+
+
+def test_flat_error_gives_the_floor():
+    assert lp_after([0.5, 0.5, 0.5]) == pytest.approx(1e-4)
+
+
+def test_increasing_error_gives_the_floor():
+    assert lp_after([0.1, 0.2, 0.4]) == pytest.approx(1e-4)
+
+
+def test_short_history_gives_one():
+    assert lp_after([]) == 1.0 and lp_after([0.3]) == 1.0
+
+
+def test_steep_decrease_is_clamped_to_one():
+    assert lp_after([100.0, 0.0]) == pytest.approx((2 / math.pi) * math.atan(100.0))
+    assert lp_from_slope(np.array([-1e9]), 1e-4)[0] <= 1.0
+
+
+def test_only_the_last_p_points_count():
+    # Rising first, then falling: with p = 3 only the falling tail is seen.
+    assert lp_after([0.1, 0.5, 0.9, 0.6, 0.3], window=3) == pytest.approx(-(2 / math.pi) * math.atan(-0.3))
+
+
+def test_slope_is_least_squares_over_t():
+    history = np.array([[1.0, 3.0, 2.0, np.nan]])
+    assert history_slope(history, np.array([3]))[0] == pytest.approx(np.polyfit([1, 2, 3], [1, 3, 2], 1)[0])
+
+
+def test_regions_average_the_errors_of_their_inputs_only():
+    lp = LearningProgress(LOWER, UPPER, bins=(2, 1, 1))
+    low, high = [-0.5, 0.5, 0.5], [0.5, 0.5, 0.5]
+    lp.update([low, low, high], [1.0, 3.0, 5.0])
+    lp.update([low, high], [1.0, 5.0])
+    assert lp.latest_errors().tolist() == [1.0, 5.0]
+    assert lp.history[0, :2].tolist() == [2.0, 1.0]
+    values = lp([low, high])
+    assert values[0] == pytest.approx(-(2 / math.pi) * math.atan(-1.0)) and values[1] == pytest.approx(1e-4)
+
+
+def test_region_edges_fall_inside():
+    lp = LearningProgress(LOWER, UPPER, bins=(7, 7, 7))
+    assert lp.regions([UPPER, LOWER]).tolist() == [7 ** 3 - 1, 0]
+
+
+def test_min_distance_equals_brute_force():
+    rng = np.random.default_rng(0)
+    candidates, train = rng.random((300, 4)), rng.random((1000, 4))
+    brute = np.sqrt(((candidates[:, None, :] - train[None, :, :]) ** 2).sum(-1)).min(1)
+    assert np.array_equal(min_distance(candidates, train), np.linalg.norm(
+        candidates - train[np.argmin(((candidates[:, None] - train[None]) ** 2).sum(-1), 1)], axis=1))
+    assert np.allclose(min_distance(candidates, train), brute, rtol=0, atol=1e-12)
+
+
+def test_md_strategy_picks_the_candidate_farthest_from_the_data():
+    rng = np.random.default_rng(1)
+    candidates, train = rng.random((200, 4)), rng.random((50, 4))
+    flat = np.ones(200)
+    pick = select_top_k("md", 1, candidates, train, flat, flat, rng).picks[0]
+    assert pick == np.argmax(min_distance(candidates, train))
+
+
+def test_musel_utility_is_the_product_and_ablations_drop_exactly_their_factor():
+    rng = np.random.default_rng(2)
+    s, l, p = rng.random(50) + 0.1, rng.random(50) + 0.1, rng.random(50) + 0.1
+    assert np.allclose(utility("musel", s, l, p), s * l * p)
+    assert np.allclose(utility("musel-no-sigma", s, l, p), l * p)
+    assert np.allclose(utility("musel-no-lp", s, l, p), s * l)
+    assert np.allclose(utility("musel-no-md", s, l, p), s * p)
+    assert np.allclose(utility("sigma", s, l, p), s)
+    assert np.allclose(utility("lp", s, l, p), p)
+    assert np.allclose(utility("md", s, l, p), l)
+    assert np.all(utility("random", s, l, p) == 1.0)
+
+
+@pytest.mark.parametrize("strategy", STRATEGIES)
+def test_each_strategy_ignores_the_factors_it_does_not_use(strategy):
+    rng = np.random.default_rng(3)
+    candidates, train = rng.random((100, 4)), rng.random((20, 4))
+    s, p = rng.random(100) + 0.1, rng.random(100) + 0.1
+    factors = check_strategy(strategy)
+    base = select_top_k(strategy, 3, candidates, train, s, p, np.random.default_rng(9)).picks
+    changed = select_top_k(strategy, 3, candidates, train,
+                           s if "sigma" in factors else rng.random(100) + 0.1,
+                           p if "lp" in factors else rng.random(100) + 0.1, np.random.default_rng(9)).picks
+    assert np.array_equal(base, changed)
+
+
+def test_random_strategy_is_uniform_over_candidates():
+    candidates = np.random.default_rng(4).random((10, 4))
+    counts = np.zeros(10)
+    rng = np.random.default_rng(5)
+    for _ in range(2000):
+        counts[select_top_k("random", 1, candidates, candidates[:2], np.ones(10), np.ones(10), rng).picks[0]] += 1
+    assert counts.min() > 140 and counts.max() < 260  # 200 expected each
+
+
+def test_batch_picks_spread_out():
+    rng = np.random.default_rng(6)
+    candidates = rng.random((500, 4))
+    train = rng.random((5, 4))
+    sigma = np.exp(-20 * ((candidates[:, 2:] - 0.8) ** 2).sum(1))  # one sharp sigma bump at (0.8, 0.8)
+    picks = select_top_k("musel-no-lp", 10, candidates, train, sigma, np.ones(500), rng).picks
+    naive = np.argsort(-(sigma * min_distance(candidates, train)))[:10]
+    gaps = [np.linalg.norm(candidates[a] - candidates[b]) for a in picks for b in picks if a < b]
+    naive_gaps = [np.linalg.norm(candidates[a] - candidates[b]) for a in naive for b in naive if a < b]
+    assert len(set(picks.tolist())) == 10
+    assert min(gaps) > min(naive_gaps)
+
+
+def test_selection_is_deterministic_with_a_seed():
+    rng = np.random.default_rng(7)
+    args = (rng.random((100, 4)), rng.random((30, 4)), np.ones(100), np.ones(100))
+    a = select_top_k("musel", 5, *args, np.random.default_rng(11)).picks
+    b = select_top_k("musel", 5, *args, np.random.default_rng(11)).picks
+    assert np.array_equal(a, b)
+
+
+def test_pick_factors_report_what_the_pick_was_chosen_with():
+    rng = np.random.default_rng(8)
+    candidates, train = rng.random((100, 4)), rng.random((30, 4))
+    s, p = rng.random(100), rng.random(100)
+    sel = select_top_k("musel", 4, candidates, train, s, p, rng)
+    assert np.allclose(sel.pick_utility, sel.pick_sigma * sel.pick_min_distance * sel.pick_learning_progress)
+    assert sel.pick_min_distance[0] == sel.candidate_min_distance[sel.picks[0]]
+
+
+@pytest.mark.parametrize("kwargs, words", [
+    (dict(strategy="greedy"), "unknown strategy"),
+    (dict(m_cand=0), "m_cand"),
+    (dict(m_cand=5, k=6), "k must be"),
+    (dict(lp_window=1), "lp_window"),
+])
+def test_bad_selection_settings_are_refused(kwargs, words):
+    with pytest.raises(ValueError, match=words):
+        SelectionConfig(**kwargs)
