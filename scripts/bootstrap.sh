@@ -25,11 +25,10 @@ if ! fresh requirements "$req_hash"; then
   say "installing pinned packages (requirements.txt)"
   "$VPY" -m pip install --quiet --disable-pip-version-check -r "$ROOT/requirements.txt" 2>&1 \
     | grep -v "^WARNING: Location" || true
-  "$VPY" -m pip check >/dev/null 2>&1 || true
   # The ROS wheels' exported CMake targets name their build machine's Python and numpy include dirs.
   py_include=$("$VPY" -c 'import sysconfig; print(sysconfig.get_paths()["include"])')
   np_include=$("$VPY" -c 'import numpy; print(numpy.get_include())')
-  grep -l '/opt/python/cp311-cp311' "$VENV"/share/*/cmake/*.cmake 2>/dev/null | while read -r f; do
+  for f in $(grep -l '/opt/python/cp311-cp311' "$VENV"/share/*/cmake/*.cmake 2>/dev/null || true); do
     sed -i -e "s#/opt/python/cp311-cp311/lib/python3.11/site-packages/numpy/_core/include#$np_include#g" \
            -e "s#/opt/python/cp311-cp311/include/python3.11#$py_include#g" "$f"
   done
