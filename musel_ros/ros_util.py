@@ -4,6 +4,7 @@ The only module of musel_ros that imports rclpy; the core stays usable without R
 """
 from __future__ import annotations
 
+import array
 import dataclasses
 import sys
 from typing import Callable
@@ -15,9 +16,12 @@ from rclpy.exceptions import ParameterException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 
+from musel_msgs.srv import DescribeTask
 from musel_ros.settings import DOC_KEY, from_dict
+from musel_ros.task import TaskSpace
 
 NAMESPACE = "musel"
+DESCRIBE_TASK_SERVICE = f"/{NAMESPACE}/sim/describe_task"
 
 
 def declare_settings(node: Node, cls, overrides: dict | None = None):
@@ -27,8 +31,8 @@ def declare_settings(node: Node, cls, overrides: dict | None = None):
     values = {}
     for f in dataclasses.fields(cls):
         default = (overrides or {}).get(f.name, f.default)
-        if isinstance(default, tuple):
-            default = [float(v) for v in default]
+        if isinstance(default, tuple):  # an INTEGER_ARRAY when every element is an int, else a DOUBLE_ARRAY
+            default = [v if all(isinstance(e, int) for e in default) else float(v) for v in default]
         descriptor = ParameterDescriptor(description=f.metadata.get(DOC_KEY, ""), read_only=True)
         values[f.name] = node.declare_parameter(f.name, default, descriptor).value
     return from_dict(cls, values)
@@ -43,8 +47,53 @@ def rows(flat, n_rows: int, n_cols: int, name: str) -> np.ndarray:
     return arr.reshape(n_rows, n_cols)
 
 
-def flat(values) -> list[float]:
-    return np.asarray(values, dtype=float).ravel().tolist()
+def flat(values) -> array.array:
+    """Any array-like as the array.array('d') that rclpy stores float64[] fields in (one memory copy)."""
+    return array.array("d", np.ascontiguousarray(values, dtype=np.float64).tobytes())
+
+
+def task_space_from_description(response) -> TaskSpace:
+    """The TaskSpace that a DescribeTask response describes."""
+    return TaskSpace(alpha_range=(response.alpha_min, response.alpha_max),
+                     polygon=np.reshape(response.region_polygon, (-1, 2)),
+                     excluded_disks=np.reshape(response.excluded_disks, (-1, 3)))
+
+
+class TaskDescriptionClient:
+    """Fetches the task description from the sim node without blocking: retried on a timer until it arrives.
+
+    Nodes that sample or encode inputs must agree with the sim on the input space, so they take it from the sim
+    instead of rebuilding it from their own parameters. Until it arrives, `space` is None and `waiting_reason`
+    says what the node is waiting for."""
+
+    def __init__(self, node: Node, service: str, on_ready: Callable[[TaskSpace, object], None],
+                 retry_period: float = 0.2):
+        self._node, self._service, self._on_ready = node, service, on_ready
+        self._client = node.create_client(DescribeTask, service)
+        self._future = None
+        self.space: TaskSpace | None = None
+        self._timer = node.create_timer(retry_period, self._poll)
+        self._poll()
+
+    @property
+    def waiting_reason(self) -> str:
+        return f"the task description has not arrived yet from {self._service} (is sim_node running?)"
+
+    def _poll(self):
+        if self.space is not None:
+            return
+        if self._future is None and self._client.service_is_ready():
+            self._future = self._client.call_async(DescribeTask.Request())
+            self._future.add_done_callback(self._received)
+
+    def _received(self, future):
+        response = future.result()
+        self._future = None
+        if response is None or not response.success:
+            return
+        self.space = task_space_from_description(response)
+        self._node.destroy_timer(self._timer)
+        self._on_ready(self.space, response)
 
 
 def refuse_undeclared_parameters(node: Node):

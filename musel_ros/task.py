@@ -19,7 +19,7 @@ class InvalidInputError(ValueError):
     """An input that the task cannot execute; the message names the value and the valid range."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class TaskSpace:
     """Alpha range x a convex polygon of allowed (x, y), minus keep-out disks.
 
@@ -45,6 +45,13 @@ class TaskSpace:
         object.__setattr__(self, "polygon", polygon)
         object.__setattr__(self, "excluded_disks", disks)
         object.__setattr__(self, "alpha_range", (float(self.alpha_range[0]), float(self.alpha_range[1])))
+
+    def __eq__(self, other) -> bool:
+        return (isinstance(other, TaskSpace) and self.alpha_range == other.alpha_range
+                and np.array_equal(self.polygon, other.polygon)
+                and np.array_equal(self.excluded_disks, other.excluded_disks))
+
+    __hash__ = None  # mutable numpy fields
 
     @property
     def bounds(self) -> np.ndarray:

@@ -1,6 +1,8 @@
 """Helpers for tests that talk to real nodes over DDS in one process."""
 from __future__ import annotations
 
+import time
+
 from rclpy.executors import SingleThreadedExecutor
 
 SERVICE_TIMEOUT = 10.0
@@ -9,11 +11,11 @@ SERVICE_TIMEOUT = 10.0
 class Graph:
     """Nodes under test plus a client node, spun by one executor in the test's thread."""
 
-    def __init__(self, context, *nodes):
+    def __init__(self, context, *nodes, executor=None):
         import rclpy
 
         self.client_node = rclpy.create_node("test_client", context=context)
-        self.executor = SingleThreadedExecutor(context=context)
+        self.executor = executor or SingleThreadedExecutor(context=context)
         self.nodes = list(nodes)
         for node in (*nodes, self.client_node):
             self.executor.add_node(node)
@@ -33,3 +35,10 @@ class Graph:
         self.executor.shutdown()
         for node in (*self.nodes, self.client_node):
             node.destroy_node()
+
+    def spin_until(self, predicate, timeout: float = SERVICE_TIMEOUT):
+        """Spin the graph until predicate() holds (e.g. a node received the task description)."""
+        deadline = time.monotonic() + timeout
+        while not predicate():
+            assert time.monotonic() < deadline, "condition not reached in time"
+            self.executor.spin_once(timeout_sec=0.05)

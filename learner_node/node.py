@@ -1,0 +1,131 @@
+"""learner_node: owns the SVDKL effect model and its training set (paper Sec. 3.2-3.3).
+
+Services add experiences, train rounds, predict with sigma, report training-set errors (for learning progress),
+reset with a new seed, and save/load checkpoints; every round is published on ~/status. The model lives in
+musel_ros.model; the input space comes from the sim node, so inputs are encoded exactly as the sim defines them.
+A refused request answers success=false with the reason and the node keeps serving.
+"""
+from __future__ import annotations
+
+import dataclasses
+import sys
+from pathlib import Path
+
+import torch
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.node import Node
+
+from musel_msgs.msg import TrainingStatus
+from musel_msgs.srv import AddExperiences, Checkpoint, Predict, Reset, Train, TrainingErrors
+from musel_ros.model import EffectModel, ModelConfig
+from musel_ros.ros_util import (DESCRIBE_TASK_SERVICE, NAMESPACE, TaskDescriptionClient, declare_settings, flat,
+                                refuse_undeclared_parameters, rows, run_node)
+from musel_ros.task import EFFECT_DIM, INPUT_DIM
+
+STATUS_QUEUE = 10
+REFUSED = (ValueError, RuntimeError, OSError)  # bad request data, no data yet, unreadable checkpoint
+
+
+class LearnerNode(Node):
+    def __init__(self, overrides: dict | None = None, **node_kwargs):
+        super().__init__("learner", namespace=NAMESPACE, **node_kwargs)
+        self.config = declare_settings(self, ModelConfig, overrides)
+        task_service = self.declare_parameter("task_service", DESCRIBE_TASK_SERVICE, ParameterDescriptor(
+            description="DescribeTask service of the sim node (defines the input encoding)", read_only=True)).value
+        threads = self.declare_parameter("torch_threads", 1, ParameterDescriptor(
+            description="torch CPU threads (the model is small and shares the CPU with the graph)",
+            read_only=True)).value
+        refuse_undeclared_parameters(self)
+        torch.set_num_threads(threads)
+        self.model: EffectModel | None = None
+        self.rounds = 0
+        self.task = TaskDescriptionClient(self, task_service, self._on_task)
+        self.status_publisher = self.create_publisher(TrainingStatus, "~/status", STATUS_QUEUE)
+        for srv, name, callback in [
+            (AddExperiences, "~/add_experiences", self.on_add_experiences),
+            (Train, "~/train", self.on_train),
+            (Predict, "~/predict", self.on_predict),
+            (TrainingErrors, "~/training_errors", self.on_training_errors),
+            (Reset, "~/reset", self.on_reset),
+            (Checkpoint, "~/save_checkpoint", self.on_save),
+            (Checkpoint, "~/load_checkpoint", self.on_load),
+        ]:
+            self.create_service(srv, name, self._guarded(callback))
+
+    def _on_task(self, space, description):
+        self.model = EffectModel(space, self.config)
+        self.get_logger().info(f"task {description.task} (config {description.config_hash}): model ready, "
+                               f"seed {self.config.seed}")
+
+    def _guarded(self, callback):
+        """Refuse while the task description is missing, and turn a bad request into success=false."""
+        def serve(request, response):
+            if self.model is None:
+                response.success, response.message = False, self.task.waiting_reason
+                return response
+            try:
+                callback(request, response)
+            except REFUSED as exc:
+                self.get_logger().warning(f"refused request: {exc}")
+                response.success, response.message = False, str(exc)
+                return response
+            response.success = True
+            return response
+        return serve
+
+    def on_add_experiences(self, request, response):
+        self.model.add(rows(request.inputs, request.rows, INPUT_DIM, "inputs"),
+                       rows(request.effects, request.rows, EFFECT_DIM, "effects"))
+        response.n_samples = self.model.n_samples
+
+    def on_train(self, request, response):
+        for _ in range(max(1, request.rounds)):
+            result = self.model.train_round()
+            self.rounds += 1
+            status = TrainingStatus(round=self.rounds, n_samples=self.model.n_samples,
+                                    samples_trained=result.samples_trained, loss=result.loss,
+                                    wall_time=result.wall_time, incident=result.incident)
+            self.status_publisher.publish(status)
+            if result.incident:
+                self.get_logger().warning(f"round {self.rounds}: {result.incident}")
+        response.status = status
+        response.message = status.incident
+
+    def on_predict(self, request, response):
+        prediction = self.model.predict(rows(request.inputs, request.rows, INPUT_DIM, "inputs"))
+        response.mean, response.std, response.sigma = flat(prediction.mean), flat(prediction.std), \
+            flat(prediction.sigma)
+
+    def on_training_errors(self, request, response):
+        response.errors = flat(self.model.training_errors())
+        response.inputs = flat(self.model.inputs)
+        response.rows, response.round = self.model.n_samples, self.rounds
+
+    def on_reset(self, request, response):
+        self.config = dataclasses.replace(self.config, seed=request.seed)
+        self.model, self.rounds = EffectModel(self.model.task_space, self.config), 0
+        response.message = f"empty model with seed {request.seed}"
+
+    def on_save(self, request, response):
+        path = Path(request.path).expanduser()
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self.model.save(path)
+        response.message = f"saved {self.model.n_samples} samples to {path}"
+
+    def on_load(self, request, response):
+        path = Path(request.path).expanduser()
+        if not path.is_file():
+            raise ValueError(f"no checkpoint at {path}")
+        model = EffectModel.load(path)
+        if model.task_space != self.model.task_space:
+            raise ValueError(f"{path} was trained on a different task space than the sim node serves")
+        self.model, self.config = model, model.config
+        response.message = f"loaded {model.n_samples} samples from {path}"
+
+
+def main(args=None):
+    sys.exit(run_node(LearnerNode, args=args))
+
+
+if __name__ == "__main__":
+    main()

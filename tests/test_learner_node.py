@@ -1,0 +1,124 @@
+"""learner_node over DDS, with a real sim_node in the same process for the task description."""
+import numpy as np
+import pytest
+
+from musel_msgs.msg import TrainingStatus
+from musel_msgs.srv import AddExperiences, Checkpoint, Predict, Reset, Train, TrainingErrors
+from musel_ros.world import WorldConfig
+from rosutil import Graph
+
+L = "/musel/learner/"
+N_SAMPLES, N_CANDIDATES = 40, 500
+
+
+def smooth_effects(raw):
+    return np.column_stack([0.1 * np.cos(raw[:, 0]) * raw[:, 1], 0.1 * np.sin(raw[:, 0]) + raw[:, 2]])
+
+
+@pytest.fixture
+def graph(ros_context):
+    from learner_node.node import LearnerNode
+    from sim_node.node import SimNode
+
+    learner = LearnerNode(context=ros_context)
+    g = Graph(ros_context, SimNode(context=ros_context), learner)
+    g.spin_until(lambda: learner.model is not None)
+    yield g
+    g.close()
+
+
+@pytest.fixture
+def data():
+    raw = WorldConfig().task_space().sample(N_SAMPLES, np.random.default_rng(0))
+    return raw, smooth_effects(raw)
+
+
+def add(graph, raw, effects):
+    return graph.call(AddExperiences, L + "add_experiences", AddExperiences.Request(
+        rows=len(raw), inputs=raw.ravel().tolist(), effects=np.ravel(effects).tolist()))
+
+
+def predict(graph, raw):
+    return graph.call(Predict, L + "predict", Predict.Request(rows=len(raw), inputs=raw.ravel().tolist()))
+
+
+def test_add_train_predict_errors_round_trip(graph, data):
+    raw, effects = data
+    statuses = []
+    graph.client_node.create_subscription(TrainingStatus, L + "status", statuses.append, 10)
+    assert add(graph, raw, effects).n_samples == N_SAMPLES
+    trained = graph.call(Train, L + "train", Train.Request(rounds=3))
+    assert trained.success and trained.status.round == 3 and trained.status.samples_trained == N_SAMPLES
+    assert np.isfinite(trained.status.loss)
+    candidates = WorldConfig().task_space().sample(N_CANDIDATES, np.random.default_rng(1))
+    p = predict(graph, candidates)
+    assert p.success and len(p.mean) == len(p.std) == 2 * N_CANDIDATES and len(p.sigma) == N_CANDIDATES
+    std = np.reshape(p.std, (-1, 2))
+    assert np.all(std > 0) and np.allclose(p.sigma, np.sqrt((std ** 2).sum(1)))
+    errors = graph.call(TrainingErrors, L + "training_errors", TrainingErrors.Request())
+    assert errors.success and errors.rows == N_SAMPLES and errors.round == 3
+    assert np.array_equal(np.reshape(errors.inputs, (-1, 3)), raw) and np.all(np.asarray(errors.errors) >= 0)
+    graph.spin_until(lambda: len(statuses) == 3)
+    assert [s.round for s in statuses] == [1, 2, 3]
+
+
+@pytest.mark.parametrize("rows, inputs, effects, words", [
+    (2, [0.0, 0.5, 0.0], [0.0] * 4, "needs 6"),
+    (1, [0.0, 0.5, 0.0], [0.0], "needs 2"),
+    (0, [], [], "empty"),
+    (1, [float("nan"), 0.5, 0.0], [0.0, 0.0], "not finite"),
+    (1, [0.0, 0.5, 0.0], [float("inf"), 0.0], "not finite"),
+])
+def test_bad_experiences_are_refused_and_nothing_is_added(graph, data, rows, inputs, effects, words):
+    raw, eff = data
+    add(graph, raw[:3], eff[:3])
+    response = graph.call(AddExperiences, L + "add_experiences",
+                          AddExperiences.Request(rows=rows, inputs=inputs, effects=effects))
+    assert not response.success and words in response.message
+    assert add(graph, raw[3:4], eff[3:4]).n_samples == 4
+
+
+def test_predict_and_train_before_any_data_are_refused(graph):
+    assert "no training data" in predict(graph, np.array([[0.0, 0.5, 0.0]])).message
+    response = graph.call(Train, L + "train", Train.Request(rounds=1))
+    assert not response.success and "no training data" in response.message
+
+
+def test_bad_predict_requests_are_refused(graph, data):
+    add(graph, *data)
+    assert not predict(graph, np.zeros((0, 3))).success
+    bad = graph.call(Predict, L + "predict", Predict.Request(rows=2, inputs=[0.0, 0.5, 0.0]))
+    assert not bad.success and "needs 6" in bad.message
+    assert predict(graph, np.array([[0.0, 0.5, 0.0]])).success
+
+
+def test_checkpoint_round_trip_predicts_identically(graph, data, tmp_path):
+    add(graph, *data)
+    graph.call(Train, L + "train", Train.Request(rounds=2))
+    probe = WorldConfig().task_space().sample(50, np.random.default_rng(2))
+    before = predict(graph, probe)
+    path = str(tmp_path / "ckpt" / "learner.pt")
+    assert graph.call(Checkpoint, L + "save_checkpoint", Checkpoint.Request(path=path)).success
+    assert graph.call(Reset, L + "reset", Reset.Request(seed=5)).success
+    assert not predict(graph, probe).success
+    loaded = graph.call(Checkpoint, L + "load_checkpoint", Checkpoint.Request(path=path))
+    assert loaded.success, loaded.message
+    after = predict(graph, probe)
+    assert list(after.mean) == list(before.mean) and list(after.sigma) == list(before.sigma)
+
+
+def test_unknown_checkpoint_path_is_refused(graph, tmp_path):
+    response = graph.call(Checkpoint, L + "load_checkpoint", Checkpoint.Request(path=str(tmp_path / "none.pt")))
+    assert not response.success and "no checkpoint" in response.message
+
+
+def test_requests_wait_for_the_task_description(ros_context):
+    from learner_node.node import LearnerNode
+
+    lonely = LearnerNode(overrides={"task_service": "/nowhere/describe_task"}, context=ros_context)
+    g = Graph(ros_context, lonely)
+    try:
+        response = g.call(Predict, L + "predict", Predict.Request(rows=1, inputs=[0.0, 0.5, 0.0]))
+        assert not response.success and "task description" in response.message
+    finally:
+        g.close()

@@ -1,0 +1,278 @@
+"""Unit tests of the SVDKL effect model (musel_ros.model): learning, uncertainty, prioritized training, determinism,
+checkpoints, input validation, numerical guards, and the fused ELBO against gpytorch's own."""
+import math
+
+import numpy as np
+import pytest
+import torch
+
+from musel_ros.model import EffectModel, FlatAdam, ModelConfig, Prediction, RoundResult
+from musel_ros.task import TaskSpace
+
+torch.set_num_threads(1)
+
+TASK = TaskSpace(alpha_range=(-np.pi / 3, np.pi / 3),
+                 polygon=np.array([[0.45, -0.2], [0.75, -0.2], [0.75, 0.1], [0.6, 0.2], [0.45, 0.2]]))
+
+
+def smooth_effect(raw: np.ndarray) -> np.ndarray:
+    """A smooth push-like effect [m]: the push direction scaled by a position-dependent factor."""
+    alpha, x, y = np.asarray(raw).T
+    b = TASK.bounds
+    u, v = (x - b[0]) / (b[1] - b[0]), (y - b[2]) / (b[3] - b[2])
+    return np.column_stack([0.2 * np.cos(alpha) * (0.6 + 0.4 * np.sin(np.pi * u)),
+                            0.2 * np.sin(alpha) * (0.6 + 0.4 * np.cos(np.pi * v)) + 0.05 * (u - 0.5)])
+
+
+def trained_model(n: int, rounds: int, seed: int = 0, **config) -> EffectModel:
+    rng = np.random.default_rng(1000 + seed)
+    model = EffectModel(TASK, ModelConfig(seed=seed, **config))
+    raw = TASK.sample(n, rng)
+    model.add(raw, smooth_effect(raw))
+    for _ in range(rounds):
+        model.train_round()
+    return model
+
+
+def rmse(model: EffectModel, raw: np.ndarray) -> float:
+    return float(np.sqrt(np.mean((model.predict(raw).mean - smooth_effect(raw)) ** 2)))
+
+
+# ----------------------------------------------------------------------------------------------------- learning
+def test_learns_a_smooth_function_within_a_few_rounds():
+    rng = np.random.default_rng(1)
+    train, test = TASK.sample(2000, rng), TASK.sample(1000, rng)
+    mean_predictor_rmse = float(np.sqrt(np.mean((smooth_effect(test) - smooth_effect(train).mean(0)) ** 2)))
+    model = EffectModel(TASK, ModelConfig(seed=3))
+    model.add(train, smooth_effect(train))
+    errors = []
+    for _ in range(8):
+        result = model.train_round()
+        assert result.incident == "" and math.isfinite(result.loss)
+        errors.append(rmse(model, test))
+    assert errors[-1] < 0.3 * mean_predictor_rmse, (errors, mean_predictor_rmse)   # measured: ~0.1-0.15
+    assert errors[-1] < 0.5 * errors[1]
+
+
+def test_round_result_reports_the_round():
+    model = trained_model(n=300, rounds=0)
+    result = model.train_round()
+    assert isinstance(result, RoundResult)
+    assert result.samples_trained == 300 and result.wall_time > 0 and result.incident == ""
+    later = [model.train_round().loss for _ in range(10)][-1]
+    assert later < result.loss   # the negative ELBO per sample falls
+
+
+def test_sigma_is_larger_far_from_data_and_shrinks_when_data_arrives_there():
+    rng = np.random.default_rng(7)
+    pool = TASK.sample(20000, rng)
+    near = pool[(pool[:, 1] < 0.55) & (pool[:, 0] < 0)][:300]
+    far = pool[(pool[:, 1] > 0.68) & (pool[:, 0] > 0.5)][:300]
+    model = EffectModel(TASK, ModelConfig(seed=1))
+    model.add(near, smooth_effect(near))
+    for _ in range(20):
+        model.train_round()
+    sigma_near, sigma_far = model.predict(near).sigma.mean(), model.predict(far[150:]).sigma.mean()
+    assert sigma_far > 1.4 * sigma_near, (sigma_far, sigma_near)          # measured: 1.9-3.8x
+    model.add(far[:150], smooth_effect(far[:150]))
+    for _ in range(20):
+        model.train_round()
+    assert model.predict(far[150:]).sigma.mean() < 0.75 * sigma_far     # measured: 0.25-0.48x
+
+
+def test_prediction_std_includes_the_likelihood_noise_and_sigma_aggregates_it():
+    model = trained_model(n=200, rounds=5)
+    prediction = model.predict(TASK.sample(50, np.random.default_rng(2)))
+    assert isinstance(prediction, Prediction)
+    assert prediction.mean.shape == prediction.std.shape == (50, 2) and prediction.sigma.shape == (50,)
+    noise_variance = model._likelihood.task_noises.detach().numpy() * model.config.effect_scale ** 2
+    assert np.all(prediction.std ** 2 >= noise_variance * (1 - 1e-4))
+    np.testing.assert_allclose(prediction.sigma, np.sqrt((prediction.std ** 2).sum(axis=1)), rtol=1e-12)
+
+
+def test_training_errors_are_prediction_errors_in_insertion_order():
+    model = trained_model(n=100, rounds=3)
+    expected = np.linalg.norm(model.predict(model.inputs).mean - model.effects, axis=1)
+    np.testing.assert_allclose(model.training_errors(), expected, rtol=1e-5, atol=1e-7)
+    assert model.training_errors().shape == (100,)
+
+
+# ----------------------------------------------------------------------------------------------------- prioritized
+def test_counts_rise_evenly_when_all_samples_fit_in_a_round():
+    model = trained_model(n=150, rounds=3)
+    assert np.all(model.training_counts == 3)
+
+
+def test_least_trained_samples_go_first_and_new_samples_are_trained_first():
+    model = trained_model(n=120, rounds=0, m_train=50)
+    for _ in range(5):
+        assert model.train_round().samples_trained == 50
+        counts = model.training_counts
+        assert counts.max() - counts.min() <= 1 and counts.sum() % 50 == 0
+    new = TASK.sample(10, np.random.default_rng(5))
+    model.add(new, smooth_effect(new))
+    model.train_round()
+    assert np.all(model.training_counts[-10:] == 1)   # every new sample was among the 50 least-trained
+
+
+# ----------------------------------------------------------------------------------------------------- determinism
+def test_same_seed_same_data_same_calls_gives_identical_predictions():
+    query = TASK.sample(100, np.random.default_rng(9))
+    a, b = trained_model(n=200, rounds=4, seed=5), trained_model(n=200, rounds=4, seed=5)
+    np.testing.assert_array_equal(a.predict(query).mean, b.predict(query).mean)
+    np.testing.assert_array_equal(a.predict(query).std, b.predict(query).std)
+    c = EffectModel(TASK, ModelConfig(seed=6))
+    c.add(a.inputs, a.effects)
+    for _ in range(4):
+        c.train_round()
+    assert not np.array_equal(a.predict(query).mean, c.predict(query).mean)
+
+
+def test_checkpoint_round_trip_predicts_and_continues_identically(tmp_path):
+    query = TASK.sample(100, np.random.default_rng(10))
+    model = trained_model(n=150, rounds=3, m_train=100)
+    model.save(tmp_path / "model.pt")
+    loaded = EffectModel.load(tmp_path / "model.pt")
+    np.testing.assert_array_equal(loaded.predict(query).mean, model.predict(query).mean)
+    np.testing.assert_array_equal(loaded.predict(query).std, model.predict(query).std)
+    np.testing.assert_array_equal(loaded.training_counts, model.training_counts)
+    np.testing.assert_array_equal(loaded.inputs, model.inputs)
+    more = TASK.sample(20, np.random.default_rng(11))
+    for m in (model, loaded):
+        m.add(more, smooth_effect(more))
+        m.train_round()
+        m.train_round()
+    np.testing.assert_array_equal(loaded.predict(query).mean, model.predict(query).mean)
+    np.testing.assert_array_equal(loaded.training_counts, model.training_counts)
+
+
+def test_a_single_sample_trains_and_predicts():
+    model = EffectModel(TASK, ModelConfig())
+    raw = np.array([0.1, 0.6, 0.0])
+    model.add(raw, smooth_effect(raw[None]))
+    result = model.train_round()
+    assert result.samples_trained == 1 and result.incident == "" and math.isfinite(result.loss)
+    prediction = model.predict(TASK.sample(5, np.random.default_rng(0)))
+    assert np.all(np.isfinite(prediction.mean)) and np.all(prediction.sigma > 0)
+
+
+# ----------------------------------------------------------------------------------------------------- validation
+@pytest.mark.parametrize("raw, effects, message", [
+    (np.zeros((3, 2)), np.zeros((3, 2)), r"inputs must have shape \(n, 3\)"),
+    (np.zeros((3, 3)), np.zeros((3, 3)), r"effects must have shape \(n, 2\)"),
+    (np.zeros((3, 3)), np.zeros((2, 2)), r"3 input rows but 2 effect rows"),
+    (np.zeros((0, 3)), np.zeros((0, 2)), r"inputs are empty"),
+    (np.array([[0.0, 0.6, np.nan]]), np.zeros((1, 2)), r"inputs row 0 is not finite"),
+    (np.zeros((2, 3)), np.array([[0.0, 0.0], [np.inf, 0.0]]), r"effects row 1 is not finite"),
+    ([["a", 0, 0]], [[0, 0]], r"inputs must be numbers"),
+])
+def test_bad_training_data_raises_value_error_naming_the_problem(raw, effects, message):
+    model = EffectModel(TASK, ModelConfig())
+    with pytest.raises(ValueError, match=message):
+        model.add(raw, effects)
+    assert model.n_samples == 0
+
+
+def test_predict_and_train_without_data_raise_and_bad_queries_raise():
+    model = EffectModel(TASK, ModelConfig())
+    with pytest.raises(RuntimeError, match="no training data"):
+        model.predict(TASK.sample(3, np.random.default_rng(0)))
+    with pytest.raises(RuntimeError, match="no training data"):
+        model.train_round()
+    model.add(np.array([0.0, 0.6, 0.0]), np.array([0.1, 0.0]))
+    with pytest.raises(ValueError, match=r"shape \(n, 3\)"):
+        model.predict(np.zeros((4, 4)))
+
+
+def test_bad_config_raises():
+    with pytest.raises(ValueError, match="batch_size"):
+        ModelConfig(batch_size=0)
+    with pytest.raises(ValueError, match="elbo"):
+        ModelConfig(elbo="exact")
+
+
+# ----------------------------------------------------------------------------------------------------- numerical guards
+def test_an_infinite_target_skips_steps_and_reports_instead_of_raising():
+    model = trained_model(n=100, rounds=1)
+    model._data.model_targets[7, 0] = float("inf")   # bypasses add()'s validation
+    result = model.train_round()
+    assert "loss is inf" in result.incident or "not finite" in result.incident
+    assert np.all(np.isfinite(model.predict(model.inputs).mean))
+
+
+def test_a_failing_cholesky_is_retried_with_more_jitter_then_skipped(monkeypatch):
+    model = trained_model(n=100, rounds=1)
+    real_cholesky = torch.linalg.cholesky
+    calls = []
+
+    def failing_twice(matrix, *args, **kwargs):
+        calls.append(1)
+        if len(calls) <= 2:
+            raise torch.linalg.LinAlgError("forced")
+        return real_cholesky(matrix, *args, **kwargs)
+
+    monkeypatch.setattr(torch.linalg, "cholesky", failing_twice)
+    result = model.train_round()
+    assert "succeeded with jitter 1.0e-02" in result.incident
+
+    def always_failing(matrix, *args, **kwargs):
+        raise torch.linalg.LinAlgError("forced")
+
+    monkeypatch.setattr(torch.linalg, "cholesky", always_failing)
+    result = model.train_round()
+    assert "step skipped" in result.incident and math.isnan(result.loss)
+    monkeypatch.setattr(torch.linalg, "cholesky", real_cholesky)
+    assert np.all(np.isfinite(model.predict(model.inputs).mean))
+
+
+def test_parameters_that_become_nan_are_restored(monkeypatch):
+    model = trained_model(n=100, rounds=1)
+    query = model.inputs
+    before = model.predict(query).mean
+    monkeypatch.setattr(model._optimizer, "step", lambda grad: model._flat.values.fill_(float("nan")))
+    result = model.train_round()
+    assert "restored" in result.incident
+    np.testing.assert_array_equal(model.predict(query).mean, before)
+
+
+# ----------------------------------------------------------------------------------------------------- equivalence
+def test_fused_elbo_gradient_and_predictive_match_gpytorch():
+    fused = trained_model(n=300, rounds=4)
+    reference = EffectModel(TASK, ModelConfig(elbo="gpytorch"))
+    reference.add(fused.inputs, fused.effects)
+    for ref_module, module in [(reference._features, fused._features), (reference._gp, fused._gp),
+                               (reference._likelihood, fused._likelihood)]:
+        ref_module.load_state_dict(module.state_dict())
+    inputs, targets = fused._data.model_inputs[:64], fused._data.model_targets[:64].mT
+    loss = fused._objective.loss_and_gradient(inputs, targets, 300, 1e-4)
+    ref_loss = reference._objective.loss_and_gradient(inputs, targets, 300, 1e-4)
+    assert loss == pytest.approx(ref_loss, rel=1e-5)
+
+    def named_gradients(model):
+        names = {id(p): n for module in (model._features, model._gp, model._likelihood)
+                 for n, p in module.named_parameters()}
+        return {names[id(p)]: g for p, g in zip(model._objective.parameters, model._flat.gradient_views)}
+
+    gradients, ref_gradients = named_gradients(fused), named_gradients(reference)
+    assert gradients.keys() == ref_gradients.keys()
+    for name, ref_gradient in ref_gradients.items():
+        torch.testing.assert_close(gradients[name], ref_gradient, rtol=2e-3, atol=2e-4 * ref_gradient.abs().max(),
+                                   msg=lambda m: f"{name}: {m}")
+    query = TASK.sample(200, np.random.default_rng(4))
+    np.testing.assert_allclose(fused.predict(query).mean, reference.predict(query).mean, atol=1e-6)
+    np.testing.assert_allclose(fused.predict(query).std, reference.predict(query).std, rtol=1e-4)
+    result = reference.train_round()
+    assert result.incident == "" and math.isfinite(result.loss)
+
+
+def test_flat_adam_matches_torch_adam():
+    rng = torch.Generator().manual_seed(0)
+    ours, theirs = torch.randn(50, generator=rng), torch.nn.Parameter(torch.empty(50))
+    theirs.data.copy_(ours)
+    adam, torch_adam = FlatAdam(ours, lr=5e-3), torch.optim.Adam([theirs], lr=5e-3, foreach=False)
+    for _ in range(20):
+        grad = torch.randn(50, generator=rng)
+        adam.step(grad)
+        theirs.grad = grad.clone()
+        torch_adam.step()
+    torch.testing.assert_close(ours, theirs.detach(), rtol=1e-6, atol=1e-7)
