@@ -4,8 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from musel_ros.selection import (STRATEGIES, LearningProgress, SelectionConfig, check_strategy, history_slope,
-                                 lp_from_slope, min_distance, select_top_k, utility)
+from musel_ros.selection import (STRATEGIES, LearningProgress, LearningProgressConfig, check_request, check_strategy,
+                                 history_slope, lp_from_slope, min_distance, select_top_k, utility)
 
 LOWER, UPPER = np.array([-1.0, 0.0, 0.0]), np.array([1.0, 1.0, 1.0])
 
@@ -70,9 +70,9 @@ def test_min_distance_equals_brute_force():
     rng = np.random.default_rng(0)
     candidates, train = rng.random((300, 4)), rng.random((1000, 4))
     brute = np.sqrt(((candidates[:, None, :] - train[None, :, :]) ** 2).sum(-1)).min(1)
-    assert np.array_equal(min_distance(candidates, train), np.linalg.norm(
-        candidates - train[np.argmin(((candidates[:, None] - train[None]) ** 2).sum(-1), 1)], axis=1))
     assert np.allclose(min_distance(candidates, train), brute, rtol=0, atol=1e-12)
+    assert np.array_equal(min_distance(train[:5], train), np.zeros(5))
+    assert np.array_equal(min_distance(candidates, np.zeros((0, 4))), np.ones(300))
 
 
 def test_md_strategy_picks_the_candidate_farthest_from_the_data():
@@ -148,12 +148,19 @@ def test_pick_factors_report_what_the_pick_was_chosen_with():
     assert sel.pick_min_distance[0] == sel.candidate_min_distance[sel.picks[0]]
 
 
-@pytest.mark.parametrize("kwargs, words", [
-    (dict(strategy="greedy"), "unknown strategy"),
-    (dict(m_cand=0), "m_cand"),
-    (dict(m_cand=5, k=6), "k must be"),
-    (dict(lp_window=1), "lp_window"),
+@pytest.mark.parametrize("request_args, words", [
+    (("greedy", 10, 1), "unknown strategy"),
+    (("musel", 0, 1), "m_cand"),
+    (("musel", 5, 6), "k must be"),
+    (("musel", 5, 0), "k must be"),
 ])
-def test_bad_selection_settings_are_refused(kwargs, words):
+def test_bad_selection_requests_are_refused(request_args, words):
     with pytest.raises(ValueError, match=words):
-        SelectionConfig(**kwargs)
+        check_request(*request_args)
+
+
+@pytest.mark.parametrize("kwargs, words", [(dict(lp_window=1), "lp_window"), (dict(lp_bins=(7, 7)), "lp_bins"),
+                                           (dict(lp_floor=0.0), "lp_floor")])
+def test_bad_lp_settings_are_refused(kwargs, words):
+    with pytest.raises(ValueError, match=words):
+        LearningProgressConfig(**kwargs)

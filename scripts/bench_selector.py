@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""Benchmark one select through ROS: sim_node, learner_node and selector_node as separate processes.
+
+For training sets of n = 100 ... 3000 (synthetic effects; the selector's cost does not depend on their values) it
+times Select end to end from a client and splits it into the phases the selector reports (learner errors, LP
+update, sampling, sigma through ROS, LP lookup, MD and ranking). Prints a table and writes JSON.
+
+Usage: .venv/bin/python scripts/bench_selector.py [--quick] [--out results/bench_selector.json]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+SIZES = (100, 500, 1000, 2000, 3000)
+NODES = ("sim_node", "learner_node", "selector_node")
+M_CAND = 500
+STARTUP_TIMEOUT = 60.0
+
+
+def start_graph(env) -> list[subprocess.Popen]:
+    bin_dir = Path(sys.executable).parent
+    return [subprocess.Popen([str(bin_dir / name)], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            for name in NODES]
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="two sizes, few repeats")
+    parser.add_argument("--repeats", type=int, default=30)
+    parser.add_argument("--out", type=Path, default=Path("results/bench_selector.json"))
+    args = parser.parse_args(argv)
+    sizes, repeats = ((100, 1000), 5) if args.quick else (SIZES, args.repeats)
+
+    os.environ.setdefault("ROS_DOMAIN_ID", str(150 + os.getpid() % 50))
+    os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+
+    from musel_msgs.srv import AddExperiences, Reset, Select, Train
+    from musel_ros.world import WorldConfig
+
+    processes = start_graph(os.environ.copy())
+    report = {"m_cand": M_CAND, "repeats": repeats, "cpus": os.cpu_count(), "sizes": {}}
+    try:
+        context = rclpy.context.Context()
+        rclpy.init(context=context)
+        node = rclpy.create_node("bench_selector", context=context)
+        executor = SingleThreadedExecutor(context=context)
+        executor.add_node(node)
+
+        def call(srv, name, request):
+            client = node.create_client(srv, name)
+            if not client.wait_for_service(timeout_sec=STARTUP_TIMEOUT):
+                raise RuntimeError(f"{name} did not come up")
+            future = client.call_async(request)
+            executor.spin_until_future_complete(future)
+            node.destroy_client(client)
+            response = future.result()
+            if not response.success:
+                raise RuntimeError(f"{name}: {response.message}")
+            return response
+
+        select_client = node.create_client(Select, "/musel/selector/select")
+        select_client.wait_for_service(timeout_sec=STARTUP_TIMEOUT)
+        space = WorldConfig().task_space()
+        for n in sizes:
+            call(Reset, "/musel/learner/reset", Reset.Request(seed=0))
+            raw = space.sample(n, np.random.default_rng(n))
+            effects = np.column_stack([0.1 * np.cos(raw[:, 0]) * raw[:, 1], 0.05 * np.sin(3 * raw[:, 2])])
+            call(AddExperiences, "/musel/learner/add_experiences", AddExperiences.Request(
+                rows=n, inputs=raw.ravel().tolist(), effects=effects.ravel().tolist()))
+            call(Train, "/musel/learner/train", Train.Request(rounds=1))
+            totals, phases = [], []
+            for i in range(repeats + 1):
+                if i % 2 == 1:  # every other select follows a training round, so LP updates are timed too
+                    call(Train, "/musel/learner/train", Train.Request(rounds=1))
+                start = time.perf_counter()
+                future = select_client.call_async(Select.Request(strategy="musel", m_cand=M_CAND, k=1, seed=i))
+                executor.spin_until_future_complete(future)
+                elapsed = time.perf_counter() - start
+                response = future.result()
+                if not response.success:
+                    raise RuntimeError(response.message)
+                if i:  # the first call warms up caches and connections
+                    totals.append(elapsed)
+                    phases.append(dict(zip(response.timing_names, response.timing_seconds)))
+            row = {"end_to_end_median_ms": 1e3 * float(np.median(totals)),
+                   "end_to_end_p90_ms": 1e3 * float(np.percentile(totals, 90))}
+            for phase in phases[0]:
+                row[f"{phase}_median_ms"] = 1e3 * float(np.median([p[phase] for p in phases]))
+            row["ros_and_executor_overhead_median_ms"] = row["end_to_end_median_ms"] - sum(
+                row[f"{p}_median_ms"] for p in phases[0])
+            report["sizes"][str(n)] = row
+            print(f"n={n:5d} " + "  ".join(f"{k.replace('_median_ms', '')}={v:.2f}" for k, v in row.items()))
+        node.destroy_node()
+        rclpy.shutdown(context=context)
+    finally:
+        for process in processes:
+            process.terminate()
+        for process in processes:
+            process.wait(timeout=20)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(report, indent=2))
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,1 @@
+"""The selector_node package: MUSEL sample selection served over ROS 2."""

@@ -1,0 +1,156 @@
+"""selector_node: samples candidates, asks the learner for sigma, applies LP and MD, returns the top k.
+
+Paper Sec. 3.4-3.5 and Algorithm 1, lines 6-8; the formulas live in musel_ros.selection. State is pulled from the
+learner: every select first fetches the learner's training inputs and per-sample errors (TrainingErrors); when the
+learner's round has advanced since the last select, those errors become one LP update (E^t per region), and the
+inputs are the set MD is measured to. So the selector never disagrees with the learner about the data, and the
+orchestrator sends it nothing but the select request. Learner calls are awaited asynchronously (clients in their
+own callback group, no nested spinning) and time out after `learner_timeout`.
+"""
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.callback_groups import ReentrantCallbackGroup
+from rclpy.executors import MultiThreadedExecutor
+from rclpy.node import Node
+
+from musel_msgs.msg import LearningProgressSnapshot
+from musel_msgs.srv import Predict, Select, TrainingErrors
+from musel_ros.ros_util import (DESCRIBE_TASK_SERVICE, NAMESPACE, TaskDescriptionClient, declare_settings, flat,
+                                refuse_undeclared_parameters, run_node)
+from musel_ros.selection import LearningProgress, LearningProgressConfig, check_request, select_top_k
+from musel_ros.task import INPUT_DIM
+
+SNAPSHOT_QUEUE = 10
+LEARNER = f"/{NAMESPACE}/learner"
+
+
+class LearnerUnavailable(RuntimeError):
+    """The learner did not answer in time, or answered with success=false."""
+
+
+class SelectorNode(Node):
+    def __init__(self, overrides: dict | None = None, **node_kwargs):
+        super().__init__("selector", namespace=NAMESPACE, **node_kwargs)
+        self.config = declare_settings(self, LearningProgressConfig, overrides)
+
+        def parameter(name, default, description):
+            value = (overrides or {}).get(name, default)
+            return self.declare_parameter(name, value, ParameterDescriptor(description=description,
+                                                                           read_only=True)).value
+
+        self.learner_timeout = parameter("learner_timeout", 5.0, "seconds to wait for each learner call")
+        task_service = parameter("task_service", DESCRIBE_TASK_SERVICE, "DescribeTask service of the sim node")
+        predict_service = parameter("predict_service", f"{LEARNER}/predict", "Predict service of the learner")
+        errors_service = parameter("errors_service", f"{LEARNER}/training_errors",
+                                   "TrainingErrors service of the learner")
+        refuse_undeclared_parameters(self)
+        self.clients_group = ReentrantCallbackGroup()
+        self.predict_client = self.create_client(Predict, predict_service, callback_group=self.clients_group)
+        self.errors_client = self.create_client(TrainingErrors, errors_service, callback_group=self.clients_group)
+        self.progress: LearningProgress | None = None
+        self.progress_round = 0
+        self.task = TaskDescriptionClient(self, task_service, self._on_task)
+        self.snapshot_publisher = self.create_publisher(LearningProgressSnapshot, "~/learning_progress",
+                                                        SNAPSHOT_QUEUE)
+        self.create_service(Select, "~/select", self.on_select)
+
+    def _on_task(self, space, description):
+        self._reset_progress()
+        self.get_logger().info(f"task {description.task} (config {description.config_hash}): selecting")
+
+    def _reset_progress(self):
+        space, c = self.task.space, self.config
+        self.progress = LearningProgress(space.lower, space.upper, c.lp_bins, c.lp_window, c.lp_floor)
+        self.progress_round = 0
+
+    async def _call(self, client, request):
+        """Await a learner service with a timeout; raise LearnerUnavailable with the reason."""
+        if not client.service_is_ready():
+            raise LearnerUnavailable(f"{client.srv_name} is not available (is learner_node running?)")
+        future = client.call_async(request)
+        timer = self.create_timer(self.learner_timeout, future.cancel, callback_group=self.clients_group)
+        try:
+            response = await future
+        finally:
+            self.destroy_timer(timer)
+        if future.cancelled():
+            client.remove_pending_request(future)
+            raise LearnerUnavailable(f"{client.srv_name} did not answer within {self.learner_timeout} s")
+        if not response.success:
+            raise LearnerUnavailable(f"{client.srv_name}: {response.message}")
+        return response
+
+    async def on_select(self, request, response):
+        try:
+            check_request(request.strategy, request.m_cand, request.k)
+            if self.task.space is None:
+                raise LearnerUnavailable(self.task.waiting_reason)
+            await self._select(request, response)
+        except (ValueError, LearnerUnavailable) as exc:
+            self.get_logger().warning(f"refused select: {exc}")
+            response.success, response.message = False, str(exc)
+            return response
+        response.success = True
+        return response
+
+    async def _select(self, request, response):
+        space, timings = self.task.space, {}
+        clock = time.perf_counter()
+
+        def lap(name):
+            nonlocal clock
+            now = time.perf_counter()
+            timings[name], clock = now - clock, now
+
+        errors = await self._call(self.errors_client, TrainingErrors.Request())
+        train_raw = np.reshape(errors.inputs, (-1, INPUT_DIM))
+        lap("learner_errors")
+        if errors.round < self.progress_round:  # the learner was reset: its history no longer applies
+            self._reset_progress()
+        if errors.round > self.progress_round:
+            self.progress.update(train_raw, errors.errors)
+            self.progress_round = errors.round
+            self._publish_snapshot()
+        lap("lp_update")
+        rng = np.random.default_rng(request.seed)
+        candidates = space.sample(request.m_cand, rng)
+        lap("sampling")
+        predicted = await self._call(self.predict_client, Predict.Request(rows=len(candidates),
+                                                                          inputs=flat(candidates)))
+        sigma = np.asarray(predicted.sigma)
+        lap("sigma")
+        lp = self.progress(candidates)
+        lap("lp")
+        selection = select_top_k(request.strategy, request.k, space.encode(candidates), space.encode(train_raw),
+                                 sigma, lp, rng)
+        lap("md_and_ranking")
+        response.selected = flat(candidates[selection.picks])
+        response.sigma, response.min_distance = flat(selection.pick_sigma), flat(selection.pick_min_distance)
+        response.learning_progress = flat(selection.pick_learning_progress)
+        response.utility = flat(selection.pick_utility)
+        if request.return_candidates:
+            response.candidates, response.candidate_sigma = flat(candidates), flat(sigma)
+            response.candidate_min_distance = flat(selection.candidate_min_distance)
+            response.candidate_learning_progress = flat(lp)
+            response.candidate_utility = flat(selection.candidate_utility)
+        response.timing_names, response.timing_seconds = list(timings), flat(list(timings.values()))
+        response.training_round = errors.round
+
+    def _publish_snapshot(self):
+        p = self.progress
+        self.snapshot_publisher.publish(LearningProgressSnapshot(
+            iteration=self.progress_round, bins=[int(b) for b in p.bins], learning_progress=flat(p.region_values()),
+            mean_error=flat(p.latest_errors()), history_length=[int(n) for n in p.lengths]))
+
+
+def main(args=None):
+    sys.exit(run_node(SelectorNode, executor_factory=MultiThreadedExecutor, args=args))
+
+
+if __name__ == "__main__":
+    main()
