@@ -39,8 +39,12 @@ class LearnerNode(Node):
         torch.set_num_threads(threads)
         self.model: EffectModel | None = None
         self.rounds = 0
-        self.task = TaskDescriptionClient(self, task_service, self._on_task)
         self.status_publisher = self.create_publisher(TrainingStatus, "~/status", STATUS_QUEUE)
+        self.task = TaskDescriptionClient(self, task_service, self._on_task)
+
+    def _on_task(self, space, description):
+        """Services appear only now: a client that sees them can rely on the model being ready."""
+        self.model = EffectModel(space, self.config)
         for srv, name, callback in [
             (AddExperiences, "~/add_experiences", self.on_add_experiences),
             (Train, "~/train", self.on_train),
@@ -51,18 +55,12 @@ class LearnerNode(Node):
             (Checkpoint, "~/load_checkpoint", self.on_load),
         ]:
             self.create_service(srv, name, self._guarded(callback))
-
-    def _on_task(self, space, description):
-        self.model = EffectModel(space, self.config)
         self.get_logger().info(f"task {description.task} (config {description.config_hash}): model ready, "
                                f"seed {self.config.seed}")
 
     def _guarded(self, callback):
-        """Refuse while the task description is missing, and turn a bad request into success=false."""
+        """Turn a bad request into success=false with the reason; the node keeps serving."""
         def serve(request, response):
-            if self.model is None:
-                response.success, response.message = False, self.task.waiting_reason
-                return response
             try:
                 callback(request, response)
             except REFUSED as exc:

@@ -63,25 +63,24 @@ class TaskDescriptionClient:
     """Fetches the task description from the sim node without blocking: retried on a timer until it arrives.
 
     Nodes that sample or encode inputs must agree with the sim on the input space, so they take it from the sim
-    instead of rebuilding it from their own parameters. Until it arrives, `space` is None and `waiting_reason`
-    says what the node is waiting for."""
+    instead of rebuilding it from their own parameters. Until it arrives, `space` is None and the node logs what
+    it waits for every `log_period` seconds."""
 
     def __init__(self, node: Node, service: str, on_ready: Callable[[TaskSpace, object], None],
-                 retry_period: float = 0.2):
+                 retry_period: float = 0.2, log_period: float = 5.0):
         self._node, self._service, self._on_ready = node, service, on_ready
         self._client = node.create_client(DescribeTask, service)
         self._future = None
         self.space: TaskSpace | None = None
+        self._log_period = log_period
         self._timer = node.create_timer(retry_period, self._poll)
         self._poll()
-
-    @property
-    def waiting_reason(self) -> str:
-        return f"the task description has not arrived yet from {self._service} (is sim_node running?)"
 
     def _poll(self):
         if self.space is not None:
             return
+        self._node.get_logger().info(f"waiting for the task description from {self._service} "
+                                     "(is sim_node running?)", throttle_duration_sec=self._log_period)
         if self._future is None and self._client.service_is_ready():
             self._future = self._client.call_async(DescribeTask.Request())
             self._future.add_done_callback(self._received)

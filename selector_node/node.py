@@ -57,10 +57,11 @@ class SelectorNode(Node):
         self.task = TaskDescriptionClient(self, task_service, self._on_task)
         self.snapshot_publisher = self.create_publisher(LearningProgressSnapshot, "~/learning_progress",
                                                         SNAPSHOT_QUEUE)
-        self.create_service(Select, "~/select", self.on_select)
 
     def _on_task(self, space, description):
+        """The select service appears only now, so a client that sees it can rely on the input space."""
         self._reset_progress()
+        self.create_service(Select, "~/select", self.on_select)
         self.get_logger().info(f"task {description.task} (config {description.config_hash}): selecting")
 
     def _reset_progress(self):
@@ -88,8 +89,6 @@ class SelectorNode(Node):
     async def on_select(self, request, response):
         try:
             check_request(request.strategy, request.m_cand, request.k)
-            if self.task.space is None:
-                raise LearnerUnavailable(self.task.waiting_reason)
             await self._select(request, response)
         except (ValueError, LearnerUnavailable) as exc:
             self.get_logger().warning(f"refused select: {exc}")

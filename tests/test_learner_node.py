@@ -112,13 +112,15 @@ def test_unknown_checkpoint_path_is_refused(graph, tmp_path):
     assert not response.success and "no checkpoint" in response.message
 
 
-def test_requests_wait_for_the_task_description(ros_context):
+def test_services_appear_only_once_the_task_description_arrived(ros_context):
     from learner_node.node import LearnerNode
 
     lonely = LearnerNode(overrides={"task_service": "/nowhere/describe_task"}, context=ros_context)
     g = Graph(ros_context, lonely)
     try:
-        response = g.call(Predict, L + "predict", Predict.Request(rows=1, inputs=[0.0, 0.5, 0.0]))
-        assert not response.success and "task description" in response.message
+        client = g.client_node.create_client(Predict, L + "predict")
+        for _ in range(10):
+            g.executor.spin_once(timeout_sec=0.1)
+        assert lonely.model is None and not client.service_is_ready()
     finally:
         g.close()
