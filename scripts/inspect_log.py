@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""Summarize a MUSEL run log (MCAP), complete or recovered from a killed run, and optionally export its experiences.
+
+Usage: .venv/bin/python scripts/inspect_log.py RUN_DIR_OR_MCAP [--csv OUT.csv]
+A directory is searched for *.mcap files (all are summarized; --csv needs exactly one). Needs no ROS: rclpy is never
+imported. A missing or unreadable file exits with status 1 and one line on stderr.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import sys
+from datetime import datetime, timezone
+from pathlib import Path
+
+try:
+    from musel_ros import mcap_log
+except ImportError:  # run from a checkout without the package installed
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+    from musel_ros import mcap_log
+
+
+class InspectError(Exception):
+    pass
+
+
+def find_logs(target: Path) -> list[Path]:
+    if target.is_dir():
+        logs = sorted(target.glob("*.mcap")) or sorted(target.glob("*/*.mcap"))
+        if not logs:
+            raise InspectError(f"{target}: no .mcap file in this directory")
+        return logs
+    if not target.exists():
+        raise InspectError(f"{target}: no such file or directory")
+    return [target]
+
+
+def _time(ns: int) -> str:
+    return datetime.fromtimestamp(ns / 1e9, tz=timezone.utc).isoformat(timespec="milliseconds").replace("+00:00", "Z")
+
+
+def _size(n: int) -> str:
+    return f"{n} B" if n < 1024 else f"{n / 1024:.1f} KiB" if n < 1024 ** 2 else f"{n / 1024 ** 2:.1f} MiB"
+
+
+def summary(contents: mcap_log.LogContents) -> str:
+    lines = [f"file:        {contents.path} ({_size(contents.file_size)})"]
+    if contents.complete:
+        lines.append("status:      complete")
+    else:
+        lines.append(f"status:      recovered (no valid summary; read {contents.valid_bytes} of {contents.file_size} "
+                     f"bytes by scanning: {contents.error})")
+    if contents.profile or contents.library:
+        lines.append(f"profile:     {contents.profile or '-'} (writer: {contents.library or '-'})")
+    start, end = contents.start_ns, contents.end_ns
+    if start is None:
+        lines.append("time span:   no messages")
+    else:
+        lines.append(f"time span:   {_time(start)} .. {_time(end)} ({(end - start) / 1e9:.3f} s)")
+    lines.append(f"messages:    {len(contents.messages)}"
+                 + (f" ({contents.undecodable} could not be decoded)" if contents.undecodable else ""))
+    topics = contents.topics
+    if topics:
+        lines.append("topics:")
+        width = max(len(t) for t in topics)
+        type_width = max(len(info.type) for info in topics.values())
+        for topic, info in topics.items():
+            lines.append(f"  {topic:<{width}}  {info.type:<{type_width}}  {info.count:>7}")
+    rows = mcap_log.experiences_table(contents)
+    text = f"experiences: {len(rows)}"
+    if rows:
+        iterations = [r["iteration"] for r in rows]
+        strategies = sorted({r["strategy"] for r in rows})
+        text += f" (iterations {min(iterations)}..{max(iterations)}; strategy {', '.join(strategies)})"
+    lines.append(text)
+    if contents.config:
+        lines.append("run configuration:")
+        import yaml
+
+        dumped = yaml.safe_dump(contents.config, sort_keys=False, default_flow_style=False).rstrip("\n")
+        lines.extend("  " + line for line in dumped.splitlines())
+    else:
+        lines.append("run configuration: none recorded")
+    return "\n".join(lines)
+
+
+def write_csv(rows: list[dict], out: Path) -> None:
+    with open(out, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(mcap_log.EXPERIENCE_COLUMNS))
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("target", metavar="RUN_DIR_OR_MCAP", type=Path)
+    parser.add_argument("--csv", metavar="OUT.csv", type=Path, help="export the experiences table")
+    args = parser.parse_args(argv)
+    try:
+        logs = find_logs(args.target)
+        if args.csv and len(logs) != 1:
+            raise InspectError(f"{args.target}: {len(logs)} .mcap files; --csv needs exactly one (name the file)")
+        for i, log in enumerate(logs):
+            try:
+                contents = mcap_log.read_log(log)
+            except mcap_log.LogError as exc:
+                raise InspectError(str(exc)) from None
+            if i:
+                print()
+            print(summary(contents))
+            if args.csv:
+                rows = mcap_log.experiences_table(contents)
+                try:
+                    write_csv(rows, args.csv)
+                except OSError as exc:
+                    raise InspectError(f"{args.csv}: cannot write: {exc.strerror or exc}") from None
+                print(f"wrote {len(rows)} experiences to {args.csv}")
+    except InspectError as exc:
+        print(f"inspect_log: {exc}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
