@@ -223,3 +223,43 @@ def select_top_k(strategy: str, k: int, candidates_encoded: np.ndarray, train_en
     picks = np.array(picks)
     return Selection(picks, sigma[picks], np.array(pick_distance), lp[picks], np.array(pick_utility),
                      initial_distance, utility(strategy, sigma, initial_distance, lp))
+
+
+class Selector:
+    """The selection step of Algorithm 1 (lines 6-8) around a learner it does not own.
+
+    Both the selector node (which awaits the learner over ROS between the calls) and the in-process loop drive
+    the same three calls, so both paths select identically for the same data and seed:
+        observe(round, train_raw, errors)  -> one LP update per new training round (a reset starts over)
+        sample(m_cand, rng)                -> candidates, C x 3 raw
+        choose(strategy, k, candidates, train_raw, sigma, rng) -> Selection
+    """
+
+    def __init__(self, task_space, config: LearningProgressConfig = LearningProgressConfig()):
+        self.task_space, self.config = task_space, config
+        self.round = 0
+        self.progress = self._new_progress()
+
+    def _new_progress(self) -> LearningProgress:
+        c = self.config
+        return LearningProgress(self.task_space.lower, self.task_space.upper, c.lp_bins, c.lp_window, c.lp_floor)
+
+    def observe(self, round_: int, train_raw: np.ndarray, errors: np.ndarray) -> bool:
+        """Take the learner's per-sample errors after `round_`; True when they made a new LP update."""
+        if round_ < self.round:  # the learner was reset: its old error history no longer applies
+            self.progress, self.round = self._new_progress(), 0
+        if round_ == self.round:
+            return False
+        self.progress.update(train_raw, errors)
+        self.round = round_
+        return True
+
+    def sample(self, m_cand: int, rng: np.random.Generator) -> np.ndarray:
+        return self.task_space.sample(m_cand, rng)
+
+    def choose(self, strategy: str, k: int, candidates: np.ndarray, train_raw: np.ndarray, sigma: np.ndarray,
+               rng: np.random.Generator) -> tuple[Selection, np.ndarray]:
+        """The greedy top-k selection and the candidates' LP (C,)."""
+        lp = self.progress(candidates)
+        space = self.task_space
+        return select_top_k(strategy, k, space.encode(candidates), space.encode(train_raw), sigma, lp, rng), lp

@@ -21,8 +21,8 @@ from rclpy.node import Node
 from musel_msgs.msg import LearningProgressSnapshot
 from musel_msgs.srv import Predict, Select, TrainingErrors
 from musel_ros.ros_util import (DESCRIBE_TASK_SERVICE, NAMESPACE, TaskDescriptionClient, declare_settings, flat,
-                                refuse_undeclared_parameters, run_node)
-from musel_ros.selection import LearningProgress, LearningProgressConfig, check_request, select_top_k
+                                refuse_undeclared_parameters, run_node, snapshot_message)
+from musel_ros.selection import LearningProgressConfig, Selector, check_request
 from musel_ros.task import INPUT_DIM
 
 SNAPSHOT_QUEUE = 10
@@ -52,22 +52,16 @@ class SelectorNode(Node):
         self.clients_group = ReentrantCallbackGroup()
         self.predict_client = self.create_client(Predict, predict_service, callback_group=self.clients_group)
         self.errors_client = self.create_client(TrainingErrors, errors_service, callback_group=self.clients_group)
-        self.progress: LearningProgress | None = None
-        self.progress_round = 0
+        self.selector: Selector | None = None
         self.task = TaskDescriptionClient(self, task_service, self._on_task)
         self.snapshot_publisher = self.create_publisher(LearningProgressSnapshot, "~/learning_progress",
                                                         SNAPSHOT_QUEUE)
 
     def _on_task(self, space, description):
         """The select service appears only now, so a client that sees it can rely on the input space."""
-        self._reset_progress()
+        self.selector = Selector(space, self.config)
         self.create_service(Select, "~/select", self.on_select)
         self.get_logger().info(f"task {description.task} (config {description.config_hash}): selecting")
-
-    def _reset_progress(self):
-        space, c = self.task.space, self.config
-        self.progress = LearningProgress(space.lower, space.upper, c.lp_bins, c.lp_window, c.lp_floor)
-        self.progress_round = 0
 
     async def _call(self, client, request):
         """Await a learner service with a timeout; raise LearnerUnavailable with the reason."""
@@ -98,7 +92,7 @@ class SelectorNode(Node):
         return response
 
     async def _select(self, request, response):
-        space, timings = self.task.space, {}
+        selector, timings = self.selector, {}
         clock = time.perf_counter()
 
         def lap(name):
@@ -109,25 +103,18 @@ class SelectorNode(Node):
         errors = await self._call(self.errors_client, TrainingErrors.Request())
         train_raw = np.reshape(errors.inputs, (-1, INPUT_DIM))
         lap("learner_errors")
-        if errors.round < self.progress_round:  # the learner was reset: its history no longer applies
-            self._reset_progress()
-        if errors.round > self.progress_round:
-            self.progress.update(train_raw, errors.errors)
-            self.progress_round = errors.round
+        if selector.observe(errors.round, train_raw, np.asarray(errors.errors)):
             self._publish_snapshot()
         lap("lp_update")
         rng = np.random.default_rng(request.seed)
-        candidates = space.sample(request.m_cand, rng)
+        candidates = selector.sample(request.m_cand, rng)
         lap("sampling")
         predicted = await self._call(self.predict_client, Predict.Request(rows=len(candidates),
                                                                           inputs=flat(candidates)))
         sigma = np.asarray(predicted.sigma)
         lap("sigma")
-        lp = self.progress(candidates)
-        lap("lp")
-        selection = select_top_k(request.strategy, request.k, space.encode(candidates), space.encode(train_raw),
-                                 sigma, lp, rng)
-        lap("md_and_ranking")
+        selection, lp = selector.choose(request.strategy, request.k, candidates, train_raw, sigma, rng)
+        lap("lp_md_and_ranking")
         response.selected = flat(candidates[selection.picks])
         response.sigma, response.min_distance = flat(selection.pick_sigma), flat(selection.pick_min_distance)
         response.learning_progress = flat(selection.pick_learning_progress)
@@ -141,10 +128,7 @@ class SelectorNode(Node):
         response.training_round = errors.round
 
     def _publish_snapshot(self):
-        p = self.progress
-        self.snapshot_publisher.publish(LearningProgressSnapshot(
-            iteration=self.progress_round, bins=[int(b) for b in p.bins], learning_progress=flat(p.region_values()),
-            mean_error=flat(p.latest_errors()), history_length=[int(n) for n in p.lengths]))
+        self.snapshot_publisher.publish(snapshot_message(self.selector))
 
 
 def main(args=None):

@@ -164,3 +164,17 @@ def test_bad_selection_requests_are_refused(request_args, words):
 def test_bad_lp_settings_are_refused(kwargs, words):
     with pytest.raises(ValueError, match=words):
         LearningProgressConfig(**kwargs)
+
+
+def test_selector_updates_lp_once_per_new_round_and_starts_over_after_a_reset():
+    from musel_ros.selection import Selector
+    from musel_ros.world import WorldConfig
+
+    selector = Selector(WorldConfig().task_space())
+    raw = selector.sample(20, np.random.default_rng(0))
+    assert selector.observe(1, raw, np.full(20, 0.5))
+    assert not selector.observe(1, raw, np.full(20, 0.1)), "the same round is not a new LP point"
+    assert selector.observe(2, raw, np.full(20, 0.3))
+    assert selector.progress.lengths.max() == 2
+    assert selector.observe(1, raw, np.full(20, 0.3)), "a lower round means the learner was reset"
+    assert selector.progress.lengths.max() == 1

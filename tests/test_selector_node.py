@@ -24,7 +24,7 @@ def graph(ros_context):
     learner, selector = LearnerNode(context=ros_context), SelectorNode(context=ros_context)
     g = Graph(ros_context, SimNode(context=ros_context), learner, selector,
               executor=MultiThreadedExecutor(context=ros_context))
-    g.spin_until(lambda: learner.model is not None and selector.progress is not None)
+    g.spin_until(lambda: learner.model is not None and selector.selector is not None)
     raw = WorldConfig().task_space().sample(30, np.random.default_rng(0))
     effects = np.column_stack([0.1 * np.cos(raw[:, 0]), 0.05 * raw[:, 2]])
     g.call(AddExperiences, "/musel/learner/add_experiences", AddExperiences.Request(
@@ -47,7 +47,7 @@ def test_select_round_trip_with_real_sigma(graph, strategy):
     picks = np.reshape(response.selected, (-1, 3))
     assert picks.shape == (3, 3) and WorldConfig().task_space().contains(picks).all()
     assert np.all(np.asarray(response.sigma) > 0) and len(response.candidate_sigma) == M_CAND
-    assert set(response.timing_names) >= {"sigma", "sampling", "md_and_ranking"}
+    assert set(response.timing_names) >= {"sigma", "sampling", "lp_md_and_ranking"}
     if strategy == "musel":
         assert np.allclose(response.utility, np.multiply(np.multiply(response.sigma, response.min_distance),
                                                          response.learning_progress))
@@ -99,7 +99,7 @@ def test_learner_that_is_down_gives_an_answer_in_bounded_time(ros_context):
     selector = SelectorNode(overrides={"learner_timeout": 0.5}, context=ros_context)
     g = Graph(ros_context, SimNode(context=ros_context), selector, executor=MultiThreadedExecutor(context=ros_context))
     try:
-        g.spin_until(lambda: selector.progress is not None)
+        g.spin_until(lambda: selector.selector is not None)
         response = select(g)
         assert not response.success and "not available" in response.message
     finally:
