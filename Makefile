@@ -2,7 +2,10 @@
 VENV ?= .venv
 PY := $(VENV)/bin/python
 
-.PHONY: setup test bench scene clean
+# The default experiment: one sphere, MUSEL, 300 iterations on the paper's test grid (simulated once, then cached).
+RUN_ARGS ?= --task one_sphere --strategy musel --seed 0 --n-iter 300 --eval-every 25
+
+.PHONY: setup test run run-in-process bench scene clean
 
 setup:
 	@bash scripts/bootstrap.sh
@@ -10,8 +13,17 @@ setup:
 test: setup
 	$(PY) -m pytest
 
+run: setup
+	bash scripts/start_nodes.sh --domain-id auto -- $(VENV)/bin/musel-run $(RUN_ARGS)
+
+run-in-process: setup
+	$(VENV)/bin/musel-run --in-process $(RUN_ARGS)
+
 bench: setup
 	$(PY) scripts/bench_sim.py --paper-grid
+	$(PY) scripts/bench_learner.py
+	$(PY) scripts/bench_services.py
+	$(PY) scripts/bench_loop.py
 
 scene: setup
 	$(PY) scripts/render_scene.py --task one_sphere --out results/scene_one_sphere.png

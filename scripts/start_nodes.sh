@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# Start sim_node, learner_node and selector_node as separate processes (ros2-run style), wait until they serve,
+# and stop exactly the processes started here (by PID) on exit, Ctrl-C or TERM.
+#
+#   scripts/start_nodes.sh [options] [-- COMMAND ...]
+#
+# With a COMMAND, it runs with the graph up and the graph stops when it ends (its exit status is returned);
+# without one, the graph runs until Ctrl-C.
+#   --domain-id N|auto     ROS_DOMAIN_ID for the graph and COMMAND (auto: a free-looking id from this PID)
+#   --params-file FILE     ROS parameters file passed to every node (--ros-args --params-file FILE)
+#   --sim-args "ARGS"      extra --ros-args for sim_node      (e.g. "-p task:=two_sphere")
+#   --learner-args "ARGS"  extra --ros-args for learner_node
+#   --selector-args "ARGS" extra --ros-args for selector_node
+#   --only NAMES           start only these nodes (comma-separated: sim,learner,selector), e.g. for two hosts
+#   --wait-timeout S       seconds to wait for the services (default 60)
+#   --log-dir DIR          node logs (default: a temporary folder, printed)
+set -euo pipefail
+
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+BIN=${MUSEL_VENV:-$ROOT/.venv}/bin
+domain="" params="" sim_args="" learner_args="" selector_args="" only="sim,learner,selector" wait_timeout=60
+log_dir=""
+die() { echo "start_nodes: $*" >&2; exit 2; }
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --domain-id) domain=${2:?}; shift 2 ;;
+    --params-file) params=${2:?}; [ -f "$params" ] || die "no parameters file at $params"; shift 2 ;;
+    --sim-args) sim_args=${2:?}; shift 2 ;;
+    --learner-args) learner_args=${2:?}; shift 2 ;;
+    --selector-args) selector_args=${2:?}; shift 2 ;;
+    --only) only=${2:?}; shift 2 ;;
+    --wait-timeout) wait_timeout=${2:?}; shift 2 ;;
+    --log-dir) log_dir=${2:?}; shift 2 ;;
+    --) shift; break ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) die "unknown option $1 (see --help)" ;;
+  esac
+done
+[ -x "$BIN/sim_node" ] || die "no project venv at $BIN: run 'make setup' first"
+if [ "$domain" = auto ]; then domain=$(( 10 + $$ % 90 )); fi
+if [ -n "$domain" ]; then
+  [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || die "--domain-id must be 0..232 or auto, got $domain"
+  export ROS_DOMAIN_ID=$domain
+fi
+export ROS_AUTOMATIC_DISCOVERY_RANGE=${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}
+log_dir=${log_dir:-$(mktemp -d -t musel-nodes-XXXX)}
+mkdir -p "$log_dir"
+
+pids=()
+stop() {
+  trap - EXIT INT TERM
+  if [ ${#pids[@]} -gt 0 ]; then
+    kill -INT "${pids[@]}" 2>/dev/null || true
+    for pid in "${pids[@]}"; do
+      for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+      kill -KILL "$pid" 2>/dev/null || true
+    done
+    echo "start_nodes: stopped ${pids[*]}" >&2
+  fi
+}
+trap 'stop; exit 130' INT TERM
+trap stop EXIT
+
+services=()
+start() {  # name, extra args, service that shows it is ready
+  local name=$1 extra=$2 service=$3 args=(--ros-args)
+  [ -n "$params" ] && args+=(--params-file "$params")
+  # shellcheck disable=SC2206
+  [ -n "$extra" ] && args+=($extra)
+  "$BIN/$name" "${args[@]}" >"$log_dir/$name.log" 2>&1 &
+  pids+=($!)
+  services+=("$service")
+  echo "start_nodes: $name pid $! (log $log_dir/$name.log)" >&2
+}
+[[ ",$only," == *",sim,"* ]] && start sim_node "$sim_args" /musel/sim/push_batch
+[[ ",$only," == *",learner,"* ]] && start learner_node "$learner_args" /musel/learner/train
+[[ ",$only," == *",selector,"* ]] && start selector_node "$selector_args" /musel/selector/select
+[ ${#pids[@]} -gt 0 ] || die "--only names none of sim, learner, selector"
+
+# Ready = every started node's service is visible (the learner and selector serve only once they have the task).
+if ! "$BIN/python" -m musel_ros.wait_for_services --timeout "$wait_timeout" "${services[@]}"; then
+  for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null || echo "start_nodes: pid $pid exited early" >&2; done
+  echo "start_nodes: logs in $log_dir" >&2
+  exit 1
+fi
+echo "start_nodes: graph ready in ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-0}" >&2
+
+if [ $# -gt 0 ]; then
+  set +e
+  "$@"
+  status=$?
+  set -e
+  exit $status
+fi
+wait -n "${pids[@]}" || true
+echo "start_nodes: a node exited; see $log_dir" >&2
+exit 1

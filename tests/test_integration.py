@@ -1,0 +1,160 @@
+"""The whole graph: three real nodes plus the orchestrator loop, in one process and as separate processes."""
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import yaml
+from rclpy.executors import MultiThreadedExecutor
+
+from conftest import REPO, VENV_BIN
+from musel_ros import grid as test_grids
+from musel_ros.loop import InProcessBackend, RunConfig, run_loop
+from musel_ros.mcap_log import experiences_table, read_log
+from musel_ros.orchestrator import RunWriter
+from musel_ros.world import PushWorld, WorldConfig
+
+CONFIG = RunConfig(n_iter=6, m_init=2, k=2, eval_every=3, grid=(2, 3, 3), strategy="musel", seed=3)
+FIELDS = ("alpha", "pos_x", "pos_y", "effect_dx", "effect_dy", "sigma", "min_distance", "learning_progress",
+          "model_uncertainty", "iteration")
+
+
+def table(path):
+    rows = experiences_table(read_log(path))
+    return np.array([[row[f] for f in FIELDS] for row in rows], dtype=float)
+
+
+@pytest.fixture(scope="module")
+def small_grid():
+    return test_grids.load_or_create(CONFIG.world_config(), CONFIG.grid, workers=1, progress=False)
+
+
+@pytest.fixture(scope="module")
+def graph_run(tmp_path_factory, small_grid):
+    """Algorithm 1 against sim, learner and selector nodes in one process (one context, one executor)."""
+    import rclpy
+
+    from learner_node.node import LearnerNode
+    from musel_ros.ros_backend import GraphBackend
+    from selector_node.node import SelectorNode
+    from sim_node.node import SimNode
+
+    context = rclpy.context.Context()
+    rclpy.init(context=context)
+    nodes = [SimNode(context=context), LearnerNode(context=context), SelectorNode(context=context),
+             rclpy.create_node("orchestrator", namespace="musel", context=context)]
+    executor = MultiThreadedExecutor(context=context)
+    for node in nodes:
+        executor.add_node(node)
+    run_dir = tmp_path_factory.mktemp("graph-run")
+    writer = RunWriter(run_dir, {"run": "graph"})
+    try:
+        backend = GraphBackend(nodes[-1], executor, on_snapshot=writer)
+        writer.publish = backend.publish
+        count = run_loop(backend, CONFIG, small_grid, writer, progress=False)
+    finally:
+        writer.close()
+    learner = nodes[1].model
+    yield {"dir": run_dir, "count": count, "inputs": learner.inputs, "effects": learner.effects}
+    executor.shutdown()
+    for node in nodes:
+        node.destroy_node()
+    rclpy.shutdown(context=context)
+
+
+def test_logged_experiences_equal_the_learners_data_and_the_sims_effects(graph_run):
+    logged = table(graph_run["dir"] / "experiences.mcap")
+    assert len(logged) == graph_run["count"] == CONFIG.m_init + CONFIG.n_iter * CONFIG.k
+    assert np.array_equal(logged[:, 0:3], graph_run["inputs"])
+    assert np.array_equal(logged[:, 3:5], graph_run["effects"])
+    with PushWorld(WorldConfig()) as world:
+        again = np.array([o.effect for o in world.push_batch(logged[:, 0:3])])
+    assert np.array_equal(again, logged[:, 3:5])
+    contents = read_log(graph_run["dir"] / "experiences.mcap")
+    assert contents.complete
+    assert len(contents.on("/musel/evaluation")) == CONFIG.n_iter // CONFIG.eval_every
+    assert len(contents.on("/musel/training_status")) == CONFIG.n_iter
+
+
+def test_in_process_path_gives_the_same_experiences(graph_run, small_grid, tmp_path):
+    writer = RunWriter(tmp_path, {"run": "in-process"})
+    backend = InProcessBackend(CONFIG.world_config(), sink=writer)
+    try:
+        run_loop(backend, CONFIG, small_grid, writer, progress=False)
+    finally:
+        writer.close()
+        backend.close()
+    assert np.array_equal(table(tmp_path / "experiences.mcap"), table(graph_run["dir"] / "experiences.mcap"),
+                          equal_nan=True)
+
+
+def run_cli(*args, env=None, timeout=300):
+    return subprocess.run([str(VENV_BIN / "musel-run"), *args], capture_output=True, text=True, timeout=timeout,
+                          env=env or os.environ.copy())
+
+
+def error_lines(stderr):
+    return [line for line in stderr.splitlines() if line.strip() and "pybullet build time" not in line]
+
+
+def test_start_nodes_script_runs_a_short_experiment_across_processes(tmp_path):
+    domain = str(1 + (os.getpid() + 37) % 100)
+    result = subprocess.run(
+        ["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", domain, "--", str(VENV_BIN / "musel-run"),
+         "--n-iter", "4", "--grid", "2", "3", "3", "--eval-every", "2", "--runs-dir", str(tmp_path),
+         "--no-progress"], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    (run_dir,) = tmp_path.iterdir()
+    contents = read_log(run_dir / "experiences.mcap")
+    assert contents.complete and len(contents.on("/musel/experience")) == 5
+    config = yaml.safe_load((run_dir / "config.yaml").read_text())
+    assert config["mode"] == "graph" and config["nodes"]["/musel/learner"]["m_train"] == 2000
+    assert (run_dir / "rmse.png").stat().st_size > 0 and "stopped" in result.stderr
+
+
+def test_ctrl_c_leaves_a_readable_log_with_every_experience(tmp_path):
+    process = subprocess.Popen([str(VENV_BIN / "musel-run"), "--in-process", "--n-iter", "100000", "--grid", "2",
+                                "3", "3", "--runs-dir", str(tmp_path), "--no-progress"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        logs = list(tmp_path.glob("*/experiences.mcap"))
+        if logs and len(read_log(logs[0]).on("/musel/experience")) >= 20:
+            break
+        time.sleep(0.2)
+    process.send_signal(signal.SIGINT)
+    out, err = process.communicate(timeout=60)
+    assert process.returncode == 130, err
+    (run_dir,) = tmp_path.iterdir()
+    contents = read_log(run_dir / "experiences.mcap")
+    summary = yaml.safe_load((run_dir / "summary.yaml").read_text())
+    iterations = [m.iteration for m in contents.on("/musel/experience")]
+    assert contents.complete and not summary["completed"]
+    assert len(iterations) == summary["experiences"] >= 20
+    assert iterations == list(range(len(iterations)))
+    assert f"after {summary['experiences']} experiences" in out
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--strategy", "greedy"], "unknown strategy"),
+    (["--n-iter", "-1"], "n_iter must be at least 0"),
+    (["--k", "600"], "k must be in"),
+    (["--task", "three_sphere"], "task must be one of"),
+])
+def test_bad_options_exit_non_zero_with_one_line(args, words):
+    result = run_cli("--in-process", *args)
+    lines = error_lines(result.stderr)
+    assert result.returncode == 2 and len(lines) == 1 and words in lines[0], result.stderr
+
+
+def test_missing_nodes_are_named_in_one_line(tmp_path):
+    env = dict(os.environ, ROS_DOMAIN_ID=str(101 + os.getpid() % 100))
+    result = run_cli("--n-iter", "1", "--grid", "2", "3", "3", "--wait-timeout", "1", "--runs-dir", str(tmp_path),
+                     "--no-progress", env=env)
+    lines = error_lines(result.stderr)
+    assert result.returncode == 1 and len(lines) == 1, result.stderr
+    assert "/musel/learner/train" in lines[0] and "/musel/selector/select" in lines[0]
+    assert not any(tmp_path.iterdir()), "no run folder for a run that never started"
