@@ -23,7 +23,7 @@ bench: setup
 	$(PY) scripts/bench_sim.py --paper-grid
 	$(PY) scripts/bench_learner.py
 	$(PY) scripts/bench_services.py
-	$(PY) scripts/bench_loop.py
+	bash scripts/start_nodes.sh --domain-id auto -- $(PY) scripts/bench_loop.py
 
 scene: setup
 	$(PY) scripts/render_scene.py --task one_sphere --out results/scene_one_sphere.png

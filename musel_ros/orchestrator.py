@@ -114,18 +114,18 @@ def fetch_node_parameters(node, executor, timeout: float) -> dict:
     from rcl_interfaces.srv import GetParameters, ListParameters
     from rclpy.parameter import parameter_value_to_python
 
+    from musel_ros.ros_util import wait_for_future
+
     result = {}
     for name in NODE_NAMES:
         values = {}
         listing = node.create_client(ListParameters, f"{name}/list_parameters")
         getter = node.create_client(GetParameters, f"{name}/get_parameters")
         future = listing.call_async(ListParameters.Request())
-        executor.spin_until_future_complete(future, timeout_sec=timeout)
-        if future.done():
+        if wait_for_future(executor, future, timeout):
             names = sorted(future.result().result.names)
             future = getter.call_async(GetParameters.Request(names=names))
-            executor.spin_until_future_complete(future, timeout_sec=timeout)
-            if future.done():
+            if wait_for_future(executor, future, timeout):
                 values = {n: parameter_value_to_python(v) for n, v in zip(names, future.result().values)}
         node.destroy_client(listing)
         node.destroy_client(getter)

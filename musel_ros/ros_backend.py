@@ -16,7 +16,7 @@ from musel_msgs.srv import AddExperiences, DescribeTask, Predict, PushBatch, Res
 from musel_ros import records
 from musel_ros.loop import SelectionRecord, TrainingRecord
 from musel_ros.mcap_log import EXPERIENCE_TOPIC
-from musel_ros.ros_util import NAMESPACE, flat, task_space_from_description
+from musel_ros.ros_util import NAMESPACE, flat, task_space_from_description, wait_for_future
 from musel_ros.task import EFFECT_DIM, INPUT_DIM
 
 SERVICES = {
@@ -70,8 +70,7 @@ class GraphBackend:
     def _call(self, key: str, request):
         client, name = self.clients[key], SERVICES[key][1]
         future = client.call_async(request)
-        self.executor.spin_until_future_complete(future, timeout_sec=self.call_timeout)
-        if not future.done():
+        if not wait_for_future(self.executor, future, self.call_timeout):
             client.remove_pending_request(future)
             raise ServiceError(f"{name} did not answer within {self.call_timeout:g} s")
         response = future.result()

@@ -7,6 +7,7 @@ from __future__ import annotations
 import array
 import dataclasses
 import sys
+import time
 from typing import Callable
 
 import numpy as np
@@ -51,6 +52,21 @@ def rows(flat, n_rows: int, n_cols: int, name: str) -> np.ndarray:
 def flat(values) -> array.array:
     """Any array-like as the array.array('d') that rclpy stores float64[] fields in (one memory copy)."""
     return array.array("d", np.ascontiguousarray(values, dtype=np.float64).tobytes())
+
+
+def wait_for_future(executor, future, timeout: float | None = None, step: float = 0.5) -> bool:
+    """Spin `executor` until `future` is done or `timeout` seconds passed; True when done.
+
+    Use this instead of executor.spin_until_future_complete: in rclpy 7.1.6 (Jazzy) that call leaves three tasks
+    in the executor per call, so every later call gets slower (+0.07 ms per earlier call, measured: 12.6 ms per
+    call after 200 calls instead of 0.8 ms)."""
+    deadline = None if timeout is None else time.monotonic() + timeout
+    while not future.done() and not future.cancelled():
+        left = step if deadline is None else min(step, deadline - time.monotonic())
+        if left <= 0:
+            return False
+        executor.spin_once(timeout_sec=left)
+    return future.done()
 
 
 def task_space_from_description(response) -> TaskSpace:

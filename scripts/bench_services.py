@@ -44,6 +44,7 @@ def main(argv=None):
     os.environ.setdefault("ROS_DOMAIN_ID", str(150 + os.getpid() % 50))
     os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     import rclpy
+    from musel_ros.ros_util import wait_for_future
     from rclpy.executors import SingleThreadedExecutor
 
     from musel_msgs.srv import AddExperiences, Predict, Reset, Select, Train
@@ -66,7 +67,7 @@ def main(argv=None):
                 if not clients[name].wait_for_service(timeout_sec=STARTUP_TIMEOUT):
                     raise RuntimeError(f"{name} did not come up")
             future = clients[name].call_async(request)
-            executor.spin_until_future_complete(future)
+            wait_for_future(executor, future)
             response = future.result()
             if not response.success:
                 raise RuntimeError(f"{name}: {response.message}")
@@ -97,7 +98,7 @@ def main(argv=None):
                 timed(Predict, "/musel/learner/predict", predict_request, predict_times)
                 start = time.perf_counter()
                 future = select_client.call_async(Select.Request(strategy="musel", m_cand=M_CAND, k=1, seed=i))
-                executor.spin_until_future_complete(future)
+                wait_for_future(executor, future)
                 elapsed = time.perf_counter() - start
                 response = future.result()
                 if not response.success:

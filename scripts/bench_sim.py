@@ -94,6 +94,7 @@ def bench_paper_grid() -> dict:
 def bench_service_overhead(n: int) -> dict:
     """Same push through sim_node (own process, DDS on loopback) and directly; the difference is the overhead."""
     import rclpy
+    from musel_ros.ros_util import wait_for_future
 
     from musel_msgs.srv import Push
 
@@ -117,7 +118,7 @@ def bench_service_overhead(n: int) -> dict:
         for _ in range(n + 1):
             start = time.perf_counter()
             future = client.call_async(request)
-            executor.spin_until_future_complete(future)
+            wait_for_future(executor, future)
             service_times.append(time.perf_counter() - start)
         node.destroy_node()
         rclpy.shutdown(context=context)

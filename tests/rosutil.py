@@ -5,6 +5,8 @@ import time
 
 from rclpy.executors import SingleThreadedExecutor
 
+from musel_ros.ros_util import wait_for_future
+
 SERVICE_TIMEOUT = 10.0
 
 
@@ -27,8 +29,7 @@ class Graph:
             client = self._clients[name] = self.client_node.create_client(srv_type, name)
         assert client.wait_for_service(timeout_sec=timeout), f"service {name} did not appear"
         future = client.call_async(request)
-        self.executor.spin_until_future_complete(future, timeout_sec=timeout)
-        assert future.done(), f"service {name} did not answer within {timeout} s"
+        assert wait_for_future(self.executor, future, timeout), f"service {name} did not answer within {timeout} s"
         return future.result()
 
     def close(self):
