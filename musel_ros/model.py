@@ -37,7 +37,7 @@ import torch
 from linear_operator.utils.errors import NotPSDError
 
 from musel_ros.settings import setting
-from musel_ros.task import EFFECT_DIM, ENCODED_DIM, INPUT_DIM, TaskSpace
+from musel_ros.task import EFFECT_DIM, ENCODED_DIM, INPUT_DIM, TaskSpace, as_rows
 
 DTYPE = torch.float32                 # parameters and activations (gpytorch's default)
 CHOLESKY_DTYPE = torch.float64        # K_zz is factorised and inverted in double precision (gpytorch factorises
@@ -537,8 +537,8 @@ class EffectModel:
 
         Only shape and finiteness are checked: the model does not restrict where it is trained or queried.
         """
-        raw = _as_rows(raw, INPUT_DIM, "inputs", "(alpha, pos_x, pos_y)")
-        effects = _as_rows(effects, EFFECT_DIM, "effects", "(dx, dy)")
+        raw = as_rows(raw, INPUT_DIM, "inputs", "(alpha, pos_x, pos_y)")
+        effects = as_rows(effects, EFFECT_DIM, "effects", "(dx, dy)")
         if len(raw) != len(effects):
             raise ValueError(f"got {len(raw)} input rows but {len(effects)} effect rows; they must pair up")
         self._data.append(raw, effects)
@@ -628,7 +628,7 @@ class EffectModel:
     # ------------------------------------------------------------------------------------------------- prediction
     def predict(self, raw) -> Prediction:
         """Predictive mean and total std (latent variance + likelihood noise) of the effect at raw inputs N x 3."""
-        raw = _as_rows(raw, INPUT_DIM, "inputs", "(alpha, pos_x, pos_y)")
+        raw = as_rows(raw, INPUT_DIM, "inputs", "(alpha, pos_x, pos_y)")
         mean, variance = self._predict_scaled(torch.from_numpy(self.task_space.encode(raw)).to(DTYPE))
         scale = self.config.effect_scale
         variance = variance.clamp_min(0.0).numpy().astype(float) * scale ** 2
@@ -693,22 +693,3 @@ class EffectModel:
         model._rng.bit_generator.state = state["rng_state"]
         model._mean_initialised = state["mean_initialised"]
         return model
-
-
-def _as_rows(values, width: int, name: str, columns: str) -> np.ndarray:
-    """values as an N x width float array of finite numbers, N >= 1, or a ValueError that says what is wrong."""
-    try:
-        arr = np.asarray(values, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"{name} must be numbers: {exc}") from None
-    if arr.ndim == 1 and arr.size == width:
-        arr = arr[None, :]
-    if arr.ndim != 2 or arr.shape[1] != width:
-        raise ValueError(f"{name} must have shape (n, {width}) as rows of {columns}, got shape {arr.shape}")
-    if len(arr) == 0:
-        raise ValueError(f"{name} are empty: at least one row of {columns} is needed")
-    finite = np.isfinite(arr).all(axis=1)
-    if not finite.all():
-        row = int(np.argmin(finite))
-        raise ValueError(f"{name} row {row} is not finite (NaN or inf): {arr[row].tolist()}")
-    return arr

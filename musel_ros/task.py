@@ -19,6 +19,26 @@ class InvalidInputError(ValueError):
     """An input that the task cannot execute; the message names the value and the valid range."""
 
 
+def as_rows(values, width: int, name: str, columns: str, error: type[ValueError] = ValueError) -> np.ndarray:
+    """values as an N x width float array of finite numbers, N >= 1 (one row may be 1-d), or `error` saying what
+    is wrong: not numbers, the shape, empty, or the first row that is not finite."""
+    try:
+        arr = np.asarray(values, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise error(f"{name} must be numbers: {exc}") from None
+    if arr.ndim == 1 and arr.size == width:
+        arr = arr[None, :]
+    if arr.ndim != 2 or arr.shape[1] != width:
+        raise error(f"{name} must have shape (n, {width}) as rows of {columns}, got shape {arr.shape}")
+    if len(arr) == 0:
+        raise error(f"{name} are empty: at least one row of {columns} is needed")
+    finite = np.isfinite(arr).all(axis=1)
+    if not finite.all():
+        row = int(np.argmin(finite))
+        raise error(f"{name} row {row} is not finite (NaN or inf): {arr[row].tolist()}")
+    return arr
+
+
 @dataclass(frozen=True, eq=False)
 class TaskSpace:
     """Alpha range x a convex polygon of allowed (x, y), minus keep-out disks.
@@ -87,22 +107,8 @@ class TaskSpace:
 
     def validate(self, raw) -> np.ndarray:
         """Return raw inputs as an N x 3 float array, or raise InvalidInputError naming the first bad value."""
-        try:
-            arr = np.asarray(raw, dtype=float)
-        except (TypeError, ValueError) as exc:
-            raise InvalidInputError(f"inputs must be numbers: {exc}") from None
-        if arr.ndim == 1 and arr.size == INPUT_DIM:
-            arr = arr[None, :]
-        if arr.ndim != 2 or arr.shape[1] != INPUT_DIM:
-            raise InvalidInputError(
-                f"inputs must have shape (n, {INPUT_DIM}) as rows of (alpha, pos_x, pos_y), got shape {arr.shape}")
-        if arr.shape[0] == 0:
-            raise InvalidInputError("inputs are empty: at least one row of (alpha, pos_x, pos_y) is needed")
+        arr = as_rows(raw, INPUT_DIM, "inputs", "(alpha, pos_x, pos_y)", InvalidInputError)
         where = (lambda row: f"row {row}: ") if len(arr) > 1 else (lambda row: "")
-        finite = np.isfinite(arr).all(axis=1)
-        if not finite.all():
-            row = int(np.argmin(finite))
-            raise InvalidInputError(f"{where(row)}input {arr[row].tolist()} is not finite (NaN or inf)")
         a_lo, a_hi = self.alpha_range
         bad_alpha = (arr[:, 0] < a_lo) | (arr[:, 0] > a_hi)
         if bad_alpha.any():

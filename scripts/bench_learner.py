@@ -25,7 +25,8 @@ import numpy as np
 import torch
 
 from musel_ros.model import EffectModel, ModelConfig
-from musel_ros.task import ENCODED_DIM, TaskSpace
+from musel_ros.synthetic import TASK, smooth_effect
+from musel_ros.task import ENCODED_DIM
 
 SEED = 0
 IMPLEMENTATIONS = ("fused", "gpytorch")
@@ -33,17 +34,6 @@ ROUND_SIZES = (100, 500, 1000, 2000, 3000)
 PREDICT_CANDIDATES = 500          # the paper's m_cand
 PEAK_MATMUL_SIZE = 2048
 TEST_GRID = (25, 20, 20)          # the paper's one-sphere test grid (alpha x pos_x x pos_y)
-TASK = TaskSpace(alpha_range=(-np.pi / 3, np.pi / 3),
-                 polygon=np.array([[0.45, -0.2], [0.75, -0.2], [0.75, 0.1], [0.6, 0.2], [0.45, 0.2]]))
-
-
-def smooth_effect(raw: np.ndarray) -> np.ndarray:
-    """A smooth push-like effect [m]: the push direction scaled by a position-dependent factor."""
-    alpha, x, y = np.asarray(raw).T
-    b = TASK.bounds
-    u, v = (x - b[0]) / (b[1] - b[0]), (y - b[2]) / (b[3] - b[2])
-    return np.column_stack([0.2 * np.cos(alpha) * (0.6 + 0.4 * np.sin(np.pi * u)),
-                            0.2 * np.sin(alpha) * (0.6 + 0.4 * np.cos(np.pi * v)) + 0.05 * (u - 0.5)])
 
 
 def stats_ms(seconds) -> dict:

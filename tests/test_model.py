@@ -7,21 +7,10 @@ import pytest
 import torch
 
 from musel_ros.model import EffectModel, FlatAdam, ModelConfig, Prediction, RoundResult
-from musel_ros.task import TaskSpace
+from musel_ros.synthetic import TASK, smooth_effect
 
 torch.set_num_threads(1)
 
-TASK = TaskSpace(alpha_range=(-np.pi / 3, np.pi / 3),
-                 polygon=np.array([[0.45, -0.2], [0.75, -0.2], [0.75, 0.1], [0.6, 0.2], [0.45, 0.2]]))
-
-
-def smooth_effect(raw: np.ndarray) -> np.ndarray:
-    """A smooth push-like effect [m]: the push direction scaled by a position-dependent factor."""
-    alpha, x, y = np.asarray(raw).T
-    b = TASK.bounds
-    u, v = (x - b[0]) / (b[1] - b[0]), (y - b[2]) / (b[3] - b[2])
-    return np.column_stack([0.2 * np.cos(alpha) * (0.6 + 0.4 * np.sin(np.pi * u)),
-                            0.2 * np.sin(alpha) * (0.6 + 0.4 * np.cos(np.pi * v)) + 0.05 * (u - 0.5)])
 
 
 def trained_model(n: int, rounds: int, seed: int = 0, **config) -> EffectModel:
