@@ -18,11 +18,13 @@ from rclpy.node import Node
 from musel_msgs.msg import TrainingStatus
 from musel_msgs.srv import AddExperiences, Checkpoint, Predict, Reset, Train, TrainingErrors
 from musel_ros.model import EffectModel, ModelConfig
-from musel_ros.ros_util import (DESCRIBE_TASK_SERVICE, NAMESPACE, TaskDescriptionClient, declare_settings, flat,
-                                refuse_undeclared_parameters, rows, run_node)
+from musel_ros.ros_util import (DESCRIBE_TASK_SERVICE, NAMESPACE, TaskDescriptionClient, check_limit,
+                                declare_limit, declare_settings, flat, refuse_undeclared_parameters, rows, run_node)
 from musel_ros.task import EFFECT_DIM, INPUT_DIM
 
 STATUS_QUEUE = 10
+MAX_ROWS = 100_000
+MAX_ROUNDS = 100
 REFUSED = (ValueError, RuntimeError, OSError)  # bad request data, no data yet, unreadable checkpoint
 
 
@@ -35,6 +37,9 @@ class LearnerNode(Node):
         threads = self.declare_parameter("torch_threads", 1, ParameterDescriptor(
             description="torch CPU threads (the model is small and shares the CPU with the graph)",
             read_only=True)).value
+        self.max_rows = declare_limit(self, "max_rows", MAX_ROWS, "most rows one add or predict call may carry")
+        self.max_rounds = declare_limit(self, "max_rounds", MAX_ROUNDS,
+                                        "most training rounds one Train call may ask for")
         refuse_undeclared_parameters(self)
         torch.set_num_threads(threads)
         self.model: EffectModel | None = None
@@ -72,11 +77,13 @@ class LearnerNode(Node):
         return serve
 
     def on_add_experiences(self, request, response):
+        check_limit(request.rows, self.max_rows, "rows", "max_rows")
         self.model.add(rows(request.inputs, request.rows, INPUT_DIM, "inputs"),
                        rows(request.effects, request.rows, EFFECT_DIM, "effects"))
         response.n_samples = self.model.n_samples
 
     def on_train(self, request, response):
+        check_limit(request.rounds, self.max_rounds, "rounds", "max_rounds")
         for _ in range(max(1, request.rounds)):
             result = self.model.train_round()
             self.rounds += 1
@@ -90,6 +97,7 @@ class LearnerNode(Node):
         response.message = status.incident
 
     def on_predict(self, request, response):
+        check_limit(request.rows, self.max_rows, "rows", "max_rows")
         prediction = self.model.predict(rows(request.inputs, request.rows, INPUT_DIM, "inputs"))
         response.mean, response.std, response.sigma = flat(prediction.mean), flat(prediction.std), \
             flat(prediction.sigma)
@@ -100,6 +108,8 @@ class LearnerNode(Node):
         response.rows, response.round = self.model.n_samples, self.rounds
 
     def on_reset(self, request, response):
+        if request.seed < 0:
+            raise ValueError(f"seed must be >= 0, got {request.seed}")
         self.config = dataclasses.replace(self.config, seed=request.seed)
         self.model, self.rounds = EffectModel(self.model.task_space, self.config), 0
         response.message = f"empty model with seed {request.seed}"

@@ -49,6 +49,18 @@ def rows(flat, n_rows: int, n_cols: int, name: str) -> np.ndarray:
     return arr.reshape(n_rows, n_cols)
 
 
+def check_limit(value: int, limit: int, name: str, parameter: str):
+    """Refuse a request size above a node's limit (a huge request would block the node for minutes)."""
+    if value > limit:
+        raise ValueError(f"{name}={value} exceeds this node's limit of {limit} (parameter {parameter})")
+
+
+def declare_limit(node: Node, name: str, default: int, description: str) -> int:
+    """A read-only integer parameter bounding one request size."""
+    return node.declare_parameter(name, default, ParameterDescriptor(description=description,
+                                                                     read_only=True)).value
+
+
 def flat(values) -> array.array:
     """Any array-like as the array.array('d') that rclpy stores float64[] fields in (one memory copy)."""
     return array.array("d", np.ascontiguousarray(values, dtype=np.float64).tobytes())

@@ -14,23 +14,16 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import subprocess
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
+from musel_ros.graph_processes import start_graph, stop_graph
+
 SIZES = (100, 500, 1000, 2000, 3000)
-NODES = ("sim_node", "learner_node", "selector_node")
 M_CAND = 500
 STARTUP_TIMEOUT = 60.0
-
-
-def start_graph(env) -> list[subprocess.Popen]:
-    bin_dir = Path(sys.executable).parent
-    return [subprocess.Popen([str(bin_dir / name)], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            for name in NODES]
 
 
 def main(argv=None):
@@ -119,10 +112,7 @@ def main(argv=None):
         node.destroy_node()
         rclpy.shutdown(context=context)
     finally:
-        for process in processes:
-            process.terminate()
-        for process in processes:
-            process.wait(timeout=20)
+        stop_graph(processes)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(report, indent=2))
     print(f"wrote {args.out}")

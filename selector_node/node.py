@@ -20,12 +20,14 @@ from rclpy.node import Node
 
 from musel_msgs.msg import LearningProgressSnapshot
 from musel_msgs.srv import Predict, Select, TrainingErrors
-from musel_ros.ros_util import (DESCRIBE_TASK_SERVICE, NAMESPACE, TaskDescriptionClient, declare_settings, flat,
-                                refuse_undeclared_parameters, run_node, snapshot_message)
+from musel_ros.ros_util import (DESCRIBE_TASK_SERVICE, NAMESPACE, TaskDescriptionClient, check_limit,
+                                declare_limit, declare_settings, flat, refuse_undeclared_parameters, run_node,
+                                snapshot_message)
 from musel_ros.selection import LearningProgressConfig, Selector, check_request
 from musel_ros.task import INPUT_DIM
 
 SNAPSHOT_QUEUE = 10
+MAX_CANDIDATES = 100_000
 LEARNER = f"/{NAMESPACE}/learner"
 
 
@@ -48,6 +50,8 @@ class SelectorNode(Node):
         predict_service = parameter("predict_service", f"{LEARNER}/predict", "Predict service of the learner")
         errors_service = parameter("errors_service", f"{LEARNER}/training_errors",
                                    "TrainingErrors service of the learner")
+        self.max_candidates = declare_limit(self, "max_candidates", MAX_CANDIDATES,
+                                            "most candidates one select may ask for")
         refuse_undeclared_parameters(self)
         self.clients_group = ReentrantCallbackGroup()
         self.predict_client = self.create_client(Predict, predict_service, callback_group=self.clients_group)
@@ -83,6 +87,9 @@ class SelectorNode(Node):
     async def on_select(self, request, response):
         try:
             check_request(request.strategy, request.m_cand, request.k)
+            check_limit(request.m_cand, self.max_candidates, "m_cand", "max_candidates")
+            if request.seed < 0:
+                raise ValueError(f"seed must be >= 0, got {request.seed}")
             await self._select(request, response)
         except (ValueError, LearnerUnavailable) as exc:
             self.get_logger().warning(f"refused select: {exc}")

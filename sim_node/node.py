@@ -13,9 +13,12 @@ from rclpy.node import Node
 
 from musel_msgs.msg import PushResult
 from musel_msgs.srv import DescribeTask, Push, PushBatch
-from musel_ros.ros_util import NAMESPACE, declare_settings, flat, refuse_undeclared_parameters, rows, run_node
+from musel_ros.ros_util import (NAMESPACE, check_limit, declare_limit, declare_settings, flat,
+                                refuse_undeclared_parameters, rows, run_node)
 from musel_ros.task import EFFECT_DIM, INPUT_DIM, InvalidInputError
 from musel_ros.world import PushWorld, WorldConfig
+
+MAX_BATCH_ROWS = 1000
 
 
 class SimNode(Node):
@@ -24,6 +27,8 @@ class SimNode(Node):
         self.config = declare_settings(self, WorldConfig, overrides)
         gui = self.declare_parameter("gui", False, ParameterDescriptor(
             description="open pybullet's window (needs a display)", read_only=True)).value
+        self.max_batch_rows = declare_limit(self, "max_batch_rows", MAX_BATCH_ROWS,
+                                            "most pushes one PushBatch call may ask for (each takes ~30 ms)")
         refuse_undeclared_parameters(self)
         self.world = PushWorld(self.config, gui=gui)
         self.create_service(Push, "~/push", self.on_push)
@@ -51,6 +56,7 @@ class SimNode(Node):
 
     def on_push_batch(self, request, response):
         try:
+            check_limit(request.rows, self.max_batch_rows, "rows", "max_batch_rows")
             outcomes = self.world.push_batch(rows(request.inputs, request.rows, INPUT_DIM, "inputs"))
         except (InvalidInputError, ValueError) as exc:
             return self._refuse(response, exc)
