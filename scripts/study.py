@@ -1,0 +1,118 @@
+#!/usr/bin/env python3
+"""Run, aggregate and plot a MUSEL study (tasks x strategies x seeds of in-process runs); docs/STUDIES.md.
+
+  study.py run --preset quick|paper [--study-dir studies/<name>] [--workers 2] [--seeds N] [--n-iter N] ...
+  study.py aggregate --study-dir DIR       -> DIR/summary.csv, DIR/auc.csv
+  study.py figures --study-dir DIR         -> DIR/figures/*.png with a CSV of the numbers beside each
+  study.py all --preset quick [...]        run + aggregate + figures
+
+`run` is resumable: completed runs are skipped, unfinished ones are removed and run again. Bad input ends with one
+line on stderr and status 2; failed runs give status 1; Ctrl-C stops the running runs cleanly (status 130).
+The logic lives in musel_ros/study.py.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+
+def _import_pybullet_quietly():
+    """pybullet writes 'pybullet build time: ...' to stderr (from C) when imported; keep errors to one line."""
+    sys.stderr.flush()
+    saved, devnull = os.dup(2), os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 2)
+        import pybullet  # noqa: F401
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+        os.close(devnull)
+
+
+_import_pybullet_quietly()
+
+from musel_ros import study  # noqa: E402
+from musel_ros.selection import STRATEGIES  # noqa: E402
+from musel_ros.world import TASKS  # noqa: E402
+
+EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 1, 2, 130
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line: 'study.py: error: ...'."""
+
+    def error(self, message):
+        self.exit(EXIT_USAGE, f"study.py: error: {message}\n")
+
+
+def build_parser() -> OneLineParser:
+    parser = OneLineParser(prog="study.py", description=__doc__.splitlines()[0])
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
+    for name in ("run", "all"):
+        sub = commands.add_parser(name, help="run a study" + (", then aggregate and plot it" if name == "all" else ""))
+        sub.add_argument("--preset", required=True, help=f"one of {', '.join(study.PRESETS)}")
+        sub.add_argument("--study-dir", type=Path, help="study folder (default: studies/<preset>)")
+        sub.add_argument("--workers", type=int, default=2, help="runs at a time (one process each)")
+        sub.add_argument("--tasks", nargs="+", metavar="TASK", help=f"only these tasks ({', '.join(TASKS)})")
+        sub.add_argument("--strategies", nargs="+", metavar="STRATEGY",
+                         help=f"exactly these strategies on every task ({', '.join(STRATEGIES)})")
+        sub.add_argument("--seeds", type=int, help="seeds 0..N-1 for every task and strategy")
+        sub.add_argument("--n-iter", type=int, help="iterations per run")
+        sub.add_argument("--eval-every", type=int, help="test-RMSE evaluation every this many iterations")
+        sub.add_argument("--grid", type=int, nargs=3, metavar=("ALPHA", "X", "Y"),
+                         help="test grid points per axis for every task (default: the paper's grids)")
+        sub.add_argument("--lp-log-every", type=int, help="LP snapshot every this many training rounds")
+        sub.add_argument("--dry-run", action="store_true", help="print the plan and the time estimate, run nothing")
+        sub.add_argument("--no-progress", action="store_true", help="no progress bar while a test grid is simulated")
+    for name, what in (("aggregate", "write summary.csv and auc.csv"), ("figures", "write figures/*.png + .csv")):
+        sub = commands.add_parser(name, help=what)
+        sub.add_argument("--study-dir", type=Path, required=True, help="study folder")
+    for sub in (commands.choices["figures"], commands.choices["all"]):
+        sub.add_argument("--band", type=float, default=study.BOUNDARY_BAND_M,
+                         help="boundary band of the boundary counts: distance to the region's edge [m]")
+    return parser
+
+
+def say(line: str):
+    print(line, flush=True)
+
+
+def run(args) -> int:
+    preset = study.customize(study.get_preset(args.preset), tasks=args.tasks, strategies=args.strategies,
+                             seeds=args.seeds, n_iter=args.n_iter, eval_every=args.eval_every, grid=args.grid,
+                             lp_log_every=args.lp_log_every)
+    study_dir = args.study_dir or Path("studies") / preset.name
+    result = study.run_study(study_dir, preset, workers=args.workers, out=say, progress=not args.no_progress,
+                             dry_run=args.dry_run)
+    if result.interrupted:
+        return EXIT_INTERRUPTED
+    return EXIT_FAILED if result.failed else 0
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        if args.command == "run":
+            return run(args)
+        if args.command == "aggregate":
+            study.aggregate(args.study_dir, out=say)
+            return 0
+        if args.command == "figures":
+            study.make_figures(args.study_dir, out=say, band=args.band)
+            return 0
+        status = run(args)  # all
+        if status == EXIT_INTERRUPTED or args.dry_run:
+            return status
+        study_dir = args.study_dir or Path("studies") / args.preset
+        study.aggregate(study_dir, out=say)
+        study.make_figures(study_dir, out=say, band=args.band)
+        return status
+    except study.StudyError as exc:
+        print(f"study.py: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+
+
+if __name__ == "__main__":
+    sys.exit(main())

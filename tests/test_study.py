@@ -1,0 +1,252 @@
+"""The study layer (musel_ros/study.py, scripts/study.py): a tiny real study through the CLI's own code path."""
+import contextlib
+import csv
+import importlib.util
+import io
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import yaml
+
+from conftest import REPO
+from musel_ros import study
+from musel_ros.mcap_log import LEARNING_PROGRESS_TOPIC, read_log
+from musel_ros.world import WorldConfig
+
+TINY = ["--preset", "quick", "--tasks", "one_sphere", "--strategies", "random", "musel", "--seeds", "2",
+        "--n-iter", "6", "--eval-every", "3", "--grid", "2", "3", "3", "--lp-log-every", "1", "--workers", "2",
+        "--no-progress"]
+RUN_IDS = [f"one_sphere-{s}-s{seed}" for s in ("random", "musel") for seed in (0, 1)]
+
+
+def load_cli():
+    spec = importlib.util.spec_from_file_location("study_cli", REPO / "scripts" / "study.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+CLI = load_cli()
+
+
+def cli(*argv) -> tuple[int, str]:
+    """scripts/study.py main(argv) in this process: (exit status, stdout)."""
+    buffer = io.StringIO()
+    with contextlib.redirect_stdout(buffer):
+        status = CLI.main([str(a) for a in argv])
+    return status, buffer.getvalue()
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def metrics(run_dir):
+    rows = read_csv(run_dir / "metrics.csv")
+    return np.array([int(r["iteration"]) for r in rows]), np.array([float(r["rmse"]) for r in rows])
+
+
+@pytest.fixture(scope="module")
+def tiny_study(tmp_path_factory):
+    """4 runs (random, musel x seeds 0, 1), 6 iterations each, on a 2x3x3 test grid, 2 workers."""
+    study_dir = tmp_path_factory.mktemp("study")
+    status, output = cli("run", *TINY, "--study-dir", study_dir)
+    assert status == 0, output
+    return study_dir, output
+
+
+def test_every_planned_run_completes_with_the_study_settings(tiny_study):
+    study_dir, output = tiny_study
+    assert "4 runs, 0 completed before, 4 to run with 2 workers" in output
+    assert "4 ran, 0 skipped (completed before), 0 failed" in output
+    progress = [line for line in output.splitlines() if line.startswith("[")]
+    assert [line.split()[0] for line in progress] == ["[1/4]", "[2/4]", "[3/4]", "[4/4]"]
+    assert all("elapsed" in line and "ETA" in line for line in progress)
+    assert sorted(p.name for p in (study_dir / "runs").iterdir()) == sorted(RUN_IDS)
+    for name in RUN_IDS:
+        run_dir = study_dir / "runs" / name
+        assert yaml.safe_load((run_dir / "summary.yaml").read_text())["completed"] is True
+        run = yaml.safe_load((run_dir / "config.yaml").read_text())["run"]
+        assert (run["task"], run["strategy"], run["seed"]) == ("one_sphere", name.split("-")[1], int(name[-1]))
+        assert (run["n_iter"], run["eval_every"], run["grid"], run["lp_log_every"]) == (6, 3, [2, 3, 3], 1)
+        assert (study_dir / "logs" / f"{name}.log").exists()
+        assert list(metrics(run_dir)[0]) == [3, 6]
+    assert yaml.safe_load((study_dir / "study.yaml").read_text())["preset"]["n_iter"] == 6
+
+
+def test_aggregate_equals_the_numbers_computed_from_metrics_csv(tiny_study):
+    study_dir, _ = tiny_study
+    status, _ = cli("aggregate", "--study-dir", study_dir)
+    assert status == 0
+    summary = read_csv(study_dir / "summary.csv")
+    assert list(summary[0]) == list(study.SUMMARY_COLUMNS)
+    assert [(r["strategy"], r["iteration"]) for r in summary] == [
+        ("musel", "3"), ("musel", "6"), ("random", "3"), ("random", "6")]
+    for row in summary:
+        values = [metrics(study_dir / "runs" / f"one_sphere-{row['strategy']}-s{s}")[1][[3, 6].index(
+            int(row["iteration"]))] for s in (0, 1)]
+        assert row["task"] == "one_sphere" and int(row["n_seeds"]) == 2
+        assert float(row["rmse_mean"]) == pytest.approx((values[0] + values[1]) / 2, rel=1e-12)
+        assert float(row["rmse_sem"]) == pytest.approx(abs(values[0] - values[1]) / 2, rel=1e-9)
+    auc = read_csv(study_dir / "auc.csv")
+    assert list(auc[0]) == list(study.AUC_COLUMNS)
+    assert [r["strategy"] for r in auc] == ["musel", "random"]
+    for row in auc:
+        areas = []
+        for seed in (0, 1):
+            _, rmse = metrics(study_dir / "runs" / f"one_sphere-{row['strategy']}-s{seed}")
+            areas.append(3 * (rmse[0] + rmse[1]) / 2)  # trapezoid over iterations 3 and 6
+        assert (int(row["n_seeds"]), int(row["iteration_first"]), int(row["iteration_last"])) == (2, 3, 6)
+        assert float(row["auc_mean"]) == pytest.approx(np.mean(areas), rel=1e-12)
+        assert float(row["auc_sem"]) == pytest.approx(np.std(areas, ddof=1) / math.sqrt(2), rel=1e-9)
+
+
+def test_figures_and_their_csvs(tiny_study):
+    study_dir, _ = tiny_study
+    status, output = cli("figures", "--study-dir", study_dir)
+    assert status == 0
+    figures = study_dir / "figures"
+    for stem in ("rmse_one_sphere_single", "rmse_one_sphere_ablations", "sampling_histogram_one_sphere",
+                 "boundary_counts"):
+        assert (figures / f"{stem}.png").stat().st_size > 1000 and (figures / f"{stem}.csv").exists()
+    assert "rmse_two_sphere skipped" in output and "lp_profiles_one_sphere skipped" in output
+    assert "sigma, lp, md missing on one_sphere" in output
+
+    single = read_csv(figures / "rmse_one_sphere_single.csv")
+    assert {r["strategy"] for r in single} == {"random", "musel"}
+    summary = {(r["strategy"], r["iteration"]): float(r["rmse_mean"]) for r in read_csv(study_dir / "summary.csv")}
+    for row in single:
+        assert float(row["rmse_mean_mm"]) == pytest.approx(1e3 * summary[row["strategy"], row["iteration"]])
+
+    histogram = read_csv(figures / "sampling_histogram_one_sphere.csv")
+    assert len(histogram) == 2 * 50 * 50
+    for strategy in ("random", "musel"):
+        assert sum(float(r["fraction"]) for r in histogram if r["strategy"] == strategy) == pytest.approx(1.0)
+    runs = [r for r in study.discover_runs(study_dir)[0] if r.strategy == "musel"]
+    xy = np.concatenate([study.selected_positions(r)[1] for r in runs])
+    assert len(xy) == 2 * 6  # iterations >= 1 only: the m_init random experience is left out
+    bounds = WorldConfig().task_space().bounds
+    cell = [r for r in histogram if r["strategy"] == "musel" and float(r["x_low"]) <= xy[0, 0] < float(r["x_high"])
+            and float(r["y_low"]) <= xy[0, 1] < float(r["y_high"])]
+    assert len(cell) == 1 and float(cell[0]["fraction"]) >= 1 / 12
+    assert float(histogram[0]["x_low"]) == pytest.approx(bounds[0])
+
+    boundary = read_csv(figures / "boundary_counts.csv")
+    assert [(r["strategy"], r["iteration"]) for r in boundary] == [("musel", "6"), ("random", "6")]
+    space = WorldConfig().task_space()
+    for row in boundary:
+        counts = [int(np.sum(study.boundary_distance(space, study.selected_positions(r)[1]) <= 0.06))
+                  for r in study.discover_runs(study_dir)[0] if r.strategy == row["strategy"]]
+        assert float(row["count_mean"]) == pytest.approx(np.mean(counts))
+        assert 0 < float(row["uniform_expected"]) < 6
+
+
+def test_boundary_distance_of_known_points():
+    space = WorldConfig().task_space()
+    x0, x1, y0, y1 = space.bounds
+    diagonal = space.polygon[2:4].mean(axis=0)  # middle of the edge along the diagonal wall
+    inward = np.array([-1.0, -1.0]) / math.sqrt(2)
+    points = np.array([[x0, 0.0], [x0 + 0.05, 0.0], [0.5 * (x0 + x1), y0 + 0.01], [x0 + 0.03, y0 + 0.05],
+                       diagonal, diagonal + 0.04 * inward, [x0 - 0.02, 0.0]])
+    distance = study.boundary_distance(space, points)
+    assert distance == pytest.approx([0.0, 0.05, 0.01, 0.03, 0.0, 0.04, 0.02])
+    two = WorldConfig(task="two_sphere").task_space()
+    cx, cy, radius = two.excluded_disks[0]
+    assert study.boundary_distance(two, [[cx + radius + 0.02, cy]])[0] == pytest.approx(0.02)
+    assert 0.5 < study.band_fraction(space, 0.06, samples=20_000) < 0.8
+    assert study.boundary_checkpoints(3000) == [500, 1000, 1500, 2000, 2500, 3000]
+    assert study.boundary_checkpoints(1200) == [500, 1000, 1200] and study.boundary_checkpoints(6) == [6]
+
+
+def test_rerun_skips_completed_runs_and_reruns_an_interrupted_one(tiny_study):
+    study_dir, _ = tiny_study
+    runs = study_dir / "runs"
+    stamps = {name: (runs / name / "metrics.csv").stat().st_mtime_ns for name in RUN_IDS}
+    status, output = cli("run", *TINY, "--study-dir", study_dir)
+    assert status == 0
+    assert "4 runs, 4 completed before, 0 to run" in output and "[" not in output
+    assert stamps == {name: (runs / name / "metrics.csv").stat().st_mtime_ns for name in RUN_IDS}
+
+    interrupted = "one_sphere-musel-s1"
+    before = metrics(runs / interrupted)
+    (runs / interrupted / "summary.yaml").unlink()
+    status, output = cli("run", *TINY, "--study-dir", study_dir)
+    assert status == 0
+    assert "4 runs, 3 completed before, 1 to run" in output
+    assert "1 ran, 3 skipped (completed before), 0 failed" in output
+    assert [line.split()[1] for line in output.splitlines() if line.startswith("[")] == [interrupted]
+    assert study.run_status(runs / interrupted) == "completed"
+    assert sorted(p.name for p in runs.iterdir()) == sorted(RUN_IDS)  # the old folder was replaced, not renamed
+    np.testing.assert_array_equal(metrics(runs / interrupted)[0], before[0])
+    np.testing.assert_allclose(metrics(runs / interrupted)[1], before[1], rtol=1e-6)  # same seed, same run
+    for name in set(RUN_IDS) - {interrupted}:
+        assert (runs / name / "metrics.csv").stat().st_mtime_ns == stamps[name]
+
+
+def test_a_completed_run_with_other_settings_is_refused(tiny_study):
+    study_dir, _ = tiny_study
+    status, _ = cli("run", *TINY[:TINY.index("--n-iter")], "--n-iter", "7", *TINY[TINY.index("--n-iter") + 2:],
+                    "--study-dir", study_dir, "--dry-run")
+    assert status == 2
+
+
+def test_lp_profiles_from_the_lp_snapshots(tiny_study, monkeypatch):
+    """Every strategy logs the selector's LP snapshots; the figure uses the lp runs, here the musel ones."""
+    study_dir, _ = tiny_study
+    monkeypatch.setattr(study, "LP_PROFILE_STRATEGY", "musel")
+    figures = study.make_figures(study_dir, out=lambda line: None)
+    assert study_dir / "figures" / "lp_profiles_one_sphere.png" in figures
+    rows = read_csv(study_dir / "figures" / "lp_profiles_one_sphere.csv")
+    assert {r["seed"] for r in rows} == {"0", "1"}
+    for seed in (0, 1):
+        snapshots = read_log(study_dir / "runs" / f"one_sphere-musel-s{seed}" / "experiences.mcap").on(
+            LEARNING_PROGRESS_TOPIC)
+        assert [m.iteration for m in snapshots] == [1, 2, 3, 4, 5, 6]  # lp_log_every 1
+        mine = [r for r in rows if r["seed"] == str(seed)]
+        assert len(mine) == 2 * len(snapshots)
+        for row in mine:
+            msg = snapshots[int(row["iteration"]) - 1]
+            region = study.LP_PROFILE_REGIONS[row["region"]]
+            assert (int(row["alpha_bin"]), int(row["x_bin"]), int(row["y_bin"])) == region
+            index = np.ravel_multi_index(region, tuple(msg.bins))
+            assert float(row["learning_progress"]) == msg.learning_progress[index]
+            assert 1e-4 <= float(row["learning_progress"]) <= 1
+
+
+def test_presets_and_overrides():
+    quick, paper = study.get_preset("quick"), study.get_preset("paper")
+    assert len(paper.runs()) == 2 * 8 * 10 and paper.n_iter == 3000 and paper.grid == ()
+    for task in ("one_sphere", "two_sphere"):
+        for strategy in ("random", "md", "musel"):
+            assert quick.plan[task][strategy] >= 5
+    assert set(quick.plan["one_sphere"]) == set(study.STRATEGIES)
+    runs = quick.runs()
+    grid_pushes = 9000 + 6900
+    assert study.estimate_study_s(runs, 2, grid_pushes) < 3600
+    small = study.customize(quick, tasks=["two_sphere"], strategies=["md"], seeds=3, n_iter=10, grid=(2, 3, 3))
+    assert [study.run_id(c) for c in small.runs()] == ["two_sphere-md-s0", "two_sphere-md-s1", "two_sphere-md-s2"]
+    assert small.runs()[0].grid == (2, 3, 3) and small.runs()[0].n_iter == 10
+    command = study.musel_run_command(small.runs()[0], REPO / "x")
+    assert command[1:4] == ["-m", "musel_ros.orchestrator", "--in-process"]
+    assert command[command.index("--grid") + 1:command.index("--grid") + 4] == ["2", "3", "3"]
+    with pytest.raises(study.StudyError, match="unknown preset"):
+        study.get_preset("slow")
+    with pytest.raises(study.StudyError, match="unknown strategy"):
+        study.customize(quick, strategies=["best"])
+    with pytest.raises(study.StudyError, match="eval_every"):
+        study.customize(quick, eval_every=0)
+
+
+def test_bad_input_is_one_line_and_nonzero(tmp_path):
+    for argv in (["run", "--preset", "fast"], ["aggregate", "--study-dir", tmp_path / "none"],
+                 ["figures", "--study-dir", tmp_path], ["run", "--preset", "quick", "--strategies", "best"]):
+        status, _ = cli(*argv)
+        assert status == 2
+    result = subprocess.run([sys.executable, str(REPO / "scripts" / "study.py"), "run", "--preset", "fast"],
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 2 and result.stdout == ""
+    assert result.stderr.splitlines() == ["study.py: error: unknown preset 'fast'; valid: quick, paper"]
