@@ -50,6 +50,8 @@ class RunConfig:
         if self.arm_mode not in ARM_MODES:
             raise ValueError(f"arm_mode must be one of {', '.join(ARM_MODES)}, got {self.arm_mode!r}")
         check_request(self.strategy, self.m_cand, self.k)
+        if self.seed < 0:
+            raise ValueError(f"seed must be >= 0, got {self.seed}")
         minimums = {"n_iter": 0, "m_init": 1, "eval_every": 1, "grid_workers": 1, "lp_log_every": 1}
         for name, minimum in minimums.items():
             if getattr(self, name) < minimum:

@@ -57,6 +57,8 @@ def build_parser() -> OneLineParser:
     parser.add_argument("--wait-timeout", type=float, default=30.0, help="seconds to wait for the graph's services")
     parser.add_argument("--call-timeout", type=float, default=60.0, help="seconds per service call")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--torch-threads", type=int, default=1,
+                        help="torch CPU threads of the in-process model (the learner node's default is also 1)")
     return parser
 
 
@@ -162,6 +164,12 @@ def main(argv=None) -> int:
               "world": to_dict(world), "world_hash": world.config_hash(), "test_grid": str(grid.path),
               "test_points": len(grid.inputs), "command": sys.argv, "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
     if args.in_process:
+        import torch
+
+        # One thread, as learner_node uses: the thread count changes the last bits of training, and more threads
+        # than free cores slow a round down by 100x (measured with two runs on two cores).
+        torch.set_num_threads(args.torch_threads)
+        record["torch_threads"] = args.torch_threads
         return run(args, config, grid, record, None)
     import rclpy
     from rclpy.signals import SignalHandlerOptions

@@ -63,7 +63,7 @@ class WorldConfig:
     sphere_restitution: float = setting(0.6, "restitution of spheres, table and pusher")
     wall_restitution: float = setting(0.8, "restitution of the walls")
     hold_time: float = setting(0.05, "time the arm holds at p_start before the strike [s]")
-    strike_time: float = setting(0.50, "p_start -> p_end duration [s] (0.28 m/s: 1.2 mm per step, far below the radius)")
+    strike_time: float = setting(0.50, "p_start -> p_end duration [s] (0.28 m/s: 1.2 mm per step, << radius)")
     withdraw_height: float = setting(0.08, "lift of the pusher after the strike [m]")
     withdraw_time: float = setting(0.10, "duration of the lift [s]")
     motor_force: float = setting(300.0, "joint motor force limit [N m] (the iiwa's effort limit)")
@@ -139,7 +139,8 @@ def _pusher_urdf(config: WorldConfig) -> str:
     <inertial><mass value="0.05"/><inertia ixx="1e-5" ixy="0" ixz="0" iyy="1e-5" iyz="0" izz="1e-5"/></inertial>
     <visual><geometry><capsule radius="{config.pusher_radius}" length="{config.pusher_length}"/></geometry>
       <material name="Pusher"><color rgba="0.95 0.85 0.2 1"/></material></visual>
-    <collision><geometry><capsule radius="{config.pusher_radius}" length="{config.pusher_length}"/></geometry></collision>
+    <collision><geometry><capsule radius="{config.pusher_radius}" length="{config.pusher_length}"/></geometry>
+      </collision>
   </link>
   <joint name="pusher_tip_joint" type="fixed">
     <parent link="pusher"/><child link="pusher_tip"/><origin xyz="0 0 {half}"/>
