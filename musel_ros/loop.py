@@ -18,7 +18,8 @@ from tqdm import tqdm
 
 from musel_ros.grid import TestGrid
 from musel_ros.model import EffectModel, ModelConfig
-from musel_ros.selection import STRATEGIES, LearningProgressConfig, Selector, check_request
+from musel_ros.run_records import EvaluationRecord, ExperienceRecord, SelectionRecord, TrainingRecord
+from musel_ros.selection import STRATEGIES, LearningProgressConfig, Selector, check_request, learning_progress_record
 from musel_ros.settings import setting
 from musel_ros.task import TaskSpace
 from musel_ros.world import ARM_MODES, TASKS, PushWorld, WorldConfig
@@ -66,62 +67,6 @@ class RunConfig:
 def stream_seed(seed: int, stream: int, index: int = 0) -> int:
     """A 63-bit seed for one purpose (stream) and step (index) of a run, independent of the others."""
     return int(np.random.SeedSequence([seed, stream, index]).generate_state(2, np.uint64)[0] >> np.uint64(1))
-
-
-@dataclass(frozen=True)
-class ExperienceRecord:
-    iteration: int
-    strategy: str
-    input_raw: np.ndarray        # (alpha, x, y)
-    input_encoded: np.ndarray    # model encoding
-    effect: np.ndarray           # (dx, dy) [m]
-    sigma: float
-    min_distance: float
-    learning_progress: float
-    model_uncertainty: float
-    settled: bool
-    train_time: float
-    select_time: float
-    push_time: float
-
-
-@dataclass(frozen=True)
-class TrainingRecord:
-    round: int
-    n_samples: int
-    samples_trained: int
-    loss: float
-    wall_time: float
-    incident: str
-
-
-@dataclass(frozen=True)
-class SelectionRecord:
-    """What a backend's select returns: k picks with the factors they were chosen with."""
-
-    inputs: np.ndarray           # k x 3 raw
-    sigma: np.ndarray
-    min_distance: np.ndarray
-    learning_progress: np.ndarray
-    utility: np.ndarray
-
-
-@dataclass(frozen=True)
-class LearningProgressRecord:
-    round: int
-    bins: tuple[int, int, int]
-    learning_progress: np.ndarray
-    mean_error: np.ndarray
-    history_length: np.ndarray
-
-
-@dataclass(frozen=True)
-class EvaluationRecord:
-    iteration: int
-    n_train: int
-    n_test: int
-    rmse: float
-    rmse_per_output: np.ndarray
 
 
 Sink = Callable[[object], None]
@@ -186,12 +131,6 @@ class InProcessBackend:
 
     def predict_mean(self, raw):
         return self.model.predict(raw).mean
-
-
-def learning_progress_record(selector: Selector) -> LearningProgressRecord:
-    p = selector.progress
-    return LearningProgressRecord(selector.round, tuple(int(b) for b in p.bins), p.region_values(),
-                                  p.latest_errors(), p.lengths.copy())
 
 
 def evaluate(backend: Backend, grid: TestGrid, iteration: int, n_train: int) -> EvaluationRecord:

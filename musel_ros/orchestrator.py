@@ -22,10 +22,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import yaml  # noqa: E402
 
 from musel_ros import grid as test_grids  # noqa: E402
-from musel_ros.loop import (EvaluationRecord, InProcessBackend, LearningProgressRecord, RunConfig,  # noqa: E402
-                            run_loop)
+from musel_ros.loop import InProcessBackend, RunConfig, run_loop  # noqa: E402
 from musel_ros.mcap_log import ExperienceLog  # noqa: E402
 from musel_ros.model import ModelConfig  # noqa: E402
+from musel_ros.run_records import EvaluationRecord, LearningProgressRecord  # noqa: E402
 from musel_ros.selection import LearningProgressConfig  # noqa: E402
 from musel_ros.settings import describe, to_dict  # noqa: E402
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from musel_msgs.msg import Evaluation, Experience, LearningProgressSnapshot, TrainingStatus
-from musel_ros.loop import EvaluationRecord, ExperienceRecord, LearningProgressRecord, TrainingRecord
+from musel_ros.run_records import EvaluationRecord, ExperienceRecord, LearningProgressRecord, TrainingRecord
 from musel_ros.mcap_log import EVALUATION_TOPIC, EXPERIENCE_TOPIC, LEARNING_PROGRESS_TOPIC, TRAINING_STATUS_TOPIC
 from musel_ros.ros_util import flat
 

@@ -14,7 +14,7 @@ from rclpy.node import Node
 from musel_msgs.msg import Experience, LearningProgressSnapshot
 from musel_msgs.srv import AddExperiences, DescribeTask, Predict, PushBatch, Reset, Select, Train
 from musel_ros import records
-from musel_ros.loop import SelectionRecord, TrainingRecord
+from musel_ros.run_records import SelectionRecord, TrainingRecord
 from musel_ros.mcap_log import EXPERIENCE_TOPIC
 from musel_ros.ros_util import NAMESPACE, flat, task_space_from_description, wait_for_future
 from musel_ros.task import EFFECT_DIM, INPUT_DIM

@@ -17,7 +17,6 @@ from rclpy.exceptions import ParameterException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 
-from musel_msgs.msg import LearningProgressSnapshot
 from musel_msgs.srv import DescribeTask
 from musel_ros.settings import DOC_KEY, from_dict
 from musel_ros.task import TaskSpace
@@ -86,14 +85,6 @@ def task_space_from_description(response) -> TaskSpace:
     return TaskSpace(alpha_range=(response.alpha_min, response.alpha_max),
                      polygon=np.reshape(response.region_polygon, (-1, 2)),
                      excluded_disks=np.reshape(response.excluded_disks, (-1, 3)))
-
-
-def snapshot_message(selector) -> LearningProgressSnapshot:
-    """The selector's LP state as a message (topic, MCAP log)."""
-    p = selector.progress
-    return LearningProgressSnapshot(
-        iteration=selector.round, bins=[int(b) for b in p.bins], learning_progress=flat(p.region_values()),
-        mean_error=flat(p.latest_errors()), history_length=[int(n) for n in p.lengths])
 
 
 class TaskDescriptionClient:

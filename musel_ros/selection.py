@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
+from musel_ros.run_records import LearningProgressRecord
 from musel_ros.settings import setting
 from musel_ros.task import INPUT_DIM
 
@@ -263,3 +264,10 @@ class Selector:
         lp = self.progress(candidates)
         space = self.task_space
         return select_top_k(strategy, k, space.encode(candidates), space.encode(train_raw), sigma, lp, rng), lp
+
+
+def learning_progress_record(selector: Selector) -> LearningProgressRecord:
+    """The selector's LP state now (for the log and the live topic)."""
+    p = selector.progress
+    return LearningProgressRecord(selector.round, tuple(int(b) for b in p.bins), p.region_values(),
+                                  p.latest_errors(), p.lengths.copy())

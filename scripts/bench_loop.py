@@ -17,9 +17,10 @@ from pathlib import Path
 
 import numpy as np
 
-from musel_ros.loop import ExperienceRecord, InProcessBackend, RunConfig, stream_seed
+from musel_ros.loop import InProcessBackend, RunConfig, stream_seed
 from musel_ros.mcap_log import ExperienceLog
 from musel_ros.records import to_message
+from musel_ros.run_records import ExperienceRecord
 
 SIZES = (100, 1000, 2000)
 PHASES = ("train", "select", "push", "add", "log")

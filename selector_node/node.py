@@ -21,9 +21,9 @@ from rclpy.node import Node
 from musel_msgs.msg import LearningProgressSnapshot
 from musel_msgs.srv import Predict, Select, TrainingErrors
 from musel_ros.ros_util import (DESCRIBE_TASK_SERVICE, NAMESPACE, TaskDescriptionClient, check_limit,
-                                declare_limit, declare_settings, flat, refuse_undeclared_parameters, run_node,
-                                snapshot_message)
-from musel_ros.selection import LearningProgressConfig, Selector, check_request
+                                declare_limit, declare_settings, flat, refuse_undeclared_parameters, run_node)
+from musel_ros.records import to_message
+from musel_ros.selection import LearningProgressConfig, Selector, check_request, learning_progress_record
 from musel_ros.task import INPUT_DIM
 
 SNAPSHOT_QUEUE = 10
@@ -135,7 +135,7 @@ class SelectorNode(Node):
         response.training_round = errors.round
 
     def _publish_snapshot(self):
-        self.snapshot_publisher.publish(snapshot_message(self.selector))
+        self.snapshot_publisher.publish(to_message(learning_progress_record(self.selector))[1])
 
 
 def main(args=None):
