@@ -140,26 +140,77 @@ def evaluate(backend: Backend, grid: TestGrid, iteration: int, n_train: int) -> 
                             np.sqrt(np.mean(error ** 2, axis=0)))
 
 
-def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, progress: bool = True) -> int:
+@dataclass(frozen=True)
+class Resumption:
+    """Where a resumed run picks up: the last complete iteration and the experiences logged up to it."""
+
+    iteration: int
+    experiences: int
+
+
+class ReplayMismatch(RuntimeError):
+    """A replayed selection differs from the logged one: the log is not from this configuration or code."""
+
+
+def logged_iterations(rows: list[dict], m_init: int, k: int) -> dict[int, tuple[np.ndarray, np.ndarray]]:
+    """Experience rows (run log order) -> iteration -> (inputs, effects) for the complete iterations 0..J.
+
+    Iteration 0 is complete with m_init experiences, the others with k; everything after the first incomplete
+    or missing iteration is dropped (it is redone on resume)."""
+    by_iteration: dict[int, list[dict]] = {}
+    for row in rows:
+        by_iteration.setdefault(int(row["iteration"]), []).append(row)
+    logged = {}
+    for iteration in range(len(by_iteration)):
+        group = by_iteration.get(iteration, [])
+        if len(group) != (m_init if iteration == 0 else k):
+            break
+        logged[iteration] = (np.array([[r["alpha"], r["pos_x"], r["pos_y"]] for r in group]),
+                             np.array([[r["effect_dx"], r["effect_dy"]] for r in group]))
+    return logged
+
+
+def replay(backend: Backend, config: RunConfig, logged: dict[int, tuple[np.ndarray, np.ndarray]],
+           progress: bool = True) -> Resumption:
+    """Rebuild the learner's and selector's state from logged experiences by redoing the run without pushing.
+
+    logged maps iteration -> (inputs k x 3, effects k x 2) for iterations 0..J (0: the m_init random ones). Every
+    training round and selection is repeated in the original order (training and selection are deterministic), so
+    the state after the replay equals the one the interrupted run had; each replayed selection is checked against
+    the logged inputs. Pushes are not repeated: their effects come from the log."""
+    backend.reset(config.seed)
+    inputs, effects = logged[0]
+    backend.add(inputs, effects)
+    count = len(inputs)
+    last = max(logged)
+    for iteration in tqdm(range(1, last + 1), desc="replaying the log", unit="it", disable=not progress):
+        backend.train()
+        chosen = backend.select(config.strategy, config.m_cand, config.k,
+                                stream_seed(config.seed, SELECT_STREAM, iteration))
+        inputs, effects = logged[iteration]
+        if not np.array_equal(chosen.inputs, inputs):
+            raise ReplayMismatch(f"iteration {iteration}: the replay selects {chosen.inputs.tolist()}, the log "
+                                 f"holds {inputs.tolist()}; was the run made with other settings or code?")
+        backend.add(inputs, effects)
+        count += len(inputs)
+    return Resumption(last, count)
+
+
+def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, progress: bool = True,
+             resume: Resumption | None = None) -> int:
     """Algorithm 1. Every record goes to sink as soon as it exists; returns the number of experiences.
 
+    With resume (after `replay`), the loop continues after resume.iteration instead of starting over.
     A KeyboardInterrupt propagates after the records so far were handed to the sink."""
     space = backend.task_space
-    backend.reset(config.seed)
-    init_inputs = space.sample(config.m_init, np.random.default_rng(stream_seed(config.seed, INIT_STREAM)))
-    started = time.perf_counter()
-    effects, settled = backend.push(init_inputs)
-    push_time = (time.perf_counter() - started) / len(init_inputs)
-    backend.add(init_inputs, effects)
-    n_experiences = 0
-    for raw, effect, ok in zip(init_inputs, effects, settled):
-        sink(ExperienceRecord(0, INIT_STRATEGY, raw, space.encode(raw)[0], effect, np.nan, np.nan, np.nan, np.nan,
-                              bool(ok), 0.0, 0.0, push_time))
-        n_experiences += 1
+    if resume is None:
+        n_experiences, first = initial_experiences(backend, config, sink), 1
+    else:
+        n_experiences, first = resume.experiences, resume.iteration + 1
     latest_rmse = np.nan
-    bar = tqdm(total=config.n_iter, desc=f"{config.task} {config.strategy} seed {config.seed}", unit="it",
-               disable=not progress, smoothing=0.05)
-    for iteration in range(1, config.n_iter + 1):
+    bar = tqdm(total=config.n_iter, initial=first - 1, desc=f"{config.task} {config.strategy} seed {config.seed}",
+               unit="it", disable=not progress, smoothing=0.05)
+    for iteration in range(first, config.n_iter + 1):
         t0 = time.perf_counter()
         status = backend.train()
         t1 = time.perf_counter()
@@ -188,3 +239,18 @@ def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, pr
     if config.n_iter == 0:
         sink(evaluate(backend, grid, 0, n_experiences))
     return n_experiences
+
+
+def initial_experiences(backend: Backend, config: RunConfig, sink: Sink) -> int:
+    """Algorithm 1, lines 1-3: a fresh model and m_init random experiences; returns how many."""
+    space = backend.task_space
+    backend.reset(config.seed)
+    init_inputs = space.sample(config.m_init, np.random.default_rng(stream_seed(config.seed, INIT_STREAM)))
+    started = time.perf_counter()
+    effects, settled = backend.push(init_inputs)
+    push_time = (time.perf_counter() - started) / len(init_inputs)
+    backend.add(init_inputs, effects)
+    for raw, effect, ok in zip(init_inputs, effects, settled):
+        sink(ExperienceRecord(0, INIT_STRATEGY, raw, space.encode(raw)[0], effect, np.nan, np.nan, np.nan, np.nan,
+                              bool(ok), 0.0, 0.0, push_time))
+    return len(init_inputs)

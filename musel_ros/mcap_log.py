@@ -586,3 +586,35 @@ def experience_row(msg: Any) -> dict[str, Any]:
 def experiences_table(contents: LogContents, topic: str = EXPERIENCE_TOPIC) -> list[dict[str, Any]]:
     """The Experience messages of a log as rows (dicts with `EXPERIENCE_COLUMNS`), in file order."""
     return [experience_row(msg) for msg in contents.on(topic)]
+
+
+RUN_LOG_NAME = "experiences"  # a run's log: experiences.mcap, then experiences-2.mcap, ... for each resume
+
+
+def run_log_segments(run_dir: str | os.PathLike) -> list[Path]:
+    """The log files of a run folder in the order they were written."""
+    run_dir = Path(run_dir)
+    first = run_dir / f"{RUN_LOG_NAME}.mcap"
+    rest = sorted(run_dir.glob(f"{RUN_LOG_NAME}-*.mcap"), key=lambda p: int(p.stem.rsplit("-", 1)[1]))
+    return ([first] if first.exists() else []) + rest
+
+
+def next_log_segment(run_dir: str | os.PathLike) -> Path:
+    """Where a (resumed) run writes its log next."""
+    segments = run_log_segments(run_dir)
+    return Path(run_dir) / (f"{RUN_LOG_NAME}-{len(segments) + 1}.mcap" if segments else f"{RUN_LOG_NAME}.mcap")
+
+
+def read_run_experiences(run_dir: str | os.PathLike) -> list[dict[str, Any]]:
+    """Every experience of a run over all its log segments, as experiences_table rows.
+
+    A resumed segment starts over at the iteration after the last complete one of the log before it, so rows of
+    an earlier segment from that iteration on (an unfinished batch) are superseded."""
+    rows: list[dict[str, Any]] = []
+    for path in run_log_segments(run_dir):
+        segment = experiences_table(read_log(path))
+        if segment:
+            first = segment[0]["iteration"]
+            rows = [r for r in rows if r["iteration"] < first]
+        rows.extend(segment)
+    return rows

@@ -22,8 +22,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import yaml  # noqa: E402
 
 from musel_ros import grid as test_grids  # noqa: E402
-from musel_ros.loop import InProcessBackend, RunConfig, run_loop  # noqa: E402
-from musel_ros.mcap_log import ExperienceLog  # noqa: E402
+from musel_ros.loop import InProcessBackend, RunConfig, logged_iterations, replay, run_loop  # noqa: E402
+from musel_ros.mcap_log import ExperienceLog, next_log_segment, read_run_experiences  # noqa: E402
 from musel_ros.model import ModelConfig  # noqa: E402
 from musel_ros.run_records import EvaluationRecord, LearningProgressRecord  # noqa: E402
 from musel_ros.selection import LearningProgressConfig  # noqa: E402
@@ -52,6 +52,8 @@ def build_parser() -> OneLineParser:
             parser.add_argument(flag, type=type(field.default), default=field.default, help=docs[field.name])
     parser.add_argument("--in-process", action="store_true",
                         help="run the musel_ros core in this process instead of calling the node graph")
+    parser.add_argument("--resume", type=Path, metavar="RUN_DIR",
+                        help="continue a stopped run with its recorded settings (other run options are ignored)")
     parser.add_argument("--runs-dir", type=Path, default=Path("runs"), help="where run folders are created")
     parser.add_argument("--run-id", help="name of the run folder (default: time-task-strategy-seed)")
     parser.add_argument("--wait-timeout", type=float, default=30.0, help="seconds to wait for the graph's services")
@@ -67,16 +69,23 @@ class RunWriter:
 
     METRICS = ("iteration", "n_train", "n_test", "rmse", "rmse_dx", "rmse_dy", "elapsed_s")
 
-    def __init__(self, run_dir: Path, config: dict, lp_log_every: int = 1):
+    def __init__(self, run_dir: Path, config: dict, lp_log_every: int = 1, resumed: bool = False):
+        """resumed: continue a run folder: the log goes to the next segment, metrics.csv is appended to."""
         from musel_ros import records  # needs the built interfaces; imported here so --help stays fast
 
         self._to_message = records.to_message
         self.run_dir, self.started = run_dir, time.monotonic()
-        self.log = ExperienceLog(run_dir / "experiences.mcap", config)
+        self.log = ExperienceLog(next_log_segment(run_dir), config)
         self.metrics_path = run_dir / "metrics.csv"
-        with open(self.metrics_path, "w", newline="") as f:
-            csv.writer(f).writerow(self.METRICS)
         self.evaluations: list[EvaluationRecord] = []
+        if resumed and self.metrics_path.exists():
+            with open(self.metrics_path) as f:
+                self.evaluations = [EvaluationRecord(int(r["iteration"]), int(r["n_train"]), int(r["n_test"]),
+                                                     float(r["rmse"]), [float(r["rmse_dx"]), float(r["rmse_dy"])])
+                                    for r in csv.DictReader(f)]
+        else:
+            with open(self.metrics_path, "w", newline="") as f:
+                csv.writer(f).writerow(self.METRICS)
         self.publish = None  # set by the graph mode: live /musel/experience
         self.experiences = 0
         self.lp_log_every = lp_log_every
@@ -152,9 +161,15 @@ def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     fields = {f.name for f in dataclasses.fields(RunConfig)}
+    values = {k: v for k, v in vars(args).items() if k in fields and v is not None}
+    if args.resume is not None:
+        try:
+            recorded = yaml.safe_load((args.resume / "config.yaml").read_text())
+            values, args.in_process = recorded["run"], recorded["mode"] == "in-process"
+        except (OSError, yaml.YAMLError, KeyError, TypeError) as exc:
+            parser.error(f"cannot resume {args.resume}: no readable config.yaml of a run ({exc})")
     try:
-        config = RunConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in vars(args).items()
-                              if k in fields and v is not None})
+        config = RunConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in values.items()})
     except ValueError as exc:
         parser.error(str(exc))
     world = config.world_config()
@@ -208,20 +223,36 @@ def run(args, config: RunConfig, grid, record: dict, graph) -> int:
                       "start sim_node with the same settings", file=sys.stderr)
                 return EXIT_FAILED
             record["nodes"] = fetch_node_parameters(node, executor, args.call_timeout)
-        run_dir = new_run_dir(args.runs_dir, args.run_id or default_run_id(config))
-        (run_dir / "config.yaml").write_text(yaml.safe_dump(record, sort_keys=False))
-        writer = RunWriter(run_dir, record, config.lp_log_every)
         if graph is None:
-            backend = InProcessBackend(config.world_config(), sink=writer)
+            backend = InProcessBackend(config.world_config())
+        resumption = None
+        if args.resume is not None:
+            run_dir = args.resume
+            logged = logged_iterations(read_run_experiences(run_dir), config.m_init, config.k)
+            if not logged:
+                print(f"musel-run: error: {run_dir} holds no complete experience to resume from", file=sys.stderr)
+                return EXIT_FAILED
+            resumption = replay(backend, config, logged, progress=not args.no_progress)
+            record["resumed"] = record.pop("started")
+            (run_dir / f"config-resumed-{resumption.iteration}.yaml").write_text(yaml.safe_dump(record))
+        else:
+            run_dir = new_run_dir(args.runs_dir, args.run_id or default_run_id(config))
+            (run_dir / "config.yaml").write_text(yaml.safe_dump(record, sort_keys=False))
+        writer = RunWriter(run_dir, record, config.lp_log_every, resumed=resumption is not None)
+        if resumption is not None:
+            writer.experiences = resumption.experiences
+        if graph is None:
+            backend.sink = writer
         else:
             writer.publish = backend.publish
-        print(f"musel-run: {record['mode']} run {run_dir.name}, {config.n_iter} iterations, test grid of "
-              f"{len(grid.inputs)} points", file=sys.stderr)
-        n_experiences = run_loop(backend, config, grid, writer, progress=not args.no_progress)
+        what = f"resumed after iteration {resumption.iteration}" if resumption else f"{config.n_iter} iterations"
+        print(f"musel-run: {record['mode']} run {run_dir.name}, {what}, test grid of {len(grid.inputs)} points",
+              file=sys.stderr)
+        n_experiences = run_loop(backend, config, grid, writer, progress=not args.no_progress, resume=resumption)
     except KeyboardInterrupt:
         status = EXIT_INTERRUPTED
     except Exception as exc:  # a refused or timed-out call: one line, the log is still closed below
-        if type(exc).__name__ != "ServiceError":
+        if type(exc).__name__ not in ("ServiceError", "ReplayMismatch"):
             raise
         print(f"musel-run: error: {exc}", file=sys.stderr)
         status = EXIT_FAILED

@@ -1,0 +1,85 @@
+"""--resume: a run killed mid-way continues from its log and ends with the dataset of an uninterrupted run."""
+import signal
+import subprocess
+import time
+
+import numpy as np
+import pytest
+import yaml
+
+from conftest import VENV_BIN
+from musel_ros.mcap_log import read_log, read_run_experiences, run_log_segments
+
+N_ITER = 150
+RUN = ["--in-process", "--n-iter", str(N_ITER), "--grid", "2", "3", "3", "--eval-every", "50", "--seed", "4",
+       "--no-progress"]
+COLUMNS = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effect_dy")
+
+
+def musel_run(*args, **kwargs):
+    return subprocess.run([str(VENV_BIN / "musel-run"), *args], capture_output=True, text=True, timeout=300,
+                          **kwargs)
+
+
+def dataset(run_dir):
+    return np.array([[row[c] for c in COLUMNS] for row in read_run_experiences(run_dir)])
+
+
+@pytest.fixture(scope="module")
+def uninterrupted(tmp_path_factory):
+    runs = tmp_path_factory.mktemp("uninterrupted")
+    assert musel_run(*RUN, "--runs-dir", str(runs), "--run-id", "ref").returncode == 0
+    return runs / "ref"
+
+
+@pytest.fixture(scope="module")
+def killed(tmp_path_factory):
+    """A run SIGKILLed after it logged some experiences: its log has no summary, only recoverable chunks."""
+    runs = tmp_path_factory.mktemp("killed")
+    process = subprocess.Popen([str(VENV_BIN / "musel-run"), *RUN, "--runs-dir", str(runs), "--run-id", "run"],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    log = runs / "run" / "experiences.mcap"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        if log.exists() and len(read_log(log).on("/musel/experience")) >= 12:
+            break
+        time.sleep(0.05)
+    process.send_signal(signal.SIGKILL)
+    process.wait()
+    contents = read_log(log)
+    assert not contents.complete and 12 <= len(contents.on("/musel/experience")) < N_ITER + 1
+    return runs / "run"
+
+
+def test_resume_after_sigkill_gives_the_uninterrupted_dataset(uninterrupted, killed):
+    result = musel_run("--resume", str(killed))
+    assert result.returncode == 0, result.stderr
+    assert "resumed after iteration" in result.stderr
+    assert len(run_log_segments(killed)) == 2
+    resumed, reference = dataset(killed), dataset(uninterrupted)
+    assert resumed.shape == (N_ITER + 1, len(COLUMNS))
+    assert np.array_equal(resumed, reference)
+    summary = yaml.safe_load((killed / "summary.yaml").read_text())
+    assert summary["completed"] and summary["experiences"] == N_ITER + 1
+    reference_metrics = (uninterrupted / "metrics.csv").read_text().splitlines()
+    resumed_metrics = (killed / "metrics.csv").read_text().splitlines()
+    assert [line.split(",")[:4] for line in resumed_metrics] == [line.split(",")[:4] for line in reference_metrics]
+
+
+def test_resume_refuses_a_log_that_does_not_match_its_configuration(uninterrupted, tmp_path):
+    tampered = tmp_path / "tampered"
+    tampered.mkdir()
+    for name in ("experiences.mcap", "metrics.csv"):
+        (tampered / name).write_bytes((uninterrupted / name).read_bytes())
+    config = yaml.safe_load((uninterrupted / "config.yaml").read_text())
+    config["run"]["strategy"] = "md"
+    (tampered / "config.yaml").write_text(yaml.safe_dump(config))
+    result = musel_run("--resume", str(tampered), "--no-progress")
+    lines = [line for line in result.stderr.splitlines() if line.startswith("musel-run: error")]
+    assert result.returncode == 1 and len(lines) == 1 and "the replay selects" in lines[0]
+
+
+def test_resume_of_a_folder_that_is_not_a_run_exits_with_one_line(tmp_path):
+    result = musel_run("--resume", str(tmp_path / "nothing"))
+    lines = [line for line in result.stderr.splitlines() if line.strip() and "pybullet" not in line]
+    assert result.returncode == 2 and len(lines) == 1 and "cannot resume" in lines[0]
