@@ -30,6 +30,7 @@ from musel_ros.selection import LearningProgressConfig  # noqa: E402
 from musel_ros.settings import describe, to_dict  # noqa: E402
 
 EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 1, 2, 130
+RECONNECT_PAUSE = 1.0  # [s] between attempts to rebuild the state in a graph that is coming back
 NODE_NAMES = ("/musel/sim", "/musel/learner", "/musel/selector")
 
 
@@ -58,6 +59,10 @@ def build_parser() -> OneLineParser:
     parser.add_argument("--run-id", help="name of the run folder (default: time-task-strategy-seed)")
     parser.add_argument("--wait-timeout", type=float, default=30.0, help="seconds to wait for the graph's services")
     parser.add_argument("--call-timeout", type=float, default=60.0, help="seconds per service call")
+    parser.add_argument("--max-reconnects", type=int, default=3,
+                        help="times a run waits for a node that went away, rebuilds the state and goes on")
+    parser.add_argument("--reconnect-timeout", type=float, default=120.0,
+                        help="seconds to wait for the graph to come back after a node went away")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--torch-threads", type=int, default=1,
                         help="torch CPU threads of the in-process model (the learner node's default is also 1)")
@@ -248,7 +253,24 @@ def run(args, config: RunConfig, grid, record: dict, graph) -> int:
         what = f"resumed after iteration {resumption.iteration}" if resumption else f"{config.n_iter} iterations"
         print(f"musel-run: {record['mode']} run {run_dir.name}, {what}, test grid of {len(grid.inputs)} points",
               file=sys.stderr)
-        n_experiences = run_loop(backend, config, grid, writer, progress=not args.no_progress, resume=resumption)
+        reconnects = 0
+        while True:
+            try:
+                n_experiences = run_loop(backend, config, grid, writer, progress=not args.no_progress,
+                                         resume=resumption)
+                break
+            except Exception as exc:  # a node of the graph went away: wait for it, rebuild the state, go on
+                recoverable = graph is not None and getattr(exc, "unavailable", False)
+                if not recoverable or reconnects >= args.max_reconnects:
+                    raise
+                reconnects += 1
+                print(f"musel-run: {exc}; waiting up to {args.reconnect_timeout:g} s for the graph "
+                      f"(reconnect {reconnects} of {args.max_reconnects})", file=sys.stderr)
+                writer.log.flush()
+                logged = logged_iterations(read_run_experiences(run_dir), config.m_init, config.k)
+                resumption = rebuild(backend, config, logged, args)
+                where = f"after iteration {resumption.iteration}" if resumption else "from the start"
+                print(f"musel-run: reconnected, state rebuilt from the log; continuing {where}", file=sys.stderr)
     except KeyboardInterrupt:
         status = EXIT_INTERRUPTED
     except Exception as exc:  # a refused or timed-out call: one line, the log is still closed below
@@ -271,6 +293,20 @@ def run(args, config: RunConfig, grid, record: dict, graph) -> int:
         print(f"musel-run: {word} after {n_experiences} experiences, final RMSE {1e3 * final:.2f} mm; "
               f"results in {run_dir}")
     return status
+
+
+def rebuild(backend, config: RunConfig, logged: dict, args):
+    """After a node went away: wait for the graph, then replay the log into it, retrying while nodes are still
+    coming up (a dead node can look available until DDS drops it), for at most --reconnect-timeout seconds."""
+    deadline = time.monotonic() + args.reconnect_timeout
+    while True:
+        try:
+            backend.wait_for_services(max(deadline - time.monotonic(), 0.0))
+            return replay(backend, config, logged, progress=not args.no_progress) if logged else None
+        except Exception as exc:
+            if not getattr(exc, "unavailable", False) or time.monotonic() > deadline:
+                raise
+            time.sleep(RECONNECT_PAUSE)
 
 
 def entry_point():

@@ -16,7 +16,7 @@ from musel_msgs.srv import AddExperiences, DescribeTask, Predict, PushBatch, Res
 from musel_ros import records
 from musel_ros.run_records import SelectionRecord, TrainingRecord
 from musel_ros.mcap_log import EXPERIENCE_TOPIC
-from musel_ros.ros_util import NAMESPACE, flat, task_space_from_description, wait_for_future
+from musel_ros.ros_util import NAMESPACE, UNAVAILABLE, flat, task_space_from_description, wait_for_future
 from musel_ros.task import EFFECT_DIM, INPUT_DIM
 
 SERVICES = {
@@ -31,10 +31,17 @@ SERVICES = {
 SELECTOR_PROGRESS_TOPIC = f"/{NAMESPACE}/selector/learning_progress"
 QUEUE = 100
 WAIT_STEP = 0.1  # [s] spin granularity while waiting for services
+CALL_POLL = 1.0  # [s] how often a pending call checks that its server is still there
 
 
 class ServiceError(RuntimeError):
-    """A service that is missing, did not answer in time, or answered success=false."""
+    """A service that is missing, did not answer in time, or answered success=false.
+
+    unavailable: the node is gone or silent (worth reconnecting), as opposed to a refused request."""
+
+    def __init__(self, message: str, unavailable: bool = True):
+        super().__init__(message)
+        self.unavailable = unavailable
 
 
 class GraphBackend:
@@ -47,7 +54,7 @@ class GraphBackend:
                  on_snapshot=None):
         self.node, self.executor, self.call_timeout = node, executor, call_timeout
         self.clients = {key: node.create_client(srv, name) for key, (srv, name) in SERVICES.items()}
-        self._wait_for_services(wait_timeout)
+        self.wait_for_services(wait_timeout)
         description = self._call("describe_task", DescribeTask.Request())
         self.task_space = task_space_from_description(description)
         self.description = description
@@ -56,7 +63,8 @@ class GraphBackend:
             node.create_subscription(LearningProgressSnapshot, SELECTOR_PROGRESS_TOPIC,
                                      lambda msg: on_snapshot(records.from_snapshot_message(msg)), QUEUE)
 
-    def _wait_for_services(self, timeout: float):
+    def wait_for_services(self, timeout: float):
+        """Block until every service of the graph is available (again), or raise ServiceError naming the missing."""
         deadline = time.monotonic() + timeout
         missing = list(self.clients)
         while missing and time.monotonic() < deadline:
@@ -68,14 +76,21 @@ class GraphBackend:
                                f"selector_node running in this ROS_DOMAIN_ID?)")
 
     def _call(self, key: str, request):
+        """One call; a node that vanishes while the call is pending fails it at once, not after the timeout."""
         client, name = self.clients[key], SERVICES[key][1]
+        if not client.service_is_ready():
+            raise ServiceError(f"{name} is not available")
         future = client.call_async(request)
-        if not wait_for_future(self.executor, future, self.call_timeout):
-            client.remove_pending_request(future)
-            raise ServiceError(f"{name} did not answer within {self.call_timeout:g} s")
+        deadline = time.monotonic() + self.call_timeout
+        while not wait_for_future(self.executor, future, CALL_POLL):
+            if not client.service_is_ready() or time.monotonic() > deadline:
+                client.remove_pending_request(future)
+                why = "went away" if not client.service_is_ready() else f"did not answer within {self.call_timeout:g} s"
+                raise ServiceError(f"{name} {why}")
         response = future.result()
         if not response.success:
-            raise ServiceError(f"{name} refused: {response.message}")
+            raise ServiceError(f"{name} refused: {response.message}",
+                               unavailable=response.message.startswith(UNAVAILABLE))
         return response
 
     def reset(self, seed: int) -> None:

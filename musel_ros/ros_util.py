@@ -22,6 +22,9 @@ from musel_ros.settings import DOC_KEY, from_dict
 from musel_ros.task import TaskSpace
 
 NAMESPACE = "musel"
+# Starts the message of a response that failed because a node behind the answering one is gone (not because the
+# request was bad), so that callers know that waiting for the graph and retrying can help.
+UNAVAILABLE = "unavailable:"
 DESCRIBE_TASK_SERVICE = f"/{NAMESPACE}/sim/describe_task"
 
 

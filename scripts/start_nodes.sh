@@ -14,12 +14,13 @@
 #   --only NAMES           start only these nodes (comma-separated: sim,learner,selector), e.g. for two hosts
 #   --wait-timeout S       seconds to wait for the services (default 60)
 #   --log-dir DIR          node logs (default: a temporary folder, printed)
+#   --supervise N          restart a node that exits, up to N times per node (musel-run reconnects and goes on)
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BIN=${MUSEL_VENV:-$ROOT/.venv}/bin
 domain="" params="" sim_args="" learner_args="" selector_args="" only="sim,learner,selector" wait_timeout=60
-log_dir=""
+log_dir="" supervise=0
 die() { echo "start_nodes: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -31,8 +32,9 @@ while [ $# -gt 0 ]; do
     --only) only=${2:?}; shift 2 ;;
     --wait-timeout) wait_timeout=${2:?}; shift 2 ;;
     --log-dir) log_dir=${2:?}; shift 2 ;;
+    --supervise) supervise=${2:?}; [[ "$supervise" =~ ^[0-9]+$ ]] || die "--supervise takes a count"; shift 2 ;;
     --) shift; break ;;
-    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) die "unknown option $1 (see --help)" ;;
   esac
 done
@@ -49,6 +51,14 @@ mkdir -p "$log_dir"
 pids=()
 stop() {
   trap - EXIT INT TERM
+  if [ -n "${supervisor:-}" ]; then
+    kill "$supervisor" 2>/dev/null || true
+    wait "$supervisor" 2>/dev/null || true
+  fi
+  # Restarted nodes have new PIDs: the pid files hold the current ones.
+  local name
+  pids=()
+  for name in "${names[@]}"; do [ -f "$log_dir/$name.pid" ] && pids+=("$(cat "$log_dir/$name.pid")"); done
   if [ ${#pids[@]} -gt 0 ]; then
     kill -INT "${pids[@]}" 2>/dev/null || true
     for pid in "${pids[@]}"; do
@@ -61,16 +71,35 @@ stop() {
 trap 'stop; exit 130' INT TERM
 trap stop EXIT
 
-services=()
-start() {  # name, extra args, service that shows it is ready
-  local name=$1 extra=$2 service=$3 args=(--ros-args)
+services=() names=() extras=()
+launch() {  # name, extra args: start the node, print its PID
+  local name=$1 extra=$2 args=(--ros-args)
   [ -n "$params" ] && args+=(--params-file "$params")
   # shellcheck disable=SC2206
   [ -n "$extra" ] && args+=($extra)
-  "$BIN/$name" "${args[@]}" >"$log_dir/$name.log" 2>&1 &
-  pids+=($!)
-  services+=("$service")
-  echo "start_nodes: $name pid $! (log $log_dir/$name.log)" >&2
+  "$BIN/$name" "${args[@]}" >>"$log_dir/$name.log" 2>&1 &
+  echo $!
+}
+start() {  # name, extra args, service that shows it is ready
+  local pid
+  pid=$(launch "$1" "$2")
+  pids+=("$pid") names+=("$1") extras+=("$2") services+=("$3")
+  echo "$pid" >"$log_dir/$1.pid"
+  echo "start_nodes: $1 pid $pid (log $log_dir/$1.log, pid file $log_dir/$1.pid)" >&2
+}
+supervise_nodes() {  # restart nodes that exit, up to $supervise times each; the pid files follow
+  local current=("${pids[@]}") restarts=()
+  for i in "${!current[@]}"; do restarts[i]=0; done
+  while sleep 0.5; do
+    for i in "${!current[@]}"; do
+      kill -0 "${current[i]}" 2>/dev/null && continue
+      if [ "${restarts[i]}" -ge "$supervise" ]; then continue; fi
+      restarts[i]=$(( restarts[i] + 1 ))
+      current[i]=$(launch "${names[i]}" "${extras[i]}")
+      echo "${current[i]}" >"$log_dir/${names[i]}.pid"
+      echo "start_nodes: ${names[i]} exited; restarted as pid ${current[i]} (${restarts[i]} of $supervise)" >&2
+    done
+  done
 }
 [[ ",$only," == *",sim,"* ]] && start sim_node "$sim_args" /musel/sim/push_batch
 [[ ",$only," == *",learner,"* ]] && start learner_node "$learner_args" /musel/learner/train
@@ -84,6 +113,11 @@ if ! "$BIN/python" -m musel_ros.wait_for_services --timeout "$wait_timeout" "${s
   exit 1
 fi
 echo "start_nodes: graph ready in ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-0}" >&2
+supervisor=""
+if [ "$supervise" -gt 0 ]; then
+  supervise_nodes &
+  supervisor=$!
+fi
 
 if [ $# -gt 0 ]; then
   set +e
@@ -92,6 +126,10 @@ if [ $# -gt 0 ]; then
   set -e
   exit $status
 fi
-wait -n "${pids[@]}" || true
+if [ -n "$supervisor" ]; then
+  wait "$supervisor"
+else
+  wait -n "${pids[@]}" || true
+fi
 echo "start_nodes: a node exited; see $log_dir" >&2
 exit 1

@@ -21,7 +21,8 @@ from rclpy.node import Node
 from musel_msgs.msg import LearningProgressSnapshot
 from musel_msgs.srv import Predict, Select, TrainingErrors
 from musel_ros.ros_util import (DESCRIBE_TASK_SERVICE, NAMESPACE, TaskDescriptionClient, check_limit,
-                                declare_limit, declare_settings, flat, refuse_undeclared_parameters, run_node)
+                                UNAVAILABLE, declare_limit, declare_settings, flat, refuse_undeclared_parameters,
+                                run_node)
 from musel_ros.records import to_message
 from musel_ros.selection import LearningProgressConfig, Selector, check_request, learning_progress_record
 from musel_ros.task import INPUT_DIM
@@ -32,7 +33,14 @@ LEARNER = f"/{NAMESPACE}/learner"
 
 
 class LearnerUnavailable(RuntimeError):
-    """The learner did not answer in time, or answered with success=false."""
+    """The learner is gone or did not answer in time (the message says so with the UNAVAILABLE mark)."""
+
+    def __init__(self, message: str):
+        super().__init__(f"{UNAVAILABLE} {message}")
+
+
+class LearnerRefused(RuntimeError):
+    """The learner answered success=false."""
 
 
 class SelectorNode(Node):
@@ -81,7 +89,7 @@ class SelectorNode(Node):
             client.remove_pending_request(future)
             raise LearnerUnavailable(f"{client.srv_name} did not answer within {self.learner_timeout} s")
         if not response.success:
-            raise LearnerUnavailable(f"{client.srv_name}: {response.message}")
+            raise LearnerRefused(f"{client.srv_name}: {response.message}")
         return response
 
     async def on_select(self, request, response):
@@ -91,7 +99,7 @@ class SelectorNode(Node):
             if request.seed < 0:
                 raise ValueError(f"seed must be >= 0, got {request.seed}")
             await self._select(request, response)
-        except (ValueError, LearnerUnavailable) as exc:
+        except (ValueError, LearnerUnavailable, LearnerRefused) as exc:
             self.get_logger().warning(f"refused select: {exc}")
             response.success, response.message = False, str(exc)
             return response

@@ -1,0 +1,62 @@
+"""Node faults mid-run: with start_nodes.sh --supervise, killed nodes come back, musel-run reconnects, rebuilds the
+learner's and selector's state from the log, and the run ends with the dataset of an uninterrupted run."""
+import os
+import signal
+import subprocess
+import threading
+import time
+
+import numpy as np
+
+from conftest import REPO, VENV_BIN
+from musel_ros.mcap_log import read_log, read_run_experiences
+
+N_ITER = 120
+RUN = ["--n-iter", str(N_ITER), "--grid", "2", "3", "3", "--eval-every", "40", "--seed", "5", "--no-progress"]
+COLUMNS = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effect_dy")
+
+
+def dataset(run_dir):
+    return np.array([[row[c] for c in COLUMNS] for row in read_run_experiences(run_dir)])
+
+
+def kill_when(log, count, pid_file, done: list):
+    """SIGKILL the node in pid_file once the run's log holds `count` experiences."""
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        if log.exists() and len(read_log(log).on("/musel/experience")) >= count:
+            os.kill(int(pid_file.read_text()), signal.SIGKILL)
+            done.append(count)
+            return
+        time.sleep(0.05)
+
+
+def test_killed_learner_and_sim_are_restarted_and_the_run_loses_nothing(tmp_path):
+    logs, runs = tmp_path / "nodes", tmp_path / "runs"
+    domain = str(1 + (os.getpid() + 71) % 100)
+    process = subprocess.Popen(
+        ["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", domain, "--supervise", "2",
+         "--log-dir", str(logs), "--", str(VENV_BIN / "musel-run"), *RUN, "--runs-dir", str(runs),
+         "--run-id", "faulty", "--call-timeout", "5", "--reconnect-timeout", "90"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    log, kills = runs / "faulty" / "experiences.mcap", []
+
+    def inject():
+        kill_when(log, 15, logs / "learner_node.pid", kills)
+        kill_when(log, 50, logs / "sim_node.pid", kills)
+
+    injector = threading.Thread(target=inject)
+    injector.start()
+    out, err = process.communicate(timeout=600)
+    injector.join()
+    assert process.returncode == 0, err
+    assert kills == [15, 50], "both faults were injected while the run was going"
+    assert err.count("reconnected, state rebuilt from the log") == 2, err
+    assert "learner_node exited; restarted" in err and "sim_node exited; restarted" in err
+
+    reference = subprocess.run([str(VENV_BIN / "musel-run"), "--in-process", *RUN, "--runs-dir", str(runs),
+                                "--run-id", "reference"], capture_output=True, text=True, timeout=300)
+    assert reference.returncode == 0, reference.stderr
+    faulty = dataset(runs / "faulty")
+    assert faulty.shape == (N_ITER + 1, len(COLUMNS)), "no experience lost or duplicated"
+    assert np.array_equal(faulty, dataset(runs / "reference"))
