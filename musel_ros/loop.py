@@ -148,6 +148,17 @@ class Resumption:
     experiences: int
 
 
+class ServiceError(RuntimeError):
+    """A backend step whose service is missing, did not answer in time, or answered success=false.
+
+    unavailable: the node is gone or silent (waiting for it and rebuilding can help), not a refused request.
+    Defined here, without ROS, so that callers of the loop can catch it whatever the backend."""
+
+    def __init__(self, message: str, unavailable: bool = True):
+        super().__init__(message)
+        self.unavailable = unavailable
+
+
 class ReplayMismatch(RuntimeError):
     """A replayed selection differs from the logged one: the log is not from this configuration or code."""
 

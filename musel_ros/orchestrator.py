@@ -22,7 +22,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import yaml  # noqa: E402
 
 from musel_ros import grid as test_grids  # noqa: E402
-from musel_ros.loop import InProcessBackend, RunConfig, logged_iterations, replay, run_loop  # noqa: E402
+from musel_ros.loop import (InProcessBackend, ReplayMismatch, RunConfig, ServiceError,  # noqa: E402
+                            logged_iterations, replay, run_loop)
 from musel_ros.mcap_log import ExperienceLog, next_log_segment, read_run_experiences  # noqa: E402
 from musel_ros.model import ModelConfig  # noqa: E402
 from musel_ros.run_records import EvaluationRecord, LearningProgressRecord  # noqa: E402
@@ -213,7 +214,7 @@ def run(args, config: RunConfig, grid, record: dict, graph) -> int:
         if graph is None:
             record.update(model=to_dict(ModelConfig()), learning_progress=to_dict(LearningProgressConfig()))
         else:
-            from musel_ros.ros_backend import GraphBackend, ServiceError
+            from musel_ros.ros_backend import GraphBackend
 
             node, executor = graph
             try:
@@ -259,9 +260,8 @@ def run(args, config: RunConfig, grid, record: dict, graph) -> int:
                 n_experiences = run_loop(backend, config, grid, writer, progress=not args.no_progress,
                                          resume=resumption)
                 break
-            except Exception as exc:  # a node of the graph went away: wait for it, rebuild the state, go on
-                recoverable = graph is not None and getattr(exc, "unavailable", False)
-                if not recoverable or reconnects >= args.max_reconnects:
+            except ServiceError as exc:  # a node of the graph went away: wait for it, rebuild the state, go on
+                if not exc.unavailable or reconnects >= args.max_reconnects:
                     raise
                 reconnects += 1
                 print(f"musel-run: {exc}; waiting up to {args.reconnect_timeout:g} s for the graph "
@@ -273,9 +273,7 @@ def run(args, config: RunConfig, grid, record: dict, graph) -> int:
                 print(f"musel-run: reconnected, state rebuilt from the log; continuing {where}", file=sys.stderr)
     except KeyboardInterrupt:
         status = EXIT_INTERRUPTED
-    except Exception as exc:  # a refused or timed-out call: one line, the log is still closed below
-        if type(exc).__name__ not in ("ServiceError", "ReplayMismatch"):
-            raise
+    except (ServiceError, ReplayMismatch) as exc:  # one line; the log is still closed below
         print(f"musel-run: error: {exc}", file=sys.stderr)
         status = EXIT_FAILED
     finally:
@@ -303,8 +301,8 @@ def rebuild(backend, config: RunConfig, logged: dict, args):
         try:
             backend.wait_for_services(max(deadline - time.monotonic(), 0.0))
             return replay(backend, config, logged, progress=not args.no_progress) if logged else None
-        except Exception as exc:
-            if not getattr(exc, "unavailable", False) or time.monotonic() > deadline:
+        except ServiceError as exc:
+            if not exc.unavailable or time.monotonic() > deadline:
                 raise
             time.sleep(RECONNECT_PAUSE)
 

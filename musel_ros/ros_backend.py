@@ -14,6 +14,7 @@ from rclpy.node import Node
 from musel_msgs.msg import Experience, LearningProgressSnapshot
 from musel_msgs.srv import AddExperiences, DescribeTask, Predict, PushBatch, Reset, Select, Train
 from musel_ros import records
+from musel_ros.loop import ServiceError
 from musel_ros.run_records import SelectionRecord, TrainingRecord
 from musel_ros.mcap_log import EXPERIENCE_TOPIC
 from musel_ros.ros_util import NAMESPACE, UNAVAILABLE, flat, task_space_from_description, wait_for_future
@@ -32,16 +33,6 @@ SELECTOR_PROGRESS_TOPIC = f"/{NAMESPACE}/selector/learning_progress"
 QUEUE = 100
 WAIT_STEP = 0.1  # [s] spin granularity while waiting for services
 CALL_POLL = 1.0  # [s] how often a pending call checks that its server is still there
-
-
-class ServiceError(RuntimeError):
-    """A service that is missing, did not answer in time, or answered success=false.
-
-    unavailable: the node is gone or silent (worth reconnecting), as opposed to a refused request."""
-
-    def __init__(self, message: str, unavailable: bool = True):
-        super().__init__(message)
-        self.unavailable = unavailable
 
 
 class GraphBackend:
