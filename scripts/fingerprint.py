@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""Fingerprint of a short default run: hashes of its test grid, its experiences and its RMSE checkpoints.
+
+Runs `musel-run --in-process` (one sphere, musel, seed 0, 40 iterations, a 3 x 4 x 4 test grid) in a fresh process,
+so that the environment it is given (and the numerics settings the entry point applies) take effect, and prints
+the fingerprint as JSON. tests/test_fingerprint.py compares it with tests/fingerprint.json: the same commit must
+give the same bits on any x86-64 Linux machine (docs/REPRODUCIBILITY.md).
+
+  scripts/fingerprint.py [--write]    --write: store the result as tests/fingerprint.json
+"""
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[1]
+EXPECTED = REPO / "tests" / "fingerprint.json"
+RUN_ARGS = ("--task", "one_sphere", "--strategy", "musel", "--seed", "0", "--n-iter", "40", "--eval-every", "10",
+            "--grid", "3", "4", "4", "--grid-workers", "1")
+# The values of every experience that the seed determines (no timings), in a fixed order.
+EXPERIENCE_FIELDS = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effect_dy", "sigma", "min_distance",
+                     "learning_progress", "model_uncertainty")
+
+
+def digest(values) -> str:
+    """sha256 of an array's float64 bytes (NaN included bit for bit), first 16 hex digits."""
+    return hashlib.sha256(np.ascontiguousarray(values, dtype="<f8").tobytes()).hexdigest()[:16]
+
+
+def fingerprint(env: dict | None = None) -> dict[str, str]:
+    """Run the default short run in a subprocess with `env` and hash what it recorded."""
+    import csv
+
+    import yaml
+
+    from musel_ros.mcap_log import read_run_experiences
+
+    with tempfile.TemporaryDirectory(prefix="musel-fingerprint-") as tmp:
+        command = [sys.executable, "-m", "musel_ros.orchestrator", "--in-process", *RUN_ARGS, "--no-progress",
+                   "--runs-dir", tmp, "--run-id", "fingerprint"]
+        # A cache of its own: the test grid is simulated in this run's environment too.
+        env = {**(os.environ if env is None else env), "MUSEL_CACHE_DIR": str(Path(tmp) / "cache")}
+        done = subprocess.run(command, env=env, capture_output=True, text=True)
+        if done.returncode:
+            raise RuntimeError(f"musel-run failed ({done.returncode}): {done.stderr.strip()[-2000:]}")
+        run_dir = Path(tmp) / "fingerprint"
+        rows = read_run_experiences(run_dir)
+        table = np.array([[row[f] for f in EXPERIENCE_FIELDS] for row in rows], dtype=float)
+        with open(run_dir / "metrics.csv") as f:
+            evaluations = [[float(r[k]) for k in ("iteration", "rmse", "rmse_dx", "rmse_dy")] for r in csv.DictReader(f)]
+        with np.load(yaml.safe_load((run_dir / "config.yaml").read_text())["test_grid"]) as grid:
+            grid_effects = grid["effects"]
+    return {"test_grid_effects": digest(grid_effects), "experiences": digest(table),
+            "rmse_checkpoints": digest(evaluations),
+            "n_experiences": str(len(table))}
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--write", action="store_true", help=f"store the fingerprint in {EXPECTED}")
+    args = parser.parse_args(argv)
+    result = fingerprint()
+    print(json.dumps(result, indent=2))
+    if args.write:
+        EXPECTED.write_text(json.dumps(result, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
