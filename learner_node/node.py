@@ -1,7 +1,7 @@
 """learner_node: owns the SVDKL effect model and its training set (paper Sec. 3.2-3.3).
 
 Services add experiences, train rounds, predict with sigma, report training-set errors (for learning progress),
-reset with a new seed, and save/load checkpoints; every round is published on ~/status. The model lives in
+reset with a new seed, and save/load checkpoints; every round is published on ~/training_status. The model lives in
 musel_ros.model; the input space comes from the sim node, so inputs are encoded exactly as the sim defines them.
 A refused request answers success=false with the reason and the node keeps serving.
 """
@@ -17,9 +17,12 @@ from rclpy.node import Node
 
 from musel_msgs.msg import TrainingStatus
 from musel_msgs.srv import AddExperiences, Checkpoint, Predict, Reset, Train, TrainingErrors
-from musel_ros.model import EffectModel, ModelConfig
-from musel_ros.ros_util import (DESCRIBE_TASK_SERVICE, NAMESPACE, TaskDescriptionClient, check_limit,
-                                declare_limit, declare_settings, flat, refuse_undeclared_parameters, rows, run_node)
+from musel_ros import names
+from musel_ros.model.config import ModelConfig
+from musel_ros.model.effect_model import EffectModel
+from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, flat,
+                                        refuse_undeclared_parameters, rows, run_node)
+from musel_ros.ros.task_client import TaskDescriptionClient
 from musel_ros.task import EFFECT_DIM, INPUT_DIM
 
 STATUS_QUEUE = 10
@@ -30,9 +33,9 @@ REFUSED = (ValueError, RuntimeError, OSError)  # bad request data, no data yet, 
 
 class LearnerNode(Node):
     def __init__(self, overrides: dict | None = None, **node_kwargs):
-        super().__init__("learner", namespace=NAMESPACE, **node_kwargs)
+        super().__init__(names.LEARNER_NODE, namespace=names.NAMESPACE, **node_kwargs)
         self.config = declare_settings(self, ModelConfig, overrides)
-        task_service = self.declare_parameter("task_service", DESCRIBE_TASK_SERVICE, ParameterDescriptor(
+        task_service = self.declare_parameter("task_service", names.DESCRIBE_TASK_SERVICE, ParameterDescriptor(
             description="DescribeTask service of the sim node (defines the input encoding)", read_only=True)).value
         threads = self.declare_parameter("torch_threads", 1, ParameterDescriptor(
             description="torch CPU threads (the model is small and shares the CPU with the graph)",
@@ -44,22 +47,22 @@ class LearnerNode(Node):
         torch.set_num_threads(threads)
         self.model: EffectModel | None = None
         self.rounds = 0
-        self.status_publisher = self.create_publisher(TrainingStatus, "~/status", STATUS_QUEUE)
+        self.status_publisher = self.create_publisher(TrainingStatus, f"~/{names.TRAINING_STATUS}", STATUS_QUEUE)
         self.task = TaskDescriptionClient(self, task_service, self._on_task)
 
     def _on_task(self, space, description):
         """Services appear only now: a client that sees them can rely on the model being ready."""
         self.model = EffectModel(space, self.config)
         for srv, name, callback in [
-            (AddExperiences, "~/add_experiences", self.on_add_experiences),
-            (Train, "~/train", self.on_train),
-            (Predict, "~/predict", self.on_predict),
-            (TrainingErrors, "~/training_errors", self.on_training_errors),
-            (Reset, "~/reset", self.on_reset),
-            (Checkpoint, "~/save_checkpoint", self.on_save),
-            (Checkpoint, "~/load_checkpoint", self.on_load),
+            (AddExperiences, names.ADD_EXPERIENCES, self.on_add_experiences),
+            (Train, names.TRAIN, self.on_train),
+            (Predict, names.PREDICT, self.on_predict),
+            (TrainingErrors, names.TRAINING_ERRORS, self.on_training_errors),
+            (Reset, names.RESET, self.on_reset),
+            (Checkpoint, names.SAVE_CHECKPOINT, self.on_save),
+            (Checkpoint, names.LOAD_CHECKPOINT, self.on_load),
         ]:
-            self.create_service(srv, name, self._guarded(callback))
+            self.create_service(srv, f"~/{name}", self._guarded(callback))
         self.get_logger().info(f"task {description.task} (config {description.config_hash}): model ready, "
                                f"seed {self.config.seed}")
 

@@ -1,38 +1,64 @@
-"""Loop records <-> musel_msgs messages, for the MCAP log and the live topics (no node needed)."""
+"""The shared vocabulary of a run, as plain data: the records Algorithm 1 hands to its sink (musel_ros.run.loop),
+that backends return, and that the MCAP log and the live topics carry as musel_msgs messages (musel_ros.ros.convert
+converts). No ROS, no torch."""
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
-from musel_msgs.msg import Evaluation, Experience, LearningProgressSnapshot, TrainingStatus
-from musel_ros.run_records import EvaluationRecord, ExperienceRecord, LearningProgressRecord, TrainingRecord
-from musel_ros.mcap_log import EVALUATION_TOPIC, EXPERIENCE_TOPIC, LEARNING_PROGRESS_TOPIC, TRAINING_STATUS_TOPIC
-from musel_ros.ros_util import flat
+
+@dataclass(frozen=True)
+class ExperienceRecord:
+    iteration: int
+    strategy: str
+    input_raw: np.ndarray        # (alpha, x, y)
+    input_encoded: np.ndarray    # model encoding
+    effect: np.ndarray           # (dx, dy) [m]
+    sigma: float
+    min_distance: float
+    learning_progress: float
+    utility: float               # the strategy's score of this input: U_model = sigma * l * LP for musel (Eq. 8)
+    settled: bool
+    train_time: float
+    select_time: float
+    push_time: float
 
 
-def to_message(record) -> tuple[str, object]:
-    """(log topic, message) of a loop record."""
-    if isinstance(record, ExperienceRecord):
-        return EXPERIENCE_TOPIC, Experience(
-            iteration=record.iteration, strategy=record.strategy, input_raw=np.asarray(record.input_raw),
-            input_encoded=np.asarray(record.input_encoded), effect=np.asarray(record.effect), sigma=record.sigma,
-            min_distance=record.min_distance, learning_progress=record.learning_progress,
-            model_uncertainty=record.model_uncertainty, settled=record.settled, train_time=record.train_time,
-            select_time=record.select_time, push_time=record.push_time)
-    if isinstance(record, EvaluationRecord):
-        return EVALUATION_TOPIC, Evaluation(iteration=record.iteration, n_train=record.n_train,
-                                            n_test=record.n_test, rmse=record.rmse,
-                                            rmse_per_output=np.asarray(record.rmse_per_output))
-    if isinstance(record, TrainingRecord):
-        return TRAINING_STATUS_TOPIC, TrainingStatus(round=record.round, n_samples=record.n_samples,
-                                                     samples_trained=record.samples_trained, loss=record.loss,
-                                                     wall_time=record.wall_time, incident=record.incident)
-    if isinstance(record, LearningProgressRecord):
-        return LEARNING_PROGRESS_TOPIC, LearningProgressSnapshot(
-            iteration=record.round, bins=list(record.bins), learning_progress=flat(record.learning_progress),
-            mean_error=flat(record.mean_error), history_length=[int(n) for n in record.history_length])
-    raise TypeError(f"no message for {type(record).__name__}")
+@dataclass(frozen=True)
+class TrainingRecord:
+    round: int
+    n_samples: int
+    samples_trained: int
+    loss: float
+    wall_time: float
+    incident: str
 
 
-def from_snapshot_message(msg: LearningProgressSnapshot) -> LearningProgressRecord:
-    return LearningProgressRecord(msg.iteration, tuple(msg.bins), np.asarray(msg.learning_progress),
-                                  np.asarray(msg.mean_error), np.asarray(msg.history_length))
+@dataclass(frozen=True)
+class SelectionRecord:
+    """What a backend's select returns: k picks with the factors they were chosen with."""
+
+    inputs: np.ndarray           # k x 3 raw
+    sigma: np.ndarray
+    min_distance: np.ndarray
+    learning_progress: np.ndarray
+    utility: np.ndarray
+
+
+@dataclass(frozen=True)
+class EvaluationRecord:
+    iteration: int
+    n_train: int
+    n_test: int
+    rmse: float
+    rmse_per_output: np.ndarray
+
+
+@dataclass(frozen=True)
+class LearningProgressRecord:
+    round: int
+    bins: tuple[int, int, int]
+    learning_progress: np.ndarray
+    mean_error: np.ndarray
+    history_length: np.ndarray

@@ -3,10 +3,7 @@
 Model uncertainty U_model(x) = sigma(x) * l(x) * LP(x) (Eq. 8) is the total predictive std (Eq. 3) divided by the
 data-uncertainty estimate U_data = 1 / (l LP) (Eq. 4), with l the minimum distance to the training inputs (Eq. 5)
 and LP the region-wise learning progress (Eqs. 6-7). Every strategy is the product of a subset of these three
-factors, so that an ablation is one composition, not a copy:
-
-    musel: sigma*l*LP   sigma: sigma   lp: LP   md: l   random: 1 (ties broken at random = uniform choice)
-    musel-no-sigma: l*LP   musel-no-lp: sigma*l   musel-no-md: sigma*LP
+factors (musel_ros.strategies names them).
 
 Shapes: C candidates, N training inputs, R = prod(bins) regions; raw inputs are rows of (alpha, x, y) and encoded
 inputs rows of (sin a, cos a, x, y on the unit box), see musel_ros.task.
@@ -19,23 +16,10 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from musel_ros.run_records import LearningProgressRecord
+from musel_ros.records import LearningProgressRecord
 from musel_ros.settings import setting
+from musel_ros.strategies import LEARNING_PROGRESS, MIN_DISTANCE, SIGMA, check_request, check_strategy
 from musel_ros.task import INPUT_DIM
-
-SIGMA, MIN_DISTANCE, LEARNING_PROGRESS = "sigma", "md", "lp"
-STRATEGY_FACTORS: dict[str, tuple[str, ...]] = {
-    "musel": (SIGMA, MIN_DISTANCE, LEARNING_PROGRESS),
-    "random": (),
-    "sigma": (SIGMA,),
-    "lp": (LEARNING_PROGRESS,),
-    "md": (MIN_DISTANCE,),
-    "musel-no-sigma": (MIN_DISTANCE, LEARNING_PROGRESS),
-    "musel-no-lp": (SIGMA, MIN_DISTANCE),
-    "musel-no-md": (SIGMA, LEARNING_PROGRESS),
-}
-STRATEGIES = tuple(STRATEGY_FACTORS)
-
 
 @dataclass(frozen=True)
 class LearningProgressConfig:
@@ -52,23 +36,6 @@ class LearningProgressConfig:
             raise ValueError(f"lp_window must be at least 2 (a slope needs two points), got {self.lp_window}")
         if not 0 < self.lp_floor <= 1:
             raise ValueError(f"lp_floor must be in (0, 1], got {self.lp_floor}")
-
-
-def check_request(strategy: str, m_cand: int, k: int):
-    """Raise ValueError saying what is wrong with a selection request (strategy, candidates, picks)."""
-    check_strategy(strategy)
-    if m_cand < 1:
-        raise ValueError(f"m_cand must be at least 1, got {m_cand}")
-    if not 1 <= k <= m_cand:
-        raise ValueError(f"k must be in [1, m_cand={m_cand}], got {k}")
-
-
-def check_strategy(name: str) -> tuple[str, ...]:
-    """The factors of a strategy, or ValueError naming the valid strategies."""
-    try:
-        return STRATEGY_FACTORS[name]
-    except KeyError:
-        raise ValueError(f"unknown strategy {name!r}; valid: {', '.join(STRATEGIES)}") from None
 
 
 def min_distance(candidates: np.ndarray, train: np.ndarray) -> np.ndarray:
@@ -226,14 +193,30 @@ def select_top_k(strategy: str, k: int, candidates_encoded: np.ndarray, train_en
                      initial_distance, utility(strategy, sigma, initial_distance, lp))
 
 
-class Selector:
-    """The selection step of Algorithm 1 (lines 6-8) around a learner it does not own.
+@dataclass(frozen=True)
+class PendingSelection:
+    """A selection between its two phases: the candidates drawn, waiting for their sigma.
 
-    Both the selector node (which awaits the learner over ROS between the calls) and the in-process loop drive
-    the same three calls, so both paths select identically for the same data and seed:
-        observe(round, train_raw, errors)  -> one LP update per new training round (a reset starts over)
-        sample(m_cand, rng)                -> candidates, C x 3 raw
-        choose(strategy, k, candidates, train_raw, sigma, rng) -> Selection
+    candidates: C x 3 raw.  train_raw: N x 3, the data MD is measured to.  rng: the request's Generator, already
+    advanced by the candidate draw (the ranking breaks ties with it).  lp_updated: this begin made an LP update
+    (publish or log a snapshot)."""
+
+    strategy: str
+    k: int
+    candidates: np.ndarray
+    train_raw: np.ndarray
+    rng: np.random.Generator
+    lp_updated: bool
+
+
+class Selector:
+    """The selection step of Algorithm 1 (lines 6-8) around a learner it does not own, in two phases.
+
+    The selector node (which awaits the learner over ROS between the phases) and the in-process backend drive the
+    same sequence, so both select identically for the same data and seed:
+        pending = begin(strategy, m_cand, k, seed, round, train_raw, errors)  # LP update, candidates
+        sigma   = <the learner's sigma at pending.candidates>
+        finish(pending, sigma) -> (Selection, the candidates' LP)
     """
 
     def __init__(self, task_space, config: LearningProgressConfig = LearningProgressConfig()):
@@ -255,15 +238,22 @@ class Selector:
         self.round = round_
         return True
 
-    def sample(self, m_cand: int, rng: np.random.Generator) -> np.ndarray:
-        return self.task_space.sample(m_cand, rng)
+    def begin(self, strategy: str, m_cand: int, k: int, seed: int, round_: int, train_raw: np.ndarray,
+              errors: np.ndarray) -> PendingSelection:
+        """Phase one: check the request, update LP with the learner's errors after `round_` (N, one per row of
+        train_raw), draw m_cand candidates with the request's seed. Raises ValueError for a bad request."""
+        check_request(strategy, m_cand, k, seed)
+        updated = self.observe(round_, train_raw, errors)
+        rng = np.random.default_rng(seed)
+        return PendingSelection(strategy, k, self.task_space.sample(m_cand, rng), train_raw, rng, updated)
 
-    def choose(self, strategy: str, k: int, candidates: np.ndarray, train_raw: np.ndarray, sigma: np.ndarray,
-               rng: np.random.Generator) -> tuple[Selection, np.ndarray]:
-        """The greedy top-k selection and the candidates' LP (C,)."""
-        lp = self.progress(candidates)
+    def finish(self, pending: PendingSelection, sigma: np.ndarray) -> tuple[Selection, np.ndarray]:
+        """Phase two: the greedy top-k selection with the candidates' sigma (C,), and the candidates' LP (C,)."""
+        lp = self.progress(pending.candidates)
         space = self.task_space
-        return select_top_k(strategy, k, space.encode(candidates), space.encode(train_raw), sigma, lp, rng), lp
+        selection = select_top_k(pending.strategy, pending.k, space.encode(pending.candidates),
+                                 space.encode(pending.train_raw), sigma, lp, pending.rng)
+        return selection, lp
 
 
 def learning_progress_record(selector: Selector) -> LearningProgressRecord:

@@ -24,7 +24,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from musel_ros.model import EffectModel, ModelConfig
+from musel_ros.model.config import ModelConfig
+from musel_ros.model.effect_model import EffectModel
 from musel_ros.synthetic import TASK, smooth_effect
 from musel_ros.task import ENCODED_DIM
 

@@ -17,10 +17,13 @@ from pathlib import Path
 
 import numpy as np
 
-from musel_ros.loop import InProcessBackend, RunConfig, stream_seed
-from musel_ros.mcap_log import ExperienceLog
-from musel_ros.records import to_message
-from musel_ros.run_records import ExperienceRecord
+from musel_ros.log.writer import McapWriter
+from musel_ros.names import NAMESPACE
+from musel_ros.records import ExperienceRecord
+from musel_ros.ros.convert import RecordCodec, to_message
+from musel_ros.run.backend import stream_seed
+from musel_ros.run.config import RunConfig
+from musel_ros.run.in_process import InProcessBackend
 
 SIZES = (100, 1000, 2000)
 PHASES = ("train", "select", "push", "add", "log")
@@ -35,7 +38,7 @@ def prefill(backend, n: int):
     backend.train()
 
 
-def time_iterations(backend, log: ExperienceLog, iterations: int) -> dict:
+def time_iterations(backend, log: McapWriter, iterations: int) -> dict:
     space, samples = backend.task_space, {phase: [] for phase in PHASES + ("total",)}
     for i in range(iterations + 1):
         t = [time.perf_counter()]
@@ -75,10 +78,10 @@ def main(argv=None):
         import rclpy
         from rclpy.executors import SingleThreadedExecutor
 
-        from musel_ros.ros_backend import GraphBackend
+        from musel_ros.ros.graph_backend import GraphBackend
 
         rclpy.init()
-        node = rclpy.create_node("bench_loop", namespace="musel")
+        node = rclpy.create_node("bench_loop", namespace=NAMESPACE)
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         backends["graph"] = GraphBackend(node, executor)
@@ -89,7 +92,7 @@ def main(argv=None):
             row = {}
             for name, backend in backends.items():
                 prefill(backend, n)
-                with ExperienceLog(Path(tmp) / f"{name}-{n}.mcap", {"bench": name}) as log:
+                with McapWriter(Path(tmp) / f"{name}-{n}.mcap", {"bench": name}, serialize=RecordCodec.serialize) as log:
                     row[name] = time_iterations(backend, log, iterations)
                 print(f"n={n:5d} {name:10s} " + "  ".join(f"{k.replace('_median_ms', '')}={v:6.2f}"
                                                          for k, v in row[name].items()))

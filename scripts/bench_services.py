@@ -19,7 +19,9 @@ from pathlib import Path
 
 import numpy as np
 
-from musel_ros.graph_processes import start_graph, stop_graph
+from musel_ros import names
+
+from musel_ros.ros.processes import start_graph, stop_graph
 
 SIZES = (100, 500, 1000, 2000, 3000)
 M_CAND = 500
@@ -37,11 +39,11 @@ def main(argv=None):
     os.environ.setdefault("ROS_DOMAIN_ID", str(150 + os.getpid() % 50))
     os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     import rclpy
-    from musel_ros.ros_util import wait_for_future
+    from musel_ros.ros.node_support import wait_for_future
     from rclpy.executors import SingleThreadedExecutor
 
     from musel_msgs.srv import AddExperiences, Predict, Reset, Select, Train
-    from musel_ros.world import WorldConfig
+    from musel_ros.world.config import WorldConfig
 
     processes = start_graph(os.environ.copy())
     report = {"m_cand": M_CAND, "repeats": repeats, "cpus": os.cpu_count(), "sizes": {}}
@@ -71,24 +73,24 @@ def main(argv=None):
             call(srv, name, request)
             times.append(time.perf_counter() - start)
 
-        select_client = node.create_client(Select, "/musel/selector/select")
+        select_client = node.create_client(Select, names.SELECT_SERVICE)
         if not select_client.wait_for_service(timeout_sec=STARTUP_TIMEOUT):
-            raise RuntimeError("/musel/selector/select did not come up")
+            raise RuntimeError(f"{names.SELECT_SERVICE} did not come up")
         space = WorldConfig().task_space()
         for n in sizes:
-            call(Reset, "/musel/learner/reset", Reset.Request(seed=0))
+            call(Reset, names.RESET_SERVICE, Reset.Request(seed=0))
             raw = space.sample(n, np.random.default_rng(n))
             effects = np.column_stack([0.1 * np.cos(raw[:, 0]) * raw[:, 1], 0.05 * np.sin(3 * raw[:, 2])])
-            call(AddExperiences, "/musel/learner/add_experiences", AddExperiences.Request(
+            call(AddExperiences, names.ADD_EXPERIENCES_SERVICE, AddExperiences.Request(
                 rows=n, inputs=raw.ravel().tolist(), effects=effects.ravel().tolist()))
-            call(Train, "/musel/learner/train", Train.Request(rounds=1))
+            call(Train, names.TRAIN_SERVICE, Train.Request(rounds=1))
             totals, phases, train_times, predict_times = [], [], [], []
             probe = space.sample(M_CAND, np.random.default_rng(0))
             predict_request = Predict.Request(rows=M_CAND, inputs=probe.ravel().tolist())
             for i in range(repeats + 1):
                 if i % 2 == 1:  # every other select follows a training round, so LP updates are timed too
-                    timed(Train, "/musel/learner/train", Train.Request(rounds=1), train_times)
-                timed(Predict, "/musel/learner/predict", predict_request, predict_times)
+                    timed(Train, names.TRAIN_SERVICE, Train.Request(rounds=1), train_times)
+                timed(Predict, names.PREDICT_SERVICE, predict_request, predict_times)
                 start = time.perf_counter()
                 future = select_client.call_async(Select.Request(strategy="musel", m_cand=M_CAND, k=1, seed=i))
                 wait_for_future(executor, future)

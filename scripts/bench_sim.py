@@ -21,8 +21,11 @@ from pathlib import Path
 
 import numpy as np
 
-from musel_ros import grid
-from musel_ros.world import ARM_MODES, TASKS, PushWorld, WorldConfig
+from musel_ros import names
+
+from musel_ros.world import test_grid as grid
+from musel_ros.world.config import ARM_MODES, TASKS, WorldConfig
+from musel_ros.world.push import PushWorld
 
 SEED = 0
 PERTURBATION = np.array([1e-4, 1e-4, 1e-4])  # rad, m, m
@@ -94,7 +97,7 @@ def bench_paper_grid() -> dict:
 def bench_service_overhead(n: int) -> dict:
     """Same push through sim_node (own process, DDS on loopback) and directly; the difference is the overhead."""
     import rclpy
-    from musel_ros.ros_util import wait_for_future
+    from musel_ros.ros.node_support import wait_for_future
 
     from musel_msgs.srv import Push
 
@@ -108,7 +111,7 @@ def bench_service_overhead(n: int) -> dict:
         context = rclpy.context.Context()
         rclpy.init(context=context)
         node = rclpy.create_node("bench_client", context=context)
-        client = node.create_client(Push, "/musel/sim/push")
+        client = node.create_client(Push, names.PUSH_SERVICE)
         if not client.wait_for_service(timeout_sec=30):
             raise RuntimeError("sim_node did not come up")
         executor = rclpy.executors.SingleThreadedExecutor(context=context)

@@ -60,6 +60,13 @@ if ! fresh project "$project_hash" || ! "$VPY" -c 'import musel_ros' 2>/dev/null
   stamp project "$project_hash"
 fi
 
+numerics_hash=$(digest "$ROOT/musel_ros/numerics.py")
+if ! fresh numerics "$numerics_hash" || [ ! -f "$("$VPY" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')/musel_numerics.pth" ]; then
+  say "pinning the numerics of every venv process (site hook, musel_ros/numerics.py)"
+  "$VPY" -m musel_ros.numerics >/dev/null
+  stamp numerics "$numerics_hash"
+fi
+
 "$VPY" -c 'import rclpy, musel_msgs.srv, musel_ros, pybullet, gpytorch' 2>/dev/null \
   || { say "check failed: the venv at $VENV cannot import the project; delete it and run again"; exit 1; }
 say "ready ($VENV)"

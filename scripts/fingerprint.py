@@ -27,7 +27,7 @@ RUN_ARGS = ("--task", "one_sphere", "--strategy", "musel", "--seed", "0", "--n-i
             "--grid", "3", "4", "4", "--grid-workers", "1")
 # The values of every experience that the seed determines (no timings), in a fixed order.
 EXPERIENCE_FIELDS = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effect_dy", "sigma", "min_distance",
-                     "learning_progress", "model_uncertainty")
+                     "learning_progress", "utility")
 
 
 def digest(values) -> str:
@@ -37,11 +37,7 @@ def digest(values) -> str:
 
 def fingerprint(env: dict | None = None) -> dict[str, str]:
     """Run the default short run in a subprocess with `env` and hash what it recorded."""
-    import csv
-
-    import yaml
-
-    from musel_ros.mcap_log import read_run_experiences
+    from musel_ros.run.folder import RunFolder
 
     with tempfile.TemporaryDirectory(prefix="musel-fingerprint-") as tmp:
         command = [sys.executable, "-m", "musel_ros.orchestrator", "--in-process", *RUN_ARGS, "--no-progress",
@@ -51,12 +47,10 @@ def fingerprint(env: dict | None = None) -> dict[str, str]:
         done = subprocess.run(command, env=env, capture_output=True, text=True)
         if done.returncode:
             raise RuntimeError(f"musel-run failed ({done.returncode}): {done.stderr.strip()[-2000:]}")
-        run_dir = Path(tmp) / "fingerprint"
-        rows = read_run_experiences(run_dir)
-        table = np.array([[row[f] for f in EXPERIENCE_FIELDS] for row in rows], dtype=float)
-        with open(run_dir / "metrics.csv") as f:
-            evaluations = [[float(r[k]) for k in ("iteration", "rmse", "rmse_dx", "rmse_dy")] for r in csv.DictReader(f)]
-        with np.load(yaml.safe_load((run_dir / "config.yaml").read_text())["test_grid"]) as grid:
+        folder = RunFolder(Path(tmp) / "fingerprint")
+        table = np.array([[row[f] for f in EXPERIENCE_FIELDS] for row in folder.experiences()], dtype=float)
+        evaluations = [[e.iteration, e.rmse, *e.rmse_per_output] for e in folder.evaluations()]
+        with np.load(folder.config()["test_grid"]) as grid:
             grid_effects = grid["effects"]
     return {"test_grid_effects": digest(grid_effects), "experiences": digest(table),
             "rmse_checkpoints": digest(evaluations),

@@ -2,7 +2,8 @@
 """Summarize a MUSEL run log (MCAP), complete or recovered from a killed run, and optionally export its experiences.
 
 Usage: .venv/bin/python scripts/inspect_log.py RUN_DIR_OR_MCAP [--csv OUT.csv]
-A directory is searched for *.mcap files (all are summarized; --csv needs exactly one). Needs no ROS: rclpy is never
+A run folder's log segments are all summarized (--csv exports the run's experiences over all of them); another
+directory is searched for *.mcap files (--csv then needs exactly one). Needs no ROS: rclpy is never
 imported. A missing or unreadable file exits with status 1 and one line on stderr.
 """
 from __future__ import annotations
@@ -14,10 +15,11 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 try:
-    from musel_ros import mcap_log
+    import musel_ros  # noqa: F401
 except ImportError:  # run from a checkout without the package installed
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-    from musel_ros import mcap_log
+from musel_ros.log import reader  # noqa: E402
+from musel_ros.run.folder import RunFolder  # noqa: E402
 
 
 class InspectError(Exception):
@@ -26,7 +28,7 @@ class InspectError(Exception):
 
 def find_logs(target: Path) -> list[Path]:
     if target.is_dir():
-        logs = sorted(target.glob("*.mcap")) or sorted(target.glob("*/*.mcap"))
+        logs = RunFolder(target).log_segments() or sorted(target.glob("*.mcap")) or sorted(target.glob("*/*.mcap"))
         if not logs:
             raise InspectError(f"{target}: no .mcap file in this directory")
         return logs
@@ -43,7 +45,7 @@ def _size(n: int) -> str:
     return f"{n} B" if n < 1024 else f"{n / 1024:.1f} KiB" if n < 1024 ** 2 else f"{n / 1024 ** 2:.1f} MiB"
 
 
-def summary(contents: mcap_log.LogContents) -> str:
+def summary(contents: reader.LogContents) -> str:
     lines = [f"file:        {contents.path} ({_size(contents.file_size)})"]
     if contents.complete:
         lines.append("status:      complete")
@@ -66,7 +68,7 @@ def summary(contents: mcap_log.LogContents) -> str:
         type_width = max(len(info.type) for info in topics.values())
         for topic, info in topics.items():
             lines.append(f"  {topic:<{width}}  {info.type:<{type_width}}  {info.count:>7}")
-    rows = mcap_log.experiences_table(contents)
+    rows = reader.experiences_table(contents)
     text = f"experiences: {len(rows)}"
     if rows:
         iterations = [r["iteration"] for r in rows]
@@ -86,7 +88,7 @@ def summary(contents: mcap_log.LogContents) -> str:
 
 def write_csv(rows: list[dict], out: Path) -> None:
     with open(out, "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(mcap_log.EXPERIENCE_COLUMNS))
+        writer = csv.DictWriter(f, fieldnames=list(reader.EXPERIENCE_COLUMNS))
         writer.writeheader()
         writer.writerows(rows)
 
@@ -98,23 +100,27 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     try:
         logs = find_logs(args.target)
-        if args.csv and len(logs) != 1:
+        run = RunFolder(args.target) if args.target.is_dir() and RunFolder(args.target).log_segments() else None
+        if args.csv and run is None and len(logs) != 1:
             raise InspectError(f"{args.target}: {len(logs)} .mcap files; --csv needs exactly one (name the file)")
+        rows = []
         for i, log in enumerate(logs):
             try:
-                contents = mcap_log.read_log(log)
-            except mcap_log.LogError as exc:
+                contents = reader.read_log(log)
+            except reader.LogError as exc:
                 raise InspectError(str(exc)) from None
             if i:
                 print()
             print(summary(contents))
-            if args.csv:
-                rows = mcap_log.experiences_table(contents)
-                try:
-                    write_csv(rows, args.csv)
-                except OSError as exc:
-                    raise InspectError(f"{args.csv}: cannot write: {exc.strerror or exc}") from None
-                print(f"wrote {len(rows)} experiences to {args.csv}")
+            rows = reader.experiences_table(contents)
+        if args.csv:
+            if run is not None:  # every segment, later ones superseding an unfinished tail
+                rows = run.experiences()
+            try:
+                write_csv(rows, args.csv)
+            except OSError as exc:
+                raise InspectError(f"{args.csv}: cannot write: {exc.strerror or exc}") from None
+            print(f"wrote {len(rows)} experiences to {args.csv}")
     except InspectError as exc:
         print(f"inspect_log: {exc}", file=sys.stderr)
         return 1

@@ -11,8 +11,8 @@ import sys
 
 import numpy as np
 
-from musel_ros import grid
-from musel_ros.world import ARM_MODES, TASKS, WorldConfig
+from musel_ros.world import test_grid as grid
+from musel_ros.world.config import ARM_MODES, TASKS, WorldConfig
 
 
 def main(argv=None) -> int:

@@ -17,7 +17,8 @@ import numpy as np  # noqa: E402
 import pybullet  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
 
-from musel_ros.world import TASKS, PushWorld, WorldConfig  # noqa: E402
+from musel_ros.world.config import TASKS, WorldConfig
+from musel_ros.world.push import PushWorld  # noqa: E402
 
 IMAGE_SIZE = (960, 720)
 REGION_RGBA = (0.2, 0.45, 1.0, 0.45)

@@ -18,7 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from musel_ros.graph_processes import rss_mib, start_graph, stop_graph
+from musel_ros import names
+from musel_ros.ros.processes import rss_mib, start_graph, stop_graph
 
 WARMUP_CALLS = 50
 STARTUP_TIMEOUT = 60.0
@@ -38,8 +39,8 @@ def main(argv=None) -> int:
     from rclpy.executors import SingleThreadedExecutor
 
     from musel_msgs.srv import AddExperiences, Predict, Push, Train
-    from musel_ros.ros_util import wait_for_future
-    from musel_ros.world import WorldConfig
+    from musel_ros.ros.node_support import wait_for_future
+    from musel_ros.world.config import WorldConfig
 
     processes = start_graph(os.environ.copy(), names=("sim_node", "learner_node"))
     failures, calls = [], {"push": 0, "predict": 0}
@@ -48,9 +49,9 @@ def main(argv=None) -> int:
         node = rclpy.create_node("soak")
         executor = SingleThreadedExecutor()
         executor.add_node(node)
-        clients = {name: node.create_client(srv, f"/musel/{path}") for name, srv, path in [
-            ("push", Push, "sim/push"), ("predict", Predict, "learner/predict"),
-            ("add", AddExperiences, "learner/add_experiences"), ("train", Train, "learner/train")]}
+        clients = {name: node.create_client(srv, service) for name, srv, service in [
+            ("push", Push, names.PUSH_SERVICE), ("predict", Predict, names.PREDICT_SERVICE),
+            ("add", AddExperiences, names.ADD_EXPERIENCES_SERVICE), ("train", Train, names.TRAIN_SERVICE)]}
         for name, client in clients.items():
             if not client.wait_for_service(timeout_sec=STARTUP_TIMEOUT):
                 raise RuntimeError(f"{name} service did not come up")

@@ -71,7 +71,7 @@ stop() {
 trap 'stop; exit 130' INT TERM
 trap stop EXIT
 
-services=() names=() extras=()
+nodes=() names=() extras=()
 launch() {  # name, extra args: start the node, print its PID
   local name=$1 extra=$2 args=(--ros-args)
   [ -n "$params" ] && args+=(--params-file "$params")
@@ -80,10 +80,10 @@ launch() {  # name, extra args: start the node, print its PID
   "$BIN/$name" "${args[@]}" >>"$log_dir/$name.log" 2>&1 &
   echo $!
 }
-start() {  # name, extra args, service that shows it is ready
+start() {  # executable, extra args, graph node name (musel_ros.names)
   local pid
   pid=$(launch "$1" "$2")
-  pids+=("$pid") names+=("$1") extras+=("$2") services+=("$3")
+  pids+=("$pid") names+=("$1") extras+=("$2") nodes+=("$3")
   echo "$pid" >"$log_dir/$1.pid"
   echo "start_nodes: $1 pid $pid (log $log_dir/$1.log, pid file $log_dir/$1.pid)" >&2
 }
@@ -101,13 +101,13 @@ supervise_nodes() {  # restart nodes that exit, up to $supervise times each; the
     done
   done
 }
-[[ ",$only," == *",sim,"* ]] && start sim_node "$sim_args" /musel/sim/push_batch
-[[ ",$only," == *",learner,"* ]] && start learner_node "$learner_args" /musel/learner/train
-[[ ",$only," == *",selector,"* ]] && start selector_node "$selector_args" /musel/selector/select
+[[ ",$only," == *",sim,"* ]] && start sim_node "$sim_args" sim
+[[ ",$only," == *",learner,"* ]] && start learner_node "$learner_args" learner
+[[ ",$only," == *",selector,"* ]] && start selector_node "$selector_args" selector
 [ ${#pids[@]} -gt 0 ] || die "--only names none of sim, learner, selector"
 
-# Ready = every started node's service is visible (the learner and selector serve only once they have the task).
-if ! "$BIN/python" -m musel_ros.wait_for_services --timeout "$wait_timeout" "${services[@]}"; then
+# Ready = every started node's services are visible (the learner and selector serve only once they have the task).
+if ! "$BIN/python" -m musel_ros.ros.wait_for_services --timeout "$wait_timeout" --nodes "${nodes[@]}"; then
   for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null || echo "start_nodes: pid $pid exited early" >&2; done
   echo "start_nodes: logs in $log_dir" >&2
   exit 1

@@ -8,34 +8,23 @@
 
 `run` is resumable: completed runs are skipped, unfinished ones are removed and run again. Bad input ends with one
 line on stderr and status 2; failed runs give status 1; Ctrl-C stops the running runs cleanly (status 130).
-The logic lives in musel_ros/study.py.
+The logic lives in musel_ros/study/. Only `run` loads the runner (and, in its workers, torch and pybullet).
 """
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from pathlib import Path
 
 
-def _import_pybullet_quietly():
-    """pybullet writes 'pybullet build time: ...' to stderr (from C) when imported; keep errors to one line."""
-    sys.stderr.flush()
-    saved, devnull = os.dup(2), os.open(os.devnull, os.O_WRONLY)
-    try:
-        os.dup2(devnull, 2)
-        import pybullet  # noqa: F401
-    finally:
-        os.dup2(saved, 2)
-        os.close(saved)
-        os.close(devnull)
-
-
-_import_pybullet_quietly()
-
-from musel_ros import study  # noqa: E402
-from musel_ros.selection import STRATEGIES  # noqa: E402
-from musel_ros.world import TASKS  # noqa: E402
+from musel_ros import numerics
+from musel_ros.strategies import STRATEGIES
+from musel_ros.study import StudyError
+from musel_ros.study.aggregate import aggregate
+from musel_ros.study.analysis import BOUNDARY_BAND_M
+from musel_ros.study.figures import make_figures
+from musel_ros.study.presets import PRESETS, customize, get_preset
+from musel_ros.world.config import TASKS
 
 EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 1, 2, 130
 
@@ -52,7 +41,7 @@ def build_parser() -> OneLineParser:
     commands = parser.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
     for name in ("run", "all"):
         sub = commands.add_parser(name, help="run a study" + (", then aggregate and plot it" if name == "all" else ""))
-        sub.add_argument("--preset", required=True, help=f"one of {', '.join(study.PRESETS)}")
+        sub.add_argument("--preset", required=True, help=f"one of {', '.join(PRESETS)}")
         sub.add_argument("--study-dir", type=Path, help="study folder (default: studies/<preset>)")
         sub.add_argument("--workers", type=int, default=2, help="runs at a time (one process each)")
         sub.add_argument("--tasks", nargs="+", metavar="TASK", help=f"only these tasks ({', '.join(TASKS)})")
@@ -70,7 +59,7 @@ def build_parser() -> OneLineParser:
         sub = commands.add_parser(name, help=what)
         sub.add_argument("--study-dir", type=Path, required=True, help="study folder")
     for sub in (commands.choices["figures"], commands.choices["all"]):
-        sub.add_argument("--band", type=float, default=study.BOUNDARY_BAND_M,
+        sub.add_argument("--band", type=float, default=BOUNDARY_BAND_M,
                          help="boundary band of the boundary counts: distance to the region's edge [m]")
     return parser
 
@@ -80,11 +69,13 @@ def say(line: str):
 
 
 def run(args) -> int:
-    preset = study.customize(study.get_preset(args.preset), tasks=args.tasks, strategies=args.strategies,
+    from musel_ros.study.runner import run_study
+
+    preset = customize(get_preset(args.preset), tasks=args.tasks, strategies=args.strategies,
                              seeds=args.seeds, n_iter=args.n_iter, eval_every=args.eval_every, grid=args.grid,
                              lp_log_every=args.lp_log_every)
     study_dir = args.study_dir or Path("studies") / preset.name
-    result = study.run_study(study_dir, preset, workers=args.workers, out=say, progress=not args.no_progress,
+    result = run_study(study_dir, preset, workers=args.workers, out=say, progress=not args.no_progress,
                              dry_run=args.dry_run)
     if result.interrupted:
         return EXIT_INTERRUPTED
@@ -92,24 +83,25 @@ def run(args) -> int:
 
 
 def main(argv=None) -> int:
+    numerics.pin_process()  # the runs inherit the pinned environment
     args = build_parser().parse_args(argv)
     try:
         if args.command == "run":
             return run(args)
         if args.command == "aggregate":
-            study.aggregate(args.study_dir, out=say)
+            aggregate(args.study_dir, out=say)
             return 0
         if args.command == "figures":
-            study.make_figures(args.study_dir, out=say, band=args.band)
+            make_figures(args.study_dir, out=say, band=args.band)
             return 0
         status = run(args)  # all
         if status == EXIT_INTERRUPTED or args.dry_run:
             return status
         study_dir = args.study_dir or Path("studies") / args.preset
-        study.aggregate(study_dir, out=say)
-        study.make_figures(study_dir, out=say, band=args.band)
+        aggregate(study_dir, out=say)
+        make_figures(study_dir, out=say, band=args.band)
         return status
-    except study.StudyError as exc:
+    except StudyError as exc:
         print(f"study.py: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
 

@@ -20,23 +20,24 @@ from rclpy.node import Node
 
 from musel_msgs.msg import LearningProgressSnapshot
 from musel_msgs.srv import Predict, Select, TrainingErrors
-from musel_ros.ros_util import (DESCRIBE_TASK_SERVICE, NAMESPACE, TaskDescriptionClient, check_limit,
-                                UNAVAILABLE, declare_limit, declare_settings, flat, refuse_undeclared_parameters,
-                                run_node)
-from musel_ros.records import to_message
-from musel_ros.selection import LearningProgressConfig, Selector, check_request, learning_progress_record
+from musel_ros import names
+from musel_ros.ros.convert import to_message
+from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, flat,
+                                        refuse_undeclared_parameters, run_node)
+from musel_ros.ros.task_client import TaskDescriptionClient
+from musel_ros.selection import LearningProgressConfig, Selector, learning_progress_record
+from musel_ros.strategies import check_request
 from musel_ros.task import INPUT_DIM
 
 SNAPSHOT_QUEUE = 10
 MAX_CANDIDATES = 100_000
-LEARNER = f"/{NAMESPACE}/learner"
 
 
 class LearnerUnavailable(RuntimeError):
     """The learner is gone or did not answer in time (the message says so with the UNAVAILABLE mark)."""
 
     def __init__(self, message: str):
-        super().__init__(f"{UNAVAILABLE} {message}")
+        super().__init__(f"{names.UNAVAILABLE} {message}")
 
 
 class LearnerRefused(RuntimeError):
@@ -45,7 +46,7 @@ class LearnerRefused(RuntimeError):
 
 class SelectorNode(Node):
     def __init__(self, overrides: dict | None = None, **node_kwargs):
-        super().__init__("selector", namespace=NAMESPACE, **node_kwargs)
+        super().__init__(names.SELECTOR_NODE, namespace=names.NAMESPACE, **node_kwargs)
         self.config = declare_settings(self, LearningProgressConfig, overrides)
 
         def parameter(name, default, description):
@@ -54,9 +55,10 @@ class SelectorNode(Node):
                                                                            read_only=True)).value
 
         self.learner_timeout = parameter("learner_timeout", 5.0, "seconds to wait for each learner call")
-        task_service = parameter("task_service", DESCRIBE_TASK_SERVICE, "DescribeTask service of the sim node")
-        predict_service = parameter("predict_service", f"{LEARNER}/predict", "Predict service of the learner")
-        errors_service = parameter("errors_service", f"{LEARNER}/training_errors",
+        task_service = parameter("task_service", names.DESCRIBE_TASK_SERVICE,
+                                 "DescribeTask service of the sim node")
+        predict_service = parameter("predict_service", names.PREDICT_SERVICE, "Predict service of the learner")
+        errors_service = parameter("errors_service", names.TRAINING_ERRORS_SERVICE,
                                    "TrainingErrors service of the learner")
         self.max_candidates = declare_limit(self, "max_candidates", MAX_CANDIDATES,
                                             "most candidates one select may ask for")
@@ -66,13 +68,13 @@ class SelectorNode(Node):
         self.errors_client = self.create_client(TrainingErrors, errors_service, callback_group=self.clients_group)
         self.selector: Selector | None = None
         self.task = TaskDescriptionClient(self, task_service, self._on_task)
-        self.snapshot_publisher = self.create_publisher(LearningProgressSnapshot, "~/learning_progress",
+        self.snapshot_publisher = self.create_publisher(LearningProgressSnapshot, f"~/{names.LEARNING_PROGRESS}",
                                                         SNAPSHOT_QUEUE)
 
     def _on_task(self, space, description):
         """The select service appears only now, so a client that sees it can rely on the input space."""
         self.selector = Selector(space, self.config)
-        self.create_service(Select, "~/select", self.on_select)
+        self.create_service(Select, f"~/{names.SELECT}", self.on_select)
         self.get_logger().info(f"task {description.task} (config {description.config_hash}): selecting")
 
     async def _call(self, client, request):
@@ -94,10 +96,9 @@ class SelectorNode(Node):
 
     async def on_select(self, request, response):
         try:
-            check_request(request.strategy, request.m_cand, request.k)
+            # Refuse a bad request before asking the learner anything (begin checks it again, cheaply).
+            check_request(request.strategy, request.m_cand, request.k, request.seed)
             check_limit(request.m_cand, self.max_candidates, "m_cand", "max_candidates")
-            if request.seed < 0:
-                raise ValueError(f"seed must be >= 0, got {request.seed}")
             await self._select(request, response)
         except (ValueError, LearnerUnavailable, LearnerRefused) as exc:
             self.get_logger().warning(f"refused select: {exc}")
@@ -116,19 +117,18 @@ class SelectorNode(Node):
             timings[name], clock = now - clock, now
 
         errors = await self._call(self.errors_client, TrainingErrors.Request())
-        train_raw = np.reshape(errors.inputs, (-1, INPUT_DIM))
         lap("learner_errors")
-        if selector.observe(errors.round, train_raw, np.asarray(errors.errors)):
+        pending = selector.begin(request.strategy, request.m_cand, request.k, request.seed, errors.round,
+                                 np.reshape(errors.inputs, (-1, INPUT_DIM)), np.asarray(errors.errors))
+        if pending.lp_updated:
             self._publish_snapshot()
-        lap("lp_update")
-        rng = np.random.default_rng(request.seed)
-        candidates = selector.sample(request.m_cand, rng)
-        lap("sampling")
+        lap("lp_update_and_sampling")
+        candidates = pending.candidates
         predicted = await self._call(self.predict_client, Predict.Request(rows=len(candidates),
                                                                           inputs=flat(candidates)))
         sigma = np.asarray(predicted.sigma)
         lap("sigma")
-        selection, lp = selector.choose(request.strategy, request.k, candidates, train_raw, sigma, rng)
+        selection, lp = selector.finish(pending, sigma)
         lap("lp_md_and_ranking")
         response.selected = flat(candidates[selection.picks])
         response.sigma, response.min_distance = flat(selection.pick_sigma), flat(selection.pick_min_distance)

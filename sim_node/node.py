@@ -1,6 +1,6 @@
 """sim_node: serves the pybullet push task over ROS 2 (push, batch push, task description).
 
-The work happens in musel_ros.world; this node maps requests to it. A refused request answers success=false with
+The work happens in musel_ros.world.push; this node maps requests to it. A refused request answers success=false with
 the reason and the node keeps serving.
 """
 from __future__ import annotations
@@ -13,17 +13,19 @@ from rclpy.node import Node
 
 from musel_msgs.msg import PushResult
 from musel_msgs.srv import DescribeTask, Push, PushBatch
-from musel_ros.ros_util import (NAMESPACE, check_limit, declare_limit, declare_settings, flat,
-                                refuse_undeclared_parameters, rows, run_node)
+from musel_ros import names
+from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, flat,
+                                        refuse_undeclared_parameters, rows, run_node)
 from musel_ros.task import EFFECT_DIM, INPUT_DIM, InvalidInputError
-from musel_ros.world import PushWorld, WorldConfig
+from musel_ros.world.config import WorldConfig
+from musel_ros.world.push import PushWorld
 
 MAX_BATCH_ROWS = 1000
 
 
 class SimNode(Node):
     def __init__(self, overrides: dict | None = None, **node_kwargs):
-        super().__init__("sim", namespace=NAMESPACE, **node_kwargs)
+        super().__init__(names.SIM_NODE, namespace=names.NAMESPACE, **node_kwargs)
         self.config = declare_settings(self, WorldConfig, overrides)
         gui = self.declare_parameter("gui", False, ParameterDescriptor(
             description="open pybullet's window (needs a display)", read_only=True)).value
@@ -31,9 +33,9 @@ class SimNode(Node):
                                             "most pushes one PushBatch call may ask for (each takes ~30 ms)")
         refuse_undeclared_parameters(self)
         self.world = PushWorld(self.config, gui=gui)
-        self.create_service(Push, "~/push", self.on_push)
-        self.create_service(PushBatch, "~/push_batch", self.on_push_batch)
-        self.create_service(DescribeTask, "~/describe_task", self.on_describe_task)
+        self.create_service(Push, f"~/{names.PUSH}", self.on_push)
+        self.create_service(PushBatch, f"~/{names.PUSH_BATCH}", self.on_push_batch)
+        self.create_service(DescribeTask, f"~/{names.DESCRIBE_TASK}", self.on_describe_task)
         self.get_logger().info(f"serving task {self.config.task} ({self.config.arm_mode} arm), "
                                f"config hash {self.config.config_hash()}")
 

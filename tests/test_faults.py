@@ -9,7 +9,8 @@ import time
 import numpy as np
 
 from conftest import REPO, VENV_BIN
-from musel_ros.mcap_log import read_log, read_run_experiences
+from musel_ros.log.reader import read_log
+from musel_ros.run.folder import RunFolder
 
 N_ITER = 120
 RUN = ["--n-iter", str(N_ITER), "--grid", "2", "3", "3", "--eval-every", "40", "--seed", "5", "--no-progress"]
@@ -17,7 +18,7 @@ COLUMNS = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effect_dy")
 
 
 def dataset(run_dir):
-    return np.array([[row[c] for c in COLUMNS] for row in read_run_experiences(run_dir)])
+    return np.array([[row[c] for c in COLUMNS] for row in RunFolder(run_dir).experiences()])
 
 
 def kill_when(log, count, pid_file, done: list):

@@ -11,15 +11,20 @@ import yaml
 from rclpy.executors import MultiThreadedExecutor
 
 from conftest import REPO, VENV_BIN
-from musel_ros import grid as test_grids
-from musel_ros.loop import InProcessBackend, RunConfig, run_loop
-from musel_ros.mcap_log import experiences_table, read_log
-from musel_ros.orchestrator import RunWriter
-from musel_ros.world import PushWorld, WorldConfig
+from musel_ros.world import test_grid as test_grids
+from musel_ros.run.config import RunConfig
+from musel_ros.run.in_process import InProcessBackend
+from musel_ros.run.loop import run_loop
+from musel_ros.log.reader import experiences_table, read_log
+from musel_ros.ros.convert import RecordCodec
+from musel_ros.run.folder import RunFolder
+from musel_ros.run.writer import RunWriter
+from musel_ros.world.config import WorldConfig
+from musel_ros.world.push import PushWorld
 
 CONFIG = RunConfig(n_iter=6, m_init=2, k=2, eval_every=3, grid=(2, 3, 3), strategy="musel", seed=3)
 FIELDS = ("alpha", "pos_x", "pos_y", "effect_dx", "effect_dy", "sigma", "min_distance", "learning_progress",
-          "model_uncertainty", "iteration")
+          "utility", "iteration")
 
 
 def table(path):
@@ -38,7 +43,7 @@ def graph_run(tmp_path_factory, small_grid):
     import rclpy
 
     from learner_node.node import LearnerNode
-    from musel_ros.ros_backend import GraphBackend
+    from musel_ros.ros.graph_backend import GraphBackend
     from selector_node.node import SelectorNode
     from sim_node.node import SimNode
 
@@ -50,10 +55,10 @@ def graph_run(tmp_path_factory, small_grid):
     for node in nodes:
         executor.add_node(node)
     run_dir = tmp_path_factory.mktemp("graph-run")
-    writer = RunWriter(run_dir, {"run": "graph"})
+    writer = RunWriter(RunFolder(run_dir), {"run": "graph"}, RecordCodec())
     try:
-        backend = GraphBackend(nodes[-1], executor, on_snapshot=writer)
-        writer.publish = backend.publish
+        backend = GraphBackend(nodes[-1], executor)
+        backend.attach(writer)
         count = run_loop(backend, CONFIG, small_grid, writer, progress=False)
     finally:
         writer.close()
@@ -76,11 +81,11 @@ def test_logged_experiences_equal_the_learners_data_and_the_sims_effects(graph_r
     contents = read_log(graph_run["dir"] / "experiences.mcap")
     assert contents.complete
     assert len(contents.on("/musel/evaluation")) == CONFIG.n_iter // CONFIG.eval_every
-    assert len(contents.on("/musel/training_status")) == CONFIG.n_iter
+    assert len(contents.on("/musel/learner/training_status")) == CONFIG.n_iter
 
 
 def test_in_process_path_gives_the_same_experiences(graph_run, small_grid, tmp_path):
-    writer = RunWriter(tmp_path, {"run": "in-process"})
+    writer = RunWriter(RunFolder(tmp_path), {"run": "in-process"}, RecordCodec())
     backend = InProcessBackend(CONFIG.world_config(), sink=writer)
     try:
         run_loop(backend, CONFIG, small_grid, writer, progress=False)

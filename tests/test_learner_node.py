@@ -4,7 +4,7 @@ import pytest
 
 from musel_msgs.msg import TrainingStatus
 from musel_msgs.srv import AddExperiences, Checkpoint, Predict, Reset, Train, TrainingErrors
-from musel_ros.world import WorldConfig
+from musel_ros.world.config import WorldConfig
 from rosutil import Graph
 
 L = "/musel/learner/"
@@ -45,7 +45,7 @@ def predict(graph, raw):
 def test_add_train_predict_errors_round_trip(graph, data):
     raw, effects = data
     statuses = []
-    graph.client_node.create_subscription(TrainingStatus, L + "status", statuses.append, 10)
+    graph.client_node.create_subscription(TrainingStatus, L + "training_status", statuses.append, 10)
     assert add(graph, raw, effects).n_samples == N_SAMPLES
     trained = graph.call(Train, L + "train", Train.Request(rounds=3))
     assert trained.success and trained.status.round == 3 and trained.status.samples_trained == N_SAMPLES

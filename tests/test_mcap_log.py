@@ -14,9 +14,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from musel_ros import mcap_log
-from musel_ros.mcap_log import (EVALUATION_TOPIC, EXPERIENCE_TOPIC, LEARNING_PROGRESS_TOPIC, TRAINING_STATUS_TOPIC,
-                                ExperienceLog, read_log)
+from musel_ros.log import reader, writer
+from musel_ros.log import schema as log_schema
+from musel_ros.log.reader import read_log
+from musel_ros.names import EVALUATION_TOPIC, EXPERIENCE_TOPIC, LEARNING_PROGRESS_TOPIC, TRAINING_STATUS_TOPIC
+
+
+def ExperienceLog(path, run_config=None, **kwargs):  # noqa: N802: the writer with rclpy's CDR serializer
+    from rclpy.serialization import serialize_message
+
+    return writer.McapWriter(path, run_config, serialize=serialize_message, **kwargs)
 
 REPO = Path(__file__).resolve().parents[1]
 INSPECT = REPO / "scripts" / "inspect_log.py"
@@ -31,7 +38,7 @@ def _experience(i: int):
 
     return Experience(iteration=i, strategy="musel" if i % 2 else "random", input_raw=[0.1 * i, -0.3, 0.25 + i],
                       input_encoded=[math.sin(i), math.cos(i), 0.5, -0.5], effect=[0.01 * i, -0.02],
-                      sigma=0.3 + i, min_distance=0.7, learning_progress=1e-4 * (i + 1), model_uncertainty=0.02,
+                      sigma=0.3 + i, min_distance=0.7, learning_progress=1e-4 * (i + 1), utility=0.02,
                       settled=bool(i % 3), train_time=1.5, select_time=0.01 * i, push_time=0.02)
 
 
@@ -99,10 +106,10 @@ def test_round_trip(written):
 
 def test_experiences_table(written):
     path, messages = written
-    rows = mcap_log.experiences_table(read_log(path))
+    rows = reader.experiences_table(read_log(path))
     assert len(rows) == 12
-    assert all(tuple(row) == mcap_log.EXPERIENCE_COLUMNS for row in rows)
-    expected = mcap_log.experience_row(_experience(5))
+    assert all(tuple(row) == reader.EXPERIENCE_COLUMNS for row in rows)
+    expected = reader.experience_row(_experience(5))
     assert rows[5] == expected
     assert (expected["alpha"], expected["pos_y"], expected["enc1"], expected["effect_dx"]) == (
         pytest.approx(0.5), 5.25, math.cos(5), pytest.approx(0.05))
@@ -126,7 +133,7 @@ def test_readable_by_mcap_reader(written):
     assert {s.encoding for s in summary.schemas.values()} == {"ros2msg"}
     assert len(decoded) == len(messages)
     for (topic, msg, stamp), (schema, channel, message, value) in zip(messages, decoded):
-        assert (channel.topic, message.log_time, schema.name) == (topic, stamp, mcap_log.message_type_name(msg))
+        assert (channel.topic, message.log_time, schema.name) == (topic, stamp, log_schema.message_type_name(msg))
         assert_same_message(msg, value)
 
 
@@ -175,7 +182,7 @@ def test_schema_text_is_the_msg_file(written):
     for name, schema in schemas.items():
         text = (REPO / "musel_msgs_py" / "msg" / f"{name.split('/')[-1]}.msg").read_text()
         assert schema.data.decode() == text  # no project message nests another: no dependency blocks
-    assert mcap_log.find_msg_file(mcap_log.message_type_name(Experience())).read_text() == \
+    assert log_schema.find_msg_file(log_schema.message_type_name(Experience())).read_text() == \
         (REPO / "musel_msgs_py" / "msg" / "Experience.msg").read_text()
 
 
@@ -183,11 +190,11 @@ def test_dependency_blocks_of_a_standard_message(tmp_path):
     from mcap.reader import make_reader
     from std_msgs.msg import Header
 
-    header_dir = mcap_log.find_msg_file("std_msgs/msg/Header").parent
-    time_text = mcap_log.find_msg_file("builtin_interfaces/Time").read_text()
+    header_dir = log_schema.find_msg_file("std_msgs/msg/Header").parent
+    time_text = log_schema.find_msg_file("builtin_interfaces/Time").read_text()
     expected = ((header_dir / "Header.msg").read_text() + f"\n{SEPARATOR}\nMSG: builtin_interfaces/msg/Time\n"
                 + time_text)
-    assert mcap_log.full_msgdef("std_msgs/msg/Header") == expected
+    assert log_schema.full_msgdef("std_msgs/msg/Header") == expected
     with ExperienceLog(tmp_path / "h.mcap", {}) as log:
         log.write("/header", Header(frame_id="base"), T0)
     with open(tmp_path / "h.mcap", "rb") as f:
@@ -212,8 +219,8 @@ def test_dependency_blocks_nested_synthetic(tmp_path):
         pkg, msg = name.split("/")
         (share / pkg / "msg").mkdir(parents=True, exist_ok=True)
         (share / pkg / "msg" / f"{msg}.msg").write_text(text)
-    assert mcap_log.msg_dependencies(texts["pkg_a/Outer"], "pkg_a") == ["pkg_a/msg/Inner", "pkg_b/msg/Leaf"]
-    full = mcap_log.full_msgdef("pkg_a/msg/Outer", search_dirs=[share])
+    assert log_schema.msg_dependencies(texts["pkg_a/Outer"], "pkg_a") == ["pkg_a/msg/Inner", "pkg_b/msg/Leaf"]
+    full = log_schema.full_msgdef("pkg_a/msg/Outer", search_dirs=[share])
     assert full == (texts["pkg_a/Outer"] + f"\n{SEPARATOR}\nMSG: pkg_a/msg/Inner\n" + texts["pkg_a/Inner"]
                     + f"\n{SEPARATOR}\nMSG: pkg_b/msg/Leaf\n" + texts["pkg_b/Leaf"])
 
@@ -237,7 +244,7 @@ def test_writer_api(tmp_path):
     from musel_msgs.msg import Evaluation
 
     log = ExperienceLog(tmp_path, {"seed": 1})  # a directory: the default file name inside
-    assert log.path == tmp_path / mcap_log.DEFAULT_LOG_NAME
+    assert log.path == tmp_path / writer.DEFAULT_LOG_NAME
     log.write(EXPERIENCE_TOPIC, _experience(0))
     with pytest.raises(ValueError, match="carries"):
         log.write(EXPERIENCE_TOPIC, Evaluation())
@@ -248,20 +255,23 @@ def test_writer_api(tmp_path):
         log.write(EXPERIENCE_TOPIC, _experience(1))
     contents = read_log(log.path)
     assert contents.complete and len(contents.messages) == 1 and contents.config == {"seed": 1}
-    with pytest.raises(mcap_log.LogError, match="no such file"):
+    with pytest.raises(reader.LogError, match="no such file"):
         read_log(tmp_path / "missing.mcap")
     (tmp_path / "text.mcap").write_text("hello")
-    with pytest.raises(mcap_log.LogError, match="not an MCAP"):
+    with pytest.raises(reader.LogError, match="not an MCAP"):
         read_log(tmp_path / "text.mcap")
 
 
 CHILD = textwrap.dedent("""
     import os, signal, sys
     sys.path.insert(0, {repo!r})
-    from musel_ros.mcap_log import ExperienceLog, EXPERIENCE_TOPIC
+    from rclpy.serialization import serialize_message
+    from musel_ros.log.writer import McapWriter
+    from musel_ros.names import EXPERIENCE_TOPIC
     import math
     {experience_src}
-    log = ExperienceLog({path!r}, {{"seed": 3, "task": "one_sphere"}}, max_chunk_interval_s={interval})
+    log = McapWriter({path!r}, {{"seed": 3, "task": "one_sphere"}}, serialize=serialize_message,
+                     max_chunk_interval_s={interval})
     for i in range({n}):
         log.write(EXPERIENCE_TOPIC, _experience(i), 1_700_000_000_000_000_000 + i)
     if {mode!r} == "flush":
@@ -282,13 +292,13 @@ def test_recovers_after_sigkill(tmp_path, mode):
     contents = read_log(path)
     assert contents.recovered and not contents.complete and contents.error
     assert contents.config == {"seed": 3, "task": "one_sphere"}
-    rows = mcap_log.experiences_table(contents)
+    rows = reader.experiences_table(contents)
     if mode == "chunks":  # the chunk in memory holds at most EXPERIENCES_PER_CHUNK - 1 experiences
-        assert n - (mcap_log.EXPERIENCES_PER_CHUNK - 1) <= len(rows) < n
+        assert n - (writer.EXPERIENCES_PER_CHUNK - 1) <= len(rows) < n
     else:
         assert len(rows) == n
     assert [r["iteration"] for r in rows] == list(range(len(rows)))
-    assert rows[-1] == mcap_log.experience_row(_experience(len(rows) - 1))
+    assert rows[-1] == reader.experience_row(_experience(len(rows) - 1))
 
 
 def test_truncation_at_any_offset_never_raises(written, tmp_path):
@@ -348,8 +358,8 @@ def test_inspect_complete_and_csv(written, tmp_path):
     assert "seed: 7" in text and "task: one_sphere" in text and "(11.000 s)" in text
     with open(out, newline="") as f:
         rows = list(csv.DictReader(f))
-    assert len(rows) == 12 and tuple(rows[0]) == mcap_log.EXPERIENCE_COLUMNS
-    expected = mcap_log.experience_row(_experience(4))
+    assert len(rows) == 12 and tuple(rows[0]) == reader.EXPERIENCE_COLUMNS
+    expected = reader.experience_row(_experience(4))
     assert {k: v for k, v in rows[4].items()} == {k: str(v) for k, v in expected.items()}
 
 

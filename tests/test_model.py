@@ -6,7 +6,9 @@ import numpy as np
 import pytest
 import torch
 
-from musel_ros.model import EffectModel, FlatAdam, ModelConfig, Prediction, RoundResult
+from musel_ros.model.config import ModelConfig
+from musel_ros.model.effect_model import EffectModel, Prediction, RoundResult
+from musel_ros.model.optim import FlatAdam
 from musel_ros.synthetic import TASK, smooth_effect
 
 torch.set_num_threads(1)

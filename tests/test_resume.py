@@ -8,7 +8,8 @@ import pytest
 import yaml
 
 from conftest import VENV_BIN
-from musel_ros.mcap_log import read_log, read_run_experiences, run_log_segments
+from musel_ros.log.reader import read_log
+from musel_ros.run.folder import RunFolder
 
 N_ITER = 150
 RUN = ["--in-process", "--n-iter", str(N_ITER), "--grid", "2", "3", "3", "--eval-every", "50", "--seed", "4",
@@ -22,7 +23,7 @@ def musel_run(*args, **kwargs):
 
 
 def dataset(run_dir):
-    return np.array([[row[c] for c in COLUMNS] for row in read_run_experiences(run_dir)])
+    return np.array([[row[c] for c in COLUMNS] for row in RunFolder(run_dir).experiences()])
 
 
 @pytest.fixture(scope="module")
@@ -55,7 +56,7 @@ def test_resume_after_sigkill_gives_the_uninterrupted_dataset(uninterrupted, kil
     result = musel_run("--resume", str(killed))
     assert result.returncode == 0, result.stderr
     assert "resumed after iteration" in result.stderr
-    assert len(run_log_segments(killed)) == 2
+    assert len(RunFolder(killed).log_segments()) == 2
     resumed, reference = dataset(killed), dataset(uninterrupted)
     assert resumed.shape == (N_ITER + 1, len(COLUMNS))
     assert np.array_equal(resumed, reference)

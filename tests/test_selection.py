@@ -4,8 +4,9 @@ import math
 import numpy as np
 import pytest
 
-from musel_ros.selection import (STRATEGIES, LearningProgress, LearningProgressConfig, check_request, check_strategy,
-                                 history_slope, lp_from_slope, min_distance, select_top_k, utility)
+from musel_ros.selection import (LearningProgress, LearningProgressConfig, history_slope, lp_from_slope, min_distance,
+                                 select_top_k, utility)
+from musel_ros.strategies import STRATEGIES, check_request, check_strategy
 
 LOWER, UPPER = np.array([-1.0, 0.0, 0.0]), np.array([1.0, 1.0, 1.0])
 
@@ -168,13 +169,31 @@ def test_bad_lp_settings_are_refused(kwargs, words):
 
 def test_selector_updates_lp_once_per_new_round_and_starts_over_after_a_reset():
     from musel_ros.selection import Selector
-    from musel_ros.world import WorldConfig
+    from musel_ros.world.config import WorldConfig
 
     selector = Selector(WorldConfig().task_space())
-    raw = selector.sample(20, np.random.default_rng(0))
+    raw = selector.task_space.sample(20, np.random.default_rng(0))
     assert selector.observe(1, raw, np.full(20, 0.5))
     assert not selector.observe(1, raw, np.full(20, 0.1)), "the same round is not a new LP point"
     assert selector.observe(2, raw, np.full(20, 0.3))
     assert selector.progress.lengths.max() == 2
     assert selector.observe(1, raw, np.full(20, 0.3)), "a lower round means the learner was reset"
     assert selector.progress.lengths.max() == 1
+
+
+def test_begin_draws_the_requests_candidates_and_finish_ranks_them_with_the_given_sigma():
+    from musel_ros.selection import Selector
+    from musel_ros.world.config import WorldConfig
+
+    space = WorldConfig().task_space()
+    selector = Selector(space)
+    train = space.sample(5, np.random.default_rng(1))
+    pending = selector.begin("sigma", 50, 2, 7, 1, train, np.full(5, 0.2))
+    assert pending.lp_updated and selector.progress.lengths.max() == 1
+    assert np.array_equal(pending.candidates, space.sample(50, np.random.default_rng(7)))
+    sigma = np.zeros(50)
+    sigma[[13, 41]] = [2.0, 1.0]  # the sigma strategy must take exactly these two, best first
+    selection, lp = selector.finish(pending, sigma)
+    assert selection.picks.tolist() == [13, 41] and lp.shape == (50,)
+    with pytest.raises(ValueError, match="seed must be >= 0"):
+        selector.begin("sigma", 50, 2, -1, 1, train, np.full(5, 0.2))

@@ -8,8 +8,8 @@ from rclpy.executors import MultiThreadedExecutor
 
 from musel_msgs.msg import LearningProgressSnapshot
 from musel_msgs.srv import AddExperiences, Reset, Select, Train
-from musel_ros.selection import STRATEGIES
-from musel_ros.world import WorldConfig
+from musel_ros.strategies import STRATEGIES
+from musel_ros.world.config import WorldConfig
 from rosutil import Graph
 
 SELECT, M_CAND = "/musel/selector/select", 200
@@ -47,7 +47,7 @@ def test_select_round_trip_with_real_sigma(graph, strategy):
     picks = np.reshape(response.selected, (-1, 3))
     assert picks.shape == (3, 3) and WorldConfig().task_space().contains(picks).all()
     assert np.all(np.asarray(response.sigma) > 0) and len(response.candidate_sigma) == M_CAND
-    assert set(response.timing_names) >= {"sigma", "sampling", "lp_md_and_ranking"}
+    assert set(response.timing_names) >= {"learner_errors", "lp_update_and_sampling", "sigma", "lp_md_and_ranking"}
     if strategy == "musel":
         assert np.allclose(response.utility, np.multiply(np.multiply(response.sigma, response.min_distance),
                                                          response.learning_progress))

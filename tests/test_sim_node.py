@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from musel_msgs.srv import DescribeTask, Push, PushBatch
-from musel_ros.world import PushWorld, WorldConfig
+from musel_ros.world.config import WorldConfig
+from musel_ros.world.push import PushWorld
 from rosutil import Graph
 from conftest import VENV_BIN
 

@@ -1,4 +1,4 @@
-"""The study layer (musel_ros/study.py, scripts/study.py): a tiny real study through the CLI's own code path."""
+"""The study layer (musel_ros/study/, scripts/study.py): a tiny real study through the CLI's own code path."""
 import contextlib
 import csv
 import importlib.util
@@ -12,9 +12,11 @@ import pytest
 import yaml
 
 from conftest import REPO
-from musel_ros import study
-from musel_ros.mcap_log import LEARNING_PROGRESS_TOPIC, read_log
-from musel_ros.world import WorldConfig
+from musel_ros.names import LEARNING_PROGRESS_TOPIC
+from musel_ros.run.folder import RunFolder
+from musel_ros.strategies import STRATEGIES
+from musel_ros.study import StudyError, aggregate, analysis, estimate, figures, presets, runner
+from musel_ros.world.config import WorldConfig
 
 TINY = ["--preset", "quick", "--tasks", "one_sphere", "--strategies", "random", "musel", "--seeds", "2",
         "--n-iter", "6", "--eval-every", "3", "--grid", "2", "3", "3", "--lp-log-every", "1", "--workers", "2",
@@ -83,7 +85,7 @@ def test_aggregate_equals_the_numbers_computed_from_metrics_csv(tiny_study):
     status, _ = cli("aggregate", "--study-dir", study_dir)
     assert status == 0
     summary = read_csv(study_dir / "summary.csv")
-    assert list(summary[0]) == list(study.SUMMARY_COLUMNS)
+    assert list(summary[0]) == list(aggregate.SUMMARY_COLUMNS)
     assert [(r["strategy"], r["iteration"]) for r in summary] == [
         ("musel", "3"), ("musel", "6"), ("random", "3"), ("random", "6")]
     for row in summary:
@@ -93,7 +95,7 @@ def test_aggregate_equals_the_numbers_computed_from_metrics_csv(tiny_study):
         assert float(row["rmse_mean"]) == pytest.approx((values[0] + values[1]) / 2, rel=1e-12)
         assert float(row["rmse_sem"]) == pytest.approx(abs(values[0] - values[1]) / 2, rel=1e-9)
     auc = read_csv(study_dir / "auc.csv")
-    assert list(auc[0]) == list(study.AUC_COLUMNS)
+    assert list(auc[0]) == list(aggregate.AUC_COLUMNS)
     assert [r["strategy"] for r in auc] == ["musel", "random"]
     for row in auc:
         areas = []
@@ -126,8 +128,8 @@ def test_figures_and_their_csvs(tiny_study):
     assert len(histogram) == 2 * 50 * 50
     for strategy in ("random", "musel"):
         assert sum(float(r["fraction"]) for r in histogram if r["strategy"] == strategy) == pytest.approx(1.0)
-    runs = [r for r in study.discover_runs(study_dir)[0] if r.strategy == "musel"]
-    xy = np.concatenate([study.selected_positions(r)[1] for r in runs])
+    runs = [r for r in aggregate.discover_runs(study_dir)[0] if r.strategy == "musel"]
+    xy = np.concatenate([analysis.selected_positions(r)[1] for r in runs])
     assert len(xy) == 2 * 6  # iterations >= 1 only: the m_init random experience is left out
     bounds = WorldConfig().task_space().bounds
     cell = [r for r in histogram if r["strategy"] == "musel" and float(r["x_low"]) <= xy[0, 0] < float(r["x_high"])
@@ -139,8 +141,8 @@ def test_figures_and_their_csvs(tiny_study):
     assert [(r["strategy"], r["iteration"]) for r in boundary] == [("musel", "6"), ("random", "6")]
     space = WorldConfig().task_space()
     for row in boundary:
-        counts = [int(np.sum(study.boundary_distance(space, study.selected_positions(r)[1]) <= 0.06))
-                  for r in study.discover_runs(study_dir)[0] if r.strategy == row["strategy"]]
+        counts = [int(np.sum(analysis.boundary_distance(space, analysis.selected_positions(r)[1]) <= 0.06))
+                  for r in aggregate.discover_runs(study_dir)[0] if r.strategy == row["strategy"]]
         assert float(row["count_mean"]) == pytest.approx(np.mean(counts))
         assert 0 < float(row["uniform_expected"]) < 6
 
@@ -152,14 +154,14 @@ def test_boundary_distance_of_known_points():
     inward = np.array([-1.0, -1.0]) / math.sqrt(2)
     points = np.array([[x0, 0.0], [x0 + 0.05, 0.0], [0.5 * (x0 + x1), y0 + 0.01], [x0 + 0.03, y0 + 0.05],
                        diagonal, diagonal + 0.04 * inward, [x0 - 0.02, 0.0]])
-    distance = study.boundary_distance(space, points)
+    distance = analysis.boundary_distance(space, points)
     assert distance == pytest.approx([0.0, 0.05, 0.01, 0.03, 0.0, 0.04, 0.02])
     two = WorldConfig(task="two_sphere").task_space()
     cx, cy, radius = two.excluded_disks[0]
-    assert study.boundary_distance(two, [[cx + radius + 0.02, cy]])[0] == pytest.approx(0.02)
-    assert 0.5 < study.band_fraction(space, 0.06, samples=20_000) < 0.8
-    assert study.boundary_checkpoints(3000) == [500, 1000, 1500, 2000, 2500, 3000]
-    assert study.boundary_checkpoints(1200) == [500, 1000, 1200] and study.boundary_checkpoints(6) == [6]
+    assert analysis.boundary_distance(two, [[cx + radius + 0.02, cy]])[0] == pytest.approx(0.02)
+    assert 0.5 < analysis.band_fraction(space, 0.06, samples=20_000) < 0.8
+    assert analysis.boundary_checkpoints(3000) == [500, 1000, 1500, 2000, 2500, 3000]
+    assert analysis.boundary_checkpoints(1200) == [500, 1000, 1200] and analysis.boundary_checkpoints(6) == [6]
 
 
 def test_rerun_skips_completed_runs_and_reruns_an_interrupted_one(tiny_study):
@@ -179,7 +181,7 @@ def test_rerun_skips_completed_runs_and_reruns_an_interrupted_one(tiny_study):
     assert "4 runs, 3 completed before, 1 to run" in output
     assert "1 ran, 3 skipped (completed before), 0 failed" in output
     assert [line.split()[1] for line in output.splitlines() if line.startswith("[")] == [interrupted]
-    assert study.run_status(runs / interrupted) == "completed"
+    assert RunFolder(runs / interrupted).status() == "completed"
     assert sorted(p.name for p in runs.iterdir()) == sorted(RUN_IDS)  # the old folder was replaced, not renamed
     np.testing.assert_array_equal(metrics(runs / interrupted)[0], before[0])
     np.testing.assert_allclose(metrics(runs / interrupted)[1], before[1], rtol=1e-6)  # same seed, same run
@@ -197,20 +199,19 @@ def test_a_completed_run_with_other_settings_is_refused(tiny_study):
 def test_lp_profiles_from_the_lp_snapshots(tiny_study, monkeypatch):
     """Every strategy logs the selector's LP snapshots; the figure uses the lp runs, here the musel ones."""
     study_dir, _ = tiny_study
-    monkeypatch.setattr(study, "LP_PROFILE_STRATEGY", "musel")
-    figures = study.make_figures(study_dir, out=lambda line: None)
-    assert study_dir / "figures" / "lp_profiles_one_sphere.png" in figures
+    monkeypatch.setattr(figures, "LP_PROFILE_STRATEGY", "musel")
+    made = figures.make_figures(study_dir, out=lambda line: None)
+    assert study_dir / "figures" / "lp_profiles_one_sphere.png" in made
     rows = read_csv(study_dir / "figures" / "lp_profiles_one_sphere.csv")
     assert {r["seed"] for r in rows} == {"0", "1"}
     for seed in (0, 1):
-        snapshots = read_log(study_dir / "runs" / f"one_sphere-musel-s{seed}" / "experiences.mcap").on(
-            LEARNING_PROGRESS_TOPIC)
+        snapshots = RunFolder(study_dir / "runs" / f"one_sphere-musel-s{seed}").messages(LEARNING_PROGRESS_TOPIC)
         assert [m.iteration for m in snapshots] == [1, 2, 3, 4, 5, 6]  # lp_log_every 1
         mine = [r for r in rows if r["seed"] == str(seed)]
         assert len(mine) == 2 * len(snapshots)
         for row in mine:
             msg = snapshots[int(row["iteration"]) - 1]
-            region = study.LP_PROFILE_REGIONS[row["region"]]
+            region = analysis.LP_PROFILE_REGIONS[row["region"]]
             assert (int(row["alpha_bin"]), int(row["x_bin"]), int(row["y_bin"])) == region
             index = np.ravel_multi_index(region, tuple(msg.bins))
             assert float(row["learning_progress"]) == msg.learning_progress[index]
@@ -218,27 +219,27 @@ def test_lp_profiles_from_the_lp_snapshots(tiny_study, monkeypatch):
 
 
 def test_presets_and_overrides():
-    quick, paper = study.get_preset("quick"), study.get_preset("paper")
+    quick, paper = presets.get_preset("quick"), presets.get_preset("paper")
     assert len(paper.runs()) == 2 * 8 * 10 and paper.n_iter == 3000 and paper.grid == ()
     for task in ("one_sphere", "two_sphere"):
         for strategy in ("random", "md", "musel"):
             assert quick.plan[task][strategy] >= 5
-    assert set(quick.plan["one_sphere"]) == set(study.STRATEGIES)
+    assert set(quick.plan["one_sphere"]) == set(STRATEGIES)
     runs = quick.runs()
     grid_pushes = 9000 + 6900
-    assert study.estimate_study_s(runs, 2, grid_pushes) < 3600
-    small = study.customize(quick, tasks=["two_sphere"], strategies=["md"], seeds=3, n_iter=10, grid=(2, 3, 3))
-    assert [study.run_id(c) for c in small.runs()] == ["two_sphere-md-s0", "two_sphere-md-s1", "two_sphere-md-s2"]
+    assert estimate.estimate_study_s(runs, 2, grid_pushes) < 3600
+    small = presets.customize(quick, tasks=["two_sphere"], strategies=["md"], seeds=3, n_iter=10, grid=(2, 3, 3))
+    assert [presets.run_id(c) for c in small.runs()] == ["two_sphere-md-s0", "two_sphere-md-s1", "two_sphere-md-s2"]
     assert small.runs()[0].grid == (2, 3, 3) and small.runs()[0].n_iter == 10
-    command = study.musel_run_command(small.runs()[0], REPO / "x")
+    command = runner.musel_run_command(small.runs()[0], REPO / "x")
     assert command[1:4] == ["-m", "musel_ros.orchestrator", "--in-process"]
     assert command[command.index("--grid") + 1:command.index("--grid") + 4] == ["2", "3", "3"]
-    with pytest.raises(study.StudyError, match="unknown preset"):
-        study.get_preset("slow")
-    with pytest.raises(study.StudyError, match="unknown strategy"):
-        study.customize(quick, strategies=["best"])
-    with pytest.raises(study.StudyError, match="eval_every"):
-        study.customize(quick, eval_every=0)
+    with pytest.raises(StudyError, match="unknown preset"):
+        presets.get_preset("slow")
+    with pytest.raises(StudyError, match="unknown strategy"):
+        presets.customize(quick, strategies=["best"])
+    with pytest.raises(StudyError, match="eval_every"):
+        presets.customize(quick, eval_every=0)
 
 
 def test_bad_input_is_one_line_and_nonzero(tmp_path):

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from musel_ros.task import InvalidInputError, TaskSpace
-from musel_ros.world import WorldConfig
+from musel_ros.world.config import WorldConfig
 
 
 @pytest.fixture

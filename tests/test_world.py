@@ -6,9 +6,10 @@ import numpy as np
 import pybullet
 import pytest
 
-from musel_ros import grid
+from musel_ros.world import test_grid as grid
 from musel_ros.task import InvalidInputError
-from musel_ros.world import PushWorld, WorldConfig
+from musel_ros.world.config import WorldConfig
+from musel_ros.world.push import PushWorld
 
 N_PUSHES = 24
 SAMPLE_SEED = 3
@@ -39,7 +40,8 @@ def test_same_input_gives_bitwise_identical_effect_whatever_was_pushed_before(on
 
 def test_effects_are_identical_in_another_process(pushes):
     inputs, outcomes = pushes
-    code = ("import sys, numpy as np; from musel_ros.world import PushWorld, WorldConfig; "
+    code = ("import sys, numpy as np; from musel_ros.world.config import WorldConfig; "
+            "from musel_ros.world.push import PushWorld; "
             "x = np.frombuffer(bytes.fromhex(sys.argv[1])).reshape(-1, 3); "
             "print(np.array([o.effect for o in PushWorld(WorldConfig()).push_batch(x)]).tobytes().hex())")
     out = subprocess.run([sys.executable, "-c", code, inputs[:6].tobytes().hex()], capture_output=True, text=True,

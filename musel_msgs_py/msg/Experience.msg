@@ -7,7 +7,7 @@ float64[2] effect              # (dx, dy) [m]
 float64 sigma                  # total predictive std at the pick [m]
 float64 min_distance           # MD: distance to the nearest training input (encoded space)
 float64 learning_progress      # LP of the pick's region, in [1e-4, 1]
-float64 model_uncertainty      # U_model = sigma * MD * LP
+float64 utility                # the strategy's score of the pick: U_model = sigma * MD * LP for musel
 bool settled                   # the push came to rest within the time cap
 float64 train_time             # wall time of the training round before the pick [s]
 float64 select_time            # wall time of the selection [s]

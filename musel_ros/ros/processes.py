@@ -8,11 +8,11 @@ import subprocess
 import sys
 from pathlib import Path
 
-NODES = ("sim_node", "learner_node", "selector_node")
+NODE_EXECUTABLES = ("sim_node", "learner_node", "selector_node")  # console scripts of this venv
 STOP_TIMEOUT = 20.0
 
 
-def start_graph(env: dict, names=NODES) -> dict[str, subprocess.Popen]:
+def start_graph(env: dict, names=NODE_EXECUTABLES) -> dict[str, subprocess.Popen]:
     bin_dir = Path(sys.executable).parent
     return {name: subprocess.Popen([str(bin_dir / name)], env=env, stdout=subprocess.DEVNULL,
                                    stderr=subprocess.DEVNULL) for name in names}

@@ -1,7 +1,8 @@
 """Test grids (paper Sec. 4.1): every push on a regular (alpha, x, y) grid over the allowed region.
 
 A grid is simulated once, with worker processes, and cached on disk keyed by the world configuration's hash and
-the grid shape, so every run and every seed evaluates against the same effects without re-simulating them.
+the grid shape, so every run and every seed evaluates against the same effects without re-simulating them. Only the
+workers load the simulator, so finding and loading a cached grid needs no pybullet.
 """
 from __future__ import annotations
 
@@ -13,8 +14,9 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from musel_ros import numerics
 from musel_ros.settings import to_dict
-from musel_ros.world import PushWorld, WorldConfig
+from musel_ros.world.config import WorldConfig
 
 PAPER_GRID_SHAPES = {"one_sphere": (25, 20, 20), "two_sphere": (20, 25, 25)}  # alpha x pos_x x pos_y
 CACHE_ENV = "MUSEL_CACHE_DIR"
@@ -36,14 +38,18 @@ def default_cache_dir() -> Path:
 
 
 def grid_path(config: WorldConfig, shape: tuple[int, int, int], cache_dir: Path | None = None) -> Path:
-    name = f"grid-{config.task}-{config.config_hash()}-{'x'.join(map(str, shape))}.npz"
+    # Grids simulated with the CPU's own kernels (numerics opt-out) differ in the last bits: kept apart.
+    native = "-native" if numerics.native() else ""
+    name = f"grid-{config.task}-{config.config_hash()}-{'x'.join(map(str, shape))}{native}.npz"
     return (cache_dir or default_cache_dir()) / name
 
 
-_worker_world: PushWorld | None = None
+_worker_world = None  # the PushWorld of this worker process
 
 
 def _init_worker(config: WorldConfig):
+    from musel_ros.world.push import PushWorld
+
     global _worker_world
     _worker_world = PushWorld(config)
 

@@ -1,4 +1,4 @@
-"""The node graph as a Backend of musel_ros.loop: every step is a service call over DDS.
+"""The node graph as a Backend (musel_ros.run.backend): every step is a service call over DDS.
 
 The orchestrator's own node holds the clients; calls are made from the main thread and the node is spun only
 while a call is pending (never from inside a callback). Every call has a timeout, and a refused call raises
@@ -11,25 +11,29 @@ import time
 import numpy as np
 from rclpy.node import Node
 
-from musel_msgs.msg import Experience, LearningProgressSnapshot
+from rcl_interfaces.srv import GetParameters, ListParameters
+from rclpy.parameter import parameter_value_to_python
+
+from musel_msgs.msg import Evaluation, Experience, LearningProgressSnapshot
 from musel_msgs.srv import AddExperiences, DescribeTask, Predict, PushBatch, Reset, Select, Train
-from musel_ros import records
-from musel_ros.loop import ServiceError
-from musel_ros.run_records import SelectionRecord, TrainingRecord
-from musel_ros.mcap_log import EXPERIENCE_TOPIC
-from musel_ros.ros_util import NAMESPACE, UNAVAILABLE, flat, task_space_from_description, wait_for_future
+from musel_ros import names
+from musel_ros.records import SelectionRecord, TrainingRecord
+from musel_ros.ros.convert import from_snapshot_message, from_training_status
+from musel_ros.ros.node_support import flat, wait_for_future
+from musel_ros.ros.task_client import task_space_from_description
+from musel_ros.run.backend import ServiceError
 from musel_ros.task import EFFECT_DIM, INPUT_DIM
 
 SERVICES = {
-    "push_batch": (PushBatch, f"/{NAMESPACE}/sim/push_batch"),
-    "describe_task": (DescribeTask, f"/{NAMESPACE}/sim/describe_task"),
-    "add_experiences": (AddExperiences, f"/{NAMESPACE}/learner/add_experiences"),
-    "train": (Train, f"/{NAMESPACE}/learner/train"),
-    "predict": (Predict, f"/{NAMESPACE}/learner/predict"),
-    "reset": (Reset, f"/{NAMESPACE}/learner/reset"),
-    "select": (Select, f"/{NAMESPACE}/selector/select"),
+    "push_batch": (PushBatch, names.PUSH_BATCH_SERVICE),
+    "describe_task": (DescribeTask, names.DESCRIBE_TASK_SERVICE),
+    "add_experiences": (AddExperiences, names.ADD_EXPERIENCES_SERVICE),
+    "train": (Train, names.TRAIN_SERVICE),
+    "predict": (Predict, names.PREDICT_SERVICE),
+    "reset": (Reset, names.RESET_SERVICE),
+    "select": (Select, names.SELECT_SERVICE),
 }
-SELECTOR_PROGRESS_TOPIC = f"/{NAMESPACE}/selector/learning_progress"
+PUBLISHED = {names.EXPERIENCE_TOPIC: Experience, names.EVALUATION_TOPIC: Evaluation}  # the orchestrator's own topics
 QUEUE = 100
 WAIT_STEP = 0.1  # [s] spin granularity while waiting for services
 CALL_POLL = 1.0  # [s] how often a pending call checks that its server is still there
@@ -38,23 +42,46 @@ CALL_POLL = 1.0  # [s] how often a pending call checks that its server is still 
 class GraphBackend:
     """Args:
         node: the orchestrator's node.  executor: spins it (and, in one-process tests, the other nodes).
-        call_timeout: seconds per call.  wait_timeout: seconds to wait for every service to appear.
-        on_snapshot: receives the selector's LP snapshots as LearningProgressRecord."""
+        call_timeout: seconds per call.  wait_timeout: seconds to wait for every service to appear."""
 
-    def __init__(self, node: Node, executor, call_timeout: float = 60.0, wait_timeout: float = 30.0,
-                 on_snapshot=None):
+    def __init__(self, node: Node, executor, call_timeout: float = 60.0, wait_timeout: float = 30.0):
         self.node, self.executor, self.call_timeout = node, executor, call_timeout
         self.clients = {key: node.create_client(srv, name) for key, (srv, name) in SERVICES.items()}
-        self.wait_for_services(wait_timeout)
+        self.wait_until_ready(wait_timeout)
         description = self._call("describe_task", DescribeTask.Request())
         self.task_space = task_space_from_description(description)
-        self.description = description
-        self.experience_publisher = node.create_publisher(Experience, EXPERIENCE_TOPIC, QUEUE)
-        if on_snapshot is not None:
-            node.create_subscription(LearningProgressSnapshot, SELECTOR_PROGRESS_TOPIC,
-                                     lambda msg: on_snapshot(records.from_snapshot_message(msg)), QUEUE)
+        self.world_hash = description.config_hash
+        self.publishers = {topic: node.create_publisher(msg_type, topic, QUEUE) for topic, msg_type in PUBLISHED.items()}
 
-    def wait_for_services(self, timeout: float):
+    def configuration(self) -> dict:
+        """Every parameter of the graph's nodes, read through their parameter services (the record of a run)."""
+        result = {}
+        for name in map(names.node_path, names.NODES):
+            values = {}
+            listing = self.node.create_client(ListParameters, f"{name}/list_parameters")
+            getter = self.node.create_client(GetParameters, f"{name}/get_parameters")
+            future = listing.call_async(ListParameters.Request())
+            if wait_for_future(self.executor, future, self.call_timeout):
+                parameter_names = sorted(future.result().result.names)
+                future = getter.call_async(GetParameters.Request(names=parameter_names))
+                if wait_for_future(self.executor, future, self.call_timeout):
+                    values = {n: parameter_value_to_python(v)
+                              for n, v in zip(parameter_names, future.result().values)}
+            self.node.destroy_client(listing)
+            self.node.destroy_client(getter)
+            result[name] = values
+        return {"nodes": result}
+
+    def attach(self, writer) -> None:
+        """The selector's LP snapshots go to writer; writer publishes the orchestrator's own topics live."""
+        self.node.create_subscription(LearningProgressSnapshot, names.LEARNING_PROGRESS_TOPIC,
+                                      lambda msg: writer(from_snapshot_message(msg)), QUEUE)
+        writer.publish = self.publish
+
+    def close(self) -> None:
+        """Nothing to release: the node and its clients belong to the caller."""
+
+    def wait_until_ready(self, timeout: float):
         """Block until every service of the graph is available (again), or raise ServiceError naming the missing."""
         deadline = time.monotonic() + timeout
         missing = list(self.clients)
@@ -81,7 +108,7 @@ class GraphBackend:
         response = future.result()
         if not response.success:
             raise ServiceError(f"{name} refused: {response.message}",
-                               unavailable=response.message.startswith(UNAVAILABLE))
+                               unavailable=response.message.startswith(names.UNAVAILABLE))
         return response
 
     def reset(self, seed: int) -> None:
@@ -95,8 +122,7 @@ class GraphBackend:
         self._call("add_experiences", AddExperiences.Request(rows=len(raw), inputs=flat(raw), effects=flat(effects)))
 
     def train(self) -> TrainingRecord:
-        s = self._call("train", Train.Request(rounds=1)).status
-        return TrainingRecord(s.round, s.n_samples, s.samples_trained, s.loss, s.wall_time, s.incident)
+        return from_training_status(self._call("train", Train.Request(rounds=1)).status)
 
     def select(self, strategy, m_cand, k, seed) -> SelectionRecord:
         r = self._call("select", Select.Request(strategy=strategy, m_cand=m_cand, k=k, seed=seed))
@@ -107,5 +133,8 @@ class GraphBackend:
         response = self._call("predict", Predict.Request(rows=len(raw), inputs=flat(raw)))
         return np.reshape(response.mean, (-1, EFFECT_DIM))
 
-    def publish(self, experience: Experience):
-        self.experience_publisher.publish(experience)
+    def publish(self, topic: str, message) -> None:
+        """Publish a logged message live if the topic is the orchestrator's own (the nodes publish the rest)."""
+        publisher = self.publishers.get(topic)
+        if publisher is not None:
+            publisher.publish(message)

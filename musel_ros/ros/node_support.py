@@ -1,7 +1,5 @@
-"""Small ROS 2 helpers shared by the nodes: settings as parameters, flat-array conversions, the main loop.
-
-The only module of musel_ros that imports rclpy; the core stays usable without ROS.
-"""
+"""What every node of the graph shares: settings as read-only ROS parameters, request-size limits, flat-array
+conversions, waiting on a future, and the main loop."""
 from __future__ import annotations
 
 import array
@@ -17,15 +15,8 @@ from rclpy.exceptions import ParameterException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 
-from musel_msgs.srv import DescribeTask
+from musel_ros import numerics
 from musel_ros.settings import DOC_KEY, from_dict
-from musel_ros.task import TaskSpace
-
-NAMESPACE = "musel"
-# Starts the message of a response that failed because a node behind the answering one is gone (not because the
-# request was bad), so that callers know that waiting for the graph and retrying can help.
-UNAVAILABLE = "unavailable:"
-DESCRIBE_TASK_SERVICE = f"/{NAMESPACE}/sim/describe_task"
 
 
 def declare_settings(node: Node, cls, overrides: dict | None = None):
@@ -83,49 +74,6 @@ def wait_for_future(executor, future, timeout: float | None = None, step: float 
     return future.done()
 
 
-def task_space_from_description(response) -> TaskSpace:
-    """The TaskSpace that a DescribeTask response describes."""
-    return TaskSpace(alpha_range=(response.alpha_min, response.alpha_max),
-                     polygon=np.reshape(response.region_polygon, (-1, 2)),
-                     excluded_disks=np.reshape(response.excluded_disks, (-1, 3)))
-
-
-class TaskDescriptionClient:
-    """Fetches the task description from the sim node without blocking: retried on a timer until it arrives.
-
-    Nodes that sample or encode inputs must agree with the sim on the input space, so they take it from the sim
-    instead of rebuilding it from their own parameters. Until it arrives, `space` is None and the node logs what
-    it waits for every `log_period` seconds."""
-
-    def __init__(self, node: Node, service: str, on_ready: Callable[[TaskSpace, object], None],
-                 retry_period: float = 0.2, log_period: float = 5.0):
-        self._node, self._service, self._on_ready = node, service, on_ready
-        self._client = node.create_client(DescribeTask, service)
-        self._future = None
-        self.space: TaskSpace | None = None
-        self._log_period = log_period
-        self._timer = node.create_timer(retry_period, self._poll)
-        self._poll()
-
-    def _poll(self):
-        if self.space is not None:
-            return
-        self._node.get_logger().info(f"waiting for the task description from {self._service} "
-                                     "(is sim_node running?)", throttle_duration_sec=self._log_period)
-        if self._future is None and self._client.service_is_ready():
-            self._future = self._client.call_async(DescribeTask.Request())
-            self._future.add_done_callback(self._received)
-
-    def _received(self, future):
-        response = future.result()
-        self._future = None
-        if response is None or not response.success:
-            return
-        self.space = task_space_from_description(response)
-        self._node.destroy_timer(self._timer)
-        self._on_ready(self.space, response)
-
-
 def refuse_undeclared_parameters(node: Node):
     """Call after declaring every parameter: ROS ignores a -p that no node declares, so a typo would silently
     run the default."""
@@ -138,6 +86,7 @@ def refuse_undeclared_parameters(node: Node):
 
 def run_node(make_node: Callable[[], Node], executor_factory=SingleThreadedExecutor, args=None) -> int:
     """rclpy.init, build the node, spin until SIGINT or shutdown, clean up. Bad settings: one line, exit 2."""
+    numerics.pin_process()
     rclpy.init(args=args)
     node = None
     try:

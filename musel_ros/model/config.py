@@ -1,0 +1,52 @@
+"""Settings of the SVDKL effect model, without torch: the learner node's parameters and a run's record read them."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from musel_ros.settings import setting
+
+NOISE_FLOOR = 1e-4                    # lower bound of the likelihood noise variance (gpytorch's default), scaled units
+JITTER_GROWTH = 10.0                  # each retry after a failed Cholesky multiplies the diagonal jitter by this
+ELBO_IMPLEMENTATIONS = ("fused", "gpytorch")
+
+
+@dataclass(frozen=True)
+class ModelConfig:
+    """Sizes and optimiser settings of the SVDKL model; defaults are the paper's (Sec. 4.1) where it gives them.
+
+    batch_size=64 is our choice (the paper gives none). Each Adam step costs about the same at 64 or 256 samples (the
+    cost is per tensor operation), so fewer, larger batches would be faster per round, but at the fixed lr a round
+    then makes less progress: with batch 128 the test RMSE after 30 rounds over 2000 samples was about twice that
+    with 64. With the fused objective a round over m_train=2000 samples (32 steps of 64) fits its 50 ms budget.
+    """
+
+    hidden_sizes: tuple[int, ...] = setting((32, 64, 32), "MLP widths after the 4-d input (the last: feature dim)")
+    n_inducing: int = setting(20, "M: inducing points per output GP, learned in feature space")
+    learning_rate: float = setting(5e-3, "Adam learning rate")
+    m_train: int = setting(2000, "samples per training round: the least-trained ones")
+    batch_size: int = setting(64, "minibatch size within a round's epoch")
+    effect_scale: float = setting(0.1, "typical effect size [m]; targets are divided by it inside the model")
+    initial_noise_std: float = setting(0.01, "likelihood noise std per output at initialisation [m]")
+    cholesky_jitter: float = setting(1e-4, "added to diag K_zz before its Cholesky (gpytorch's float32 default)")
+    jitter_retries: int = setting(3, f"after a failed Cholesky, retries, each with {JITTER_GROWTH:g}x the jitter")
+    elbo: str = setting("fused", "fused: hand-written ELBO and gradient; gpytorch: VariationalELBO and autograd")
+    seed: int = setting(0, "seed of the initial weights, inducing points, tie-breaking and minibatch order")
+
+    def __post_init__(self):
+        object.__setattr__(self, "hidden_sizes", tuple(int(h) for h in self.hidden_sizes))
+        if not self.hidden_sizes or min(self.hidden_sizes) < 1:
+            raise ValueError(f"hidden_sizes must be positive layer widths, got {self.hidden_sizes}")
+        for name in ("n_inducing", "m_train", "batch_size"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
+        for name in ("learning_rate", "effect_scale", "initial_noise_std", "cholesky_jitter"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")
+        if (self.initial_noise_std / self.effect_scale) ** 2 <= NOISE_FLOOR:
+            raise ValueError(f"initial_noise_std must exceed {math.sqrt(NOISE_FLOOR) * self.effect_scale:.3g} m "
+                             f"(the noise floor at effect_scale={self.effect_scale} m), got {self.initial_noise_std}")
+        if self.jitter_retries < 0:
+            raise ValueError(f"jitter_retries must be >= 0, got {self.jitter_retries}")
+        if self.elbo not in ELBO_IMPLEMENTATIONS:
+            raise ValueError(f"elbo must be one of {ELBO_IMPLEMENTATIONS}, got {self.elbo!r}")

@@ -1,0 +1,300 @@
+"""EffectModel: the SVDKL model of push effects with its growing training set, prioritized training (Sec. 4.1),
+numerically guarded steps, prediction with sigma (Sec. 3.3) and checkpoints. See the musel_ros.model docstring."""
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+from linear_operator.utils.errors import NotPSDError
+
+from musel_ros.model.config import JITTER_GROWTH, ModelConfig
+from musel_ros.model.elbo import OBJECTIVES
+from musel_ros.model.gp import DTYPE, EffectGP, build_feature_extractor, build_likelihood
+from musel_ros.model.optim import FlatAdam
+from musel_ros.task import EFFECT_DIM, ENCODED_DIM, INPUT_DIM, TaskSpace, as_rows
+
+INITIAL_CAPACITY = 256                # training-set rows preallocated; doubled when full
+CHECKPOINT_FORMAT = 1
+
+
+@dataclass(frozen=True)
+class RoundResult:
+    """One training round. loss: mean negative ELBO per sample over the round's minibatches (effects in metres);
+    samples_trained: how many samples the epoch visited; wall_time [s]; incident: the numerical trouble that was
+    handled ('' if none)."""
+
+    loss: float
+    samples_trained: int
+    wall_time: float
+    incident: str
+
+
+@dataclass(frozen=True)
+class Prediction:
+    """Predictive mean and total std (latent + noise) per effect output [m], N x 2 each, and the paper's
+    sigma(x) = sqrt(var_dx + var_dy) [m], N."""
+
+    mean: np.ndarray
+    std: np.ndarray
+    sigma: np.ndarray
+
+
+class _TrainingSet:
+    """Growing training set: raw inputs, effects and counts (numpy, for callers) and the model's tensors (encoded
+    inputs, scaled effects), preallocated and doubled when full so that `append` costs O(new rows)."""
+
+    def __init__(self, task_space: TaskSpace, effect_scale: float):
+        self._task_space = task_space
+        self._effect_scale = effect_scale
+        self.size = 0
+        self.raw = np.empty((INITIAL_CAPACITY, INPUT_DIM))
+        self.effects = np.empty((INITIAL_CAPACITY, EFFECT_DIM))
+        self.counts = np.zeros(INITIAL_CAPACITY, dtype=np.int64)
+        self.model_inputs = torch.empty(INITIAL_CAPACITY, ENCODED_DIM, dtype=DTYPE)
+        self.model_targets = torch.empty(INITIAL_CAPACITY, EFFECT_DIM, dtype=DTYPE)
+
+    def append(self, raw: np.ndarray, effects: np.ndarray, counts: np.ndarray | None = None) -> None:
+        new = len(raw)
+        if self.size + new > len(self.raw):
+            self._grow(max(2 * len(self.raw), self.size + new))
+        rows = slice(self.size, self.size + new)
+        self.raw[rows] = raw
+        self.effects[rows] = effects
+        self.counts[rows] = 0 if counts is None else counts
+        self.model_inputs[rows] = torch.from_numpy(self._task_space.encode(raw)).to(DTYPE)
+        self.model_targets[rows] = torch.from_numpy(effects / self._effect_scale).to(DTYPE)
+        self.size += new
+
+    def _grow(self, capacity: int) -> None:
+        def grown(old, allocate):
+            new = allocate((capacity, *old.shape[1:]), dtype=old.dtype)
+            new[:self.size] = old[:self.size]
+            return new
+        self.raw = grown(self.raw, np.empty)
+        self.effects = grown(self.effects, np.empty)
+        self.counts = grown(self.counts, np.zeros)
+        self.model_inputs = grown(self.model_inputs, torch.empty)
+        self.model_targets = grown(self.model_targets, torch.empty)
+
+
+class EffectModel:
+    """SVDKL model of push effects (paper Sec. 3.2, 4.1) with prioritized training and numerically guarded steps.
+
+    Callers pass raw inputs (alpha [rad], pos_x [m], pos_y [m]); the model encodes them with its TaskSpace.
+
+    Determinism: the MLP's initial weights come from a private torch RNG scope (torch.random.fork_rng +
+    manual_seed(config.seed), so the global torch RNG is left alone); a numpy Generator(config.seed) draws the inputs
+    whose features initialise the inducing points, the tie-breaking among equally trained samples and the minibatch
+    order. Training itself draws no random numbers, so the same seed, data and calls give identical predictions, and
+    a checkpoint (which holds the Generator's state and Adam's moments) continues exactly as the original would.
+    """
+
+    def __init__(self, task_space: TaskSpace, config: ModelConfig = ModelConfig()):
+        self.task_space = task_space
+        self.config = config
+        self._rng = np.random.default_rng(config.seed)
+        with torch.random.fork_rng(devices=[]):
+            torch.manual_seed(config.seed)
+            self._features = build_feature_extractor(config.hidden_sizes).to(DTYPE)
+        # Inducing points start as the features of inputs spread over the whole input space, so that they cover the
+        # region candidates come from before there are M samples (the paper starts from one sample).
+        with torch.no_grad():
+            spread = torch.from_numpy(task_space.encode(task_space.sample(config.n_inducing, self._rng))).to(DTYPE)
+            initial_inducing = self._features(spread).expand(EFFECT_DIM, -1, -1).contiguous()
+        self._gp = EffectGP(initial_inducing).to(DTYPE)
+        self._likelihood = build_likelihood().to(DTYPE)
+        self._likelihood.task_noises = torch.full((EFFECT_DIM,), (config.initial_noise_std / config.effect_scale) ** 2)
+        self._objective = OBJECTIVES[config.elbo](self._features, self._gp, self._likelihood)
+        every_parameter = {id(p) for m in (self._features, self._gp, self._likelihood) for p in m.parameters()}
+        assert every_parameter == {id(p) for p in self._objective.parameters}, "objective misses parameters"
+        self._flat = self._objective.flat
+        self._optimizer = FlatAdam(self._flat.values, lr=config.learning_rate)
+        self._data = _TrainingSet(task_space, config.effect_scale)
+        self._mean_initialised = False
+
+    # ------------------------------------------------------------------------------------------------- data
+    @property
+    def n_samples(self) -> int:
+        return self._data.size
+
+    @property
+    def inputs(self) -> np.ndarray:
+        """N x 3 raw training inputs, insertion order (a copy)."""
+        return self._data.raw[:self.n_samples].copy()
+
+    @property
+    def effects(self) -> np.ndarray:
+        """N x 2 training effects [m], insertion order (a copy)."""
+        return self._data.effects[:self.n_samples].copy()
+
+    @property
+    def training_counts(self) -> np.ndarray:
+        """N: the epochs each training sample has been trained in, insertion order (a copy)."""
+        return self._data.counts[:self.n_samples].copy()
+
+    def add(self, raw, effects) -> None:
+        """Append experiences: raw N x 3 (alpha, pos_x, pos_y) and effects N x 2 (dx, dy) [m]; one row may be 1-d.
+
+        Only shape and finiteness are checked: the model does not restrict where it is trained or queried.
+        """
+        raw = as_rows(raw, INPUT_DIM, "inputs", "(alpha, pos_x, pos_y)")
+        effects = as_rows(effects, EFFECT_DIM, "effects", "(dx, dy)")
+        if len(raw) != len(effects):
+            raise ValueError(f"got {len(raw)} input rows but {len(effects)} effect rows; they must pair up")
+        self._data.append(raw, effects)
+
+    # ------------------------------------------------------------------------------------------------- training
+    def train_round(self) -> RoundResult:
+        """One round of prioritized training (Sec. 4.1): one epoch, in minibatches, over the m_train samples trained
+        in the fewest epochs so far (ties in random order); their counts then rise by one.
+
+        The ELBO's KL term is weighted by the whole training set's size N. A failed Cholesky is retried with more
+        jitter and the step skipped if it still fails; a non-finite loss or gradient skips the step; parameters that
+        end non-finite are restored to those before the round. None of it raises: `incident` says what happened.
+        """
+        n = self.n_samples
+        if n == 0:
+            raise RuntimeError("the model has no training data yet: add() experiences before train_round()")
+        started = time.perf_counter()
+        if not self._mean_initialised:
+            self._initialise_mean()
+        chosen = self._least_trained(min(self.config.m_train, n))
+        # The epoch's samples in minibatch order, gathered once; the minibatches are then slices (near-equal sizes).
+        order = torch.from_numpy(self._rng.permutation(chosen))
+        inputs, targets = self._data.model_inputs[order], self._data.model_targets[order].mT
+        n_batches = math.ceil(len(chosen) / self.config.batch_size)
+        bounds = np.linspace(0, len(chosen), n_batches + 1).round().astype(int)
+        before = self._snapshot()
+        incidents: list[str] = []
+        loss_sum, loss_count = 0.0, 0
+        for step, (start, stop) in enumerate(zip(bounds[:-1], bounds[1:])):
+            loss = self._guarded_step(inputs[start:stop], targets[:, start:stop], n,
+                                      lambda what: incidents.append(f"step {step + 1}/{n_batches}: {what}"))
+            if loss is not None:
+                loss_sum += loss * (stop - start)
+                loss_count += stop - start
+        if not bool(torch.isfinite(self._flat.values).all()):
+            self._restore(before)
+            incidents.append("parameters became non-finite; restored those from before the round")
+        self._data.counts[chosen] += 1
+        # Per-sample -ELBO in metres: the density of y = scale * y_scaled is lower by log(scale) per output.
+        loss = loss_sum / loss_count + EFFECT_DIM * math.log(self.config.effect_scale) if loss_count else math.nan
+        return RoundResult(loss=loss, samples_trained=len(chosen), wall_time=time.perf_counter() - started,
+                           incident="; ".join(incidents))
+
+    def _least_trained(self, count: int) -> np.ndarray:
+        """Indices of the `count` samples with the fewest training epochs, ties broken by the model's Generator."""
+        n = self.n_samples
+        return np.lexsort((self._rng.random(n), self._data.counts[:n]))[:count]
+
+    def _initialise_mean(self) -> None:
+        """Start each output's constant prior mean at the mean scaled effect of the data present at the first round,
+        so that the first steps fit variation instead of an offset."""
+        with torch.no_grad():
+            self._gp.mean_module.raw_constant.copy_(self._data.model_targets[:self.n_samples].mean(0))
+        self._mean_initialised = True
+
+    def _guarded_step(self, inputs, targets, num_data: int, report) -> float | None:
+        """One Adam step on a minibatch; returns its loss, or None (after reporting why) if the step was skipped."""
+        for attempt in range(self.config.jitter_retries + 1):
+            jitter = self.config.cholesky_jitter * JITTER_GROWTH ** attempt
+            try:
+                loss = self._objective.loss_and_gradient(inputs, targets, num_data, jitter)
+                break
+            except NotPSDError:
+                continue
+        else:
+            report(f"K_zz not positive definite even with jitter {jitter:.1e}; step skipped")
+            return None
+        if attempt:
+            report(f"K_zz not positive definite; succeeded with jitter {jitter:.1e}")
+        if not math.isfinite(loss):
+            report(f"loss is {loss}; step skipped")
+            return None
+        if not math.isfinite(self._flat.gradient.sum().item()):  # one reduction; also catches overflowing sums
+            report("gradient not finite; step skipped")
+            return None
+        self._optimizer.step(self._flat.gradient)
+        return loss
+
+    def _snapshot(self) -> tuple[torch.Tensor, dict]:
+        return self._flat.values.clone(), self._optimizer.state_dict()
+
+    def _restore(self, snapshot: tuple[torch.Tensor, dict]) -> None:
+        values, optimizer_state = snapshot
+        self._flat.values.copy_(values)
+        self._optimizer.load_state_dict(optimizer_state)
+
+    # ------------------------------------------------------------------------------------------------- prediction
+    def predict(self, raw) -> Prediction:
+        """Predictive mean and total std (latent variance + likelihood noise) of the effect at raw inputs N x 3."""
+        raw = as_rows(raw, INPUT_DIM, "inputs", "(alpha, pos_x, pos_y)")
+        mean, variance = self._predict_scaled(torch.from_numpy(self.task_space.encode(raw)).to(DTYPE))
+        scale = self.config.effect_scale
+        variance = variance.clamp_min(0.0).numpy().astype(float) * scale ** 2
+        return Prediction(mean=mean.numpy().astype(float) * scale, std=np.sqrt(variance),
+                          sigma=np.sqrt(variance.sum(axis=1)))
+
+    def training_errors(self) -> np.ndarray:
+        """e(x') = ||y_hat(x') - y(x')|| [m] for every training sample, insertion order (the LP errors, Sec. 3.3)."""
+        if self.n_samples == 0:
+            return np.zeros(0)
+        mean, _ = self._predict_scaled(self._data.model_inputs[:self.n_samples])
+        return np.linalg.norm(mean.numpy().astype(float) * self.config.effect_scale - self.effects, axis=1)
+
+    def _predict_scaled(self, model_inputs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """N x 2 predictive mean and variance of the scaled effect (noise included), retrying a failed Cholesky."""
+        if self.n_samples == 0:
+            raise RuntimeError("the model has no training data yet: add() experiences before predicting")
+        for attempt in range(self.config.jitter_retries + 1):
+            jitter = self.config.cholesky_jitter * JITTER_GROWTH ** attempt
+            try:
+                return self._objective.predictive(model_inputs, jitter)
+            except NotPSDError:
+                continue
+        raise NotPSDError(f"K_zz is not positive definite even with jitter {jitter:.1e}")
+
+    # ------------------------------------------------------------------------------------------------- checkpoints
+    def save(self, path: str | os.PathLike) -> None:
+        """Write parameters, Adam state, training set, counts and the Generator state to `path` (torch.save)."""
+        n = self.n_samples
+        torch.save({
+            "format": CHECKPOINT_FORMAT,
+            "config": dataclasses.asdict(self.config),
+            "task_space": {"alpha_range": list(self.task_space.alpha_range),
+                           "polygon": torch.from_numpy(self.task_space.polygon.copy()),
+                           "excluded_disks": torch.from_numpy(self.task_space.excluded_disks.copy())},
+            "features": self._features.state_dict(),
+            "gp": self._gp.state_dict(),
+            "likelihood": self._likelihood.state_dict(),
+            "optimizer": self._optimizer.state_dict(),
+            "raw_inputs": torch.from_numpy(self._data.raw[:n].copy()),
+            "effects": torch.from_numpy(self._data.effects[:n].copy()),
+            "training_counts": torch.from_numpy(self._data.counts[:n].copy()),
+            "rng_state": self._rng.bit_generator.state,
+            "mean_initialised": self._mean_initialised,
+        }, path)
+
+    @classmethod
+    def load(cls, path: str | os.PathLike) -> EffectModel:
+        """A model that predicts and continues training exactly as the saved one would."""
+        state = torch.load(path, weights_only=True)
+        if not isinstance(state, dict) or state.get("format") != CHECKPOINT_FORMAT:
+            raise ValueError(f"{path}: not an EffectModel checkpoint of format {CHECKPOINT_FORMAT}")
+        space = state["task_space"]
+        task_space = TaskSpace(alpha_range=tuple(space["alpha_range"]), polygon=space["polygon"].numpy(),
+                               excluded_disks=space["excluded_disks"].numpy())
+        model = cls(task_space, ModelConfig(**state["config"]))
+        model._features.load_state_dict(state["features"])  # copies into the views of the flat parameter
+        model._gp.load_state_dict(state["gp"])
+        model._likelihood.load_state_dict(state["likelihood"])
+        model._optimizer.load_state_dict(state["optimizer"])
+        model._data.append(state["raw_inputs"].numpy(), state["effects"].numpy(), state["training_counts"].numpy())
+        model._rng.bit_generator.state = state["rng_state"]
+        model._mean_initialised = state["mean_initialised"]
+        return model

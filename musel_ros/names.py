@@ -1,0 +1,63 @@
+"""Every name of the node graph, once: namespace, nodes, services and topics.
+
+The nodes create their services and topics under these names, the graph backend and the scripts call them by
+these names, and the run log records each topic under the name it has live (so a logged run replays onto the
+same topics). ROS-free: plain strings.
+"""
+from __future__ import annotations
+
+NAMESPACE = "musel"
+
+SIM_NODE, LEARNER_NODE, SELECTOR_NODE, ORCHESTRATOR_NODE = "sim", "learner", "selector", "orchestrator"
+NODES = (SIM_NODE, LEARNER_NODE, SELECTOR_NODE)
+
+
+def node_path(node: str) -> str:
+    """Fully qualified name of one of the graph's nodes: /musel/<node>."""
+    return f"/{NAMESPACE}/{node}"
+
+
+def _under(node: str, name: str) -> str:
+    return f"{node_path(node)}/{name}"
+
+
+# Services (relative names: what the node creates as ~/<name>).
+PUSH, PUSH_BATCH, DESCRIBE_TASK = "push", "push_batch", "describe_task"
+ADD_EXPERIENCES, TRAIN, PREDICT, TRAINING_ERRORS, RESET = (
+    "add_experiences", "train", "predict", "training_errors", "reset")
+SAVE_CHECKPOINT, LOAD_CHECKPOINT = "save_checkpoint", "load_checkpoint"
+SELECT = "select"
+
+PUSH_SERVICE = _under(SIM_NODE, PUSH)
+PUSH_BATCH_SERVICE = _under(SIM_NODE, PUSH_BATCH)
+DESCRIBE_TASK_SERVICE = _under(SIM_NODE, DESCRIBE_TASK)
+ADD_EXPERIENCES_SERVICE = _under(LEARNER_NODE, ADD_EXPERIENCES)
+TRAIN_SERVICE = _under(LEARNER_NODE, TRAIN)
+PREDICT_SERVICE = _under(LEARNER_NODE, PREDICT)
+TRAINING_ERRORS_SERVICE = _under(LEARNER_NODE, TRAINING_ERRORS)
+RESET_SERVICE = _under(LEARNER_NODE, RESET)
+SAVE_CHECKPOINT_SERVICE = _under(LEARNER_NODE, SAVE_CHECKPOINT)
+LOAD_CHECKPOINT_SERVICE = _under(LEARNER_NODE, LOAD_CHECKPOINT)
+SELECT_SERVICE = _under(SELECTOR_NODE, SELECT)
+
+SERVICES_OF_NODE = {
+    SIM_NODE: (PUSH_SERVICE, PUSH_BATCH_SERVICE, DESCRIBE_TASK_SERVICE),
+    LEARNER_NODE: (ADD_EXPERIENCES_SERVICE, TRAIN_SERVICE, PREDICT_SERVICE, TRAINING_ERRORS_SERVICE, RESET_SERVICE,
+                   SAVE_CHECKPOINT_SERVICE, LOAD_CHECKPOINT_SERVICE),
+    SELECTOR_NODE: (SELECT_SERVICE,),
+}
+
+# Topics, live and logged under the same names.
+TRAINING_STATUS, LEARNING_PROGRESS = "training_status", "learning_progress"
+TRAINING_STATUS_TOPIC = _under(LEARNER_NODE, TRAINING_STATUS)      # one message per training round
+LEARNING_PROGRESS_TOPIC = _under(SELECTOR_NODE, LEARNING_PROGRESS)  # LP of every region after an LP update
+EXPERIENCE_TOPIC = f"/{NAMESPACE}/experience"                      # the orchestrator: every experience
+EVALUATION_TOPIC = f"/{NAMESPACE}/evaluation"                      # the orchestrator: every test-RMSE evaluation
+
+# Logs written before the logged names were made the live ones spelled two topics differently.
+LEGACY_TOPICS = {"/musel/training_status": TRAINING_STATUS_TOPIC,
+                 "/musel/learning_progress": LEARNING_PROGRESS_TOPIC}
+
+# Starts the message of a response that failed because a node behind the answering one is gone (not because the
+# request was bad), so that callers know that waiting for the graph and retrying can help.
+UNAVAILABLE = "unavailable:"

@@ -1,0 +1,48 @@
+"""Where a run's world, learner and selector live: the Backend protocol that Algorithm 1 drives, its errors, and
+the seed streams every backend derives its random draws from (so the same seed gives the same run on either)."""
+from __future__ import annotations
+
+from typing import Callable, Protocol
+
+import numpy as np
+
+from musel_ros.records import SelectionRecord, TrainingRecord
+from musel_ros.task import TaskSpace
+
+INIT_STREAM, SELECT_STREAM = 0, 1  # SeedSequence streams of a run seed
+
+Sink = Callable[[object], None]   # receives every record of a run as soon as it exists
+
+
+def stream_seed(seed: int, stream: int, index: int = 0) -> int:
+    """A 63-bit seed for one purpose (stream) and step (index) of a run, independent of the others."""
+    return int(np.random.SeedSequence([seed, stream, index]).generate_state(2, np.uint64)[0] >> np.uint64(1))
+
+
+class ServiceError(RuntimeError):
+    """A backend step whose service is missing, did not answer in time, or answered success=false.
+
+    unavailable: the node is gone or silent (waiting for it and rebuilding can help), not a refused request.
+    Defined here, without ROS, so that callers of the loop can catch it whatever the backend."""
+
+    def __init__(self, message: str, unavailable: bool = True):
+        super().__init__(message)
+        self.unavailable = unavailable
+
+
+class Backend(Protocol):
+    """The world, the learner and the selector of a run (musel_ros.run.in_process, musel_ros.ros.graph_backend)."""
+
+    task_space: TaskSpace
+    world_hash: str     # config hash of the world that pushes (musel_ros.world.config.WorldConfig.config_hash)
+
+    def reset(self, seed: int) -> None: ...
+    def push(self, raw: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...          # effects k x 2, settled k
+    def add(self, raw: np.ndarray, effects: np.ndarray) -> None: ...
+    def train(self) -> TrainingRecord: ...
+    def select(self, strategy: str, m_cand: int, k: int, seed: int) -> SelectionRecord: ...
+    def predict_mean(self, raw: np.ndarray) -> np.ndarray: ...                      # N x 2
+    def configuration(self) -> dict: ...     # what the run record says about where the run ran
+    def attach(self, writer) -> None: ...     # route LP snapshots to writer (and live topics, where there are any)
+    def wait_until_ready(self, timeout: float) -> None: ...  # raise ServiceError(unavailable) if not in time
+    def close(self) -> None: ...

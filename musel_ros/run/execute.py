@@ -1,0 +1,116 @@
+"""One whole run on any Backend: write its folder, run (or resume) Algorithm 1, survive a node that goes away, and
+close everything whatever happens. The CLI (musel_ros.orchestrator) only parses options and builds the backend.
+
+Exit statuses: 0 done, 1 failed (one line on stderr says why), 130 stopped by Ctrl-C (the log stays complete).
+"""
+from __future__ import annotations
+
+import math
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+from musel_ros.run.backend import Backend, ServiceError
+from musel_ros.run.config import RunConfig
+from musel_ros.run.folder import RunFolder, default_run_id
+from musel_ros.run.loop import run_loop
+from musel_ros.run.resume import ReplayMismatch, logged_iterations, rebuild, replay
+from musel_ros.run.writer import Codec, RunWriter
+from musel_ros.world.test_grid import TestGrid
+
+EXIT_DONE, EXIT_FAILED, EXIT_INTERRUPTED = 0, 1, 130
+PROGRAM = "musel-run"
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    """How a run is carried out, beyond its RunConfig: where it goes, resume, reconnects, progress."""
+
+    runs_dir: Path = Path("runs")
+    run_id: str | None = None
+    resume: Path | None = None
+    max_reconnects: int = 3
+    reconnect_timeout: float = 120.0
+    progress: bool = True
+
+
+def say(line: str) -> None:
+    print(f"{PROGRAM}: {line}", file=sys.stderr)
+
+
+def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, codec: Codec,
+            options: RunOptions) -> int:
+    """Run (or resume) `config` on `backend` into a run folder; `record` is the configuration to write there.
+    Returns the exit status."""
+    if backend.world_hash != record["world_hash"]:
+        say(f"error: the backend's world has configuration {backend.world_hash}, this run expects "
+            f"{record['world_hash']} (task {config.task}, arm_mode {config.arm_mode}); start sim_node with the "
+            "same settings")
+        return EXIT_FAILED
+    record.update(backend.configuration())
+    status, folder, writer = EXIT_DONE, None, None
+    try:
+        resumption = None
+        if options.resume is not None:
+            folder = RunFolder(options.resume)
+            logged = logged_iterations(folder.experiences(), config.m_init, config.k)
+            if not logged:
+                say(f"error: {folder.path} holds no complete experience to resume from")
+                return EXIT_FAILED
+            resumption = replay(backend, config, logged, progress=options.progress)
+            record["resumed"] = record.pop("started")
+            folder.write_resumed_config(record, resumption.iteration)
+        else:
+            folder = RunFolder.create(options.runs_dir,
+                                      options.run_id or default_run_id(config.task, config.strategy, config.seed))
+            folder.write_config(record)
+        writer = RunWriter(folder, record, codec, config.lp_log_every, resumed=resumption is not None)
+        if resumption is not None:
+            writer.experiences = resumption.experiences
+        backend.attach(writer)
+        what = f"resumed after iteration {resumption.iteration}" if resumption else f"{config.n_iter} iterations"
+        say(f"{record['mode']} run {folder.name}, {what}, test grid of {len(grid.inputs)} points")
+        _run_with_reconnects(backend, config, grid, writer, folder, resumption, options)
+    except KeyboardInterrupt:
+        status = EXIT_INTERRUPTED
+    except (ServiceError, ReplayMismatch) as exc:  # one line; the log is still closed below
+        say(f"error: {exc}")
+        status = EXIT_FAILED
+    finally:
+        if writer is not None:
+            writer.close()
+    if folder is not None:
+        _summarize(folder, writer, status)
+    return status
+
+
+def _run_with_reconnects(backend, config, grid, writer, folder, resumption, options):
+    """The loop; a node of the graph that went away is waited for, the state rebuilt from the log, and the loop
+    goes on, at most options.max_reconnects times."""
+    reconnects = 0
+    while True:
+        try:
+            run_loop(backend, config, grid, writer, progress=options.progress, resume=resumption)
+            return
+        except ServiceError as exc:
+            if not exc.unavailable or reconnects >= options.max_reconnects:
+                raise
+            reconnects += 1
+            say(f"{exc}; waiting up to {options.reconnect_timeout:g} s for the graph "
+                f"(reconnect {reconnects} of {options.max_reconnects})")
+            writer.log.flush()
+            logged = logged_iterations(folder.experiences(), config.m_init, config.k)
+            resumption = rebuild(backend, config, logged, options.reconnect_timeout, options.progress)
+            where = f"after iteration {resumption.iteration}" if resumption else "from the start"
+            say(f"reconnected, state rebuilt from the log; continuing {where}")
+
+
+def _summarize(folder: RunFolder, writer: RunWriter | None, status: int) -> None:
+    evaluations = writer.evaluations if writer else []
+    n_experiences = writer.experiences if writer else 0
+    final = evaluations[-1].rmse if evaluations else math.nan
+    folder.write_summary({"experiences": n_experiences, "completed": status == EXIT_DONE, "final_rmse": final,
+                          "evaluations": len(evaluations)})
+    word = "stopped" if status == EXIT_INTERRUPTED else ("failed" if status else "done")
+    print(f"{PROGRAM}: {word} after {n_experiences} experiences, final RMSE {1e3 * final:.2f} mm; "
+          f"results in {folder.path}")

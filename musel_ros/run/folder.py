@@ -1,0 +1,146 @@
+"""RunFolder: the one owner of a run folder's layout. Nothing else knows the file names inside it.
+
+    <run>/config.yaml                 the full resolved configuration, written before the first push
+    <run>/config-resumed-<J>.yaml     the configuration of each resume after iteration J
+    <run>/experiences.mcap            the log (musel_ros.log), then experiences-2.mcap, ... one segment per resume
+    <run>/metrics.csv                 test RMSE per evaluation
+    <run>/rmse.png                    RMSE vs. iteration
+    <run>/summary.yaml                experiences, final RMSE, completed or not
+
+A resumed segment starts over at the iteration after the last complete one of the log before it, so reading a run
+means reading every segment and letting later ones supersede the unfinished tail of earlier ones (`experiences`).
+"""
+from __future__ import annotations
+
+import csv
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from musel_ros.log.reader import experiences_table, read_log
+from musel_ros.names import EXPERIENCE_TOPIC
+from musel_ros.records import EvaluationRecord
+
+LOG_STEM = "experiences"
+CONFIG, SUMMARY, METRICS, RMSE_PLOT = "config.yaml", "summary.yaml", "metrics.csv", "rmse.png"
+METRICS_COLUMNS = ("iteration", "n_train", "n_test", "rmse", "rmse_dx", "rmse_dy", "elapsed_s")
+MISSING, COMPLETED, UNFINISHED = "missing", "completed", "unfinished"
+
+
+class RunFolder:
+    """The files of one run folder (see the module docstring)."""
+
+    def __init__(self, path: str | Path):
+        self.path = Path(path)
+
+    @classmethod
+    def create(cls, runs_dir: Path, run_id: str) -> RunFolder:
+        """A new, empty folder runs_dir/run_id (with -2, -3, ... appended while the name is taken)."""
+        path, n = Path(runs_dir) / run_id, 1
+        while path.exists():
+            n += 1
+            path = Path(runs_dir) / f"{run_id}-{n}"
+        path.mkdir(parents=True)
+        return cls(path)
+
+    @property
+    def name(self) -> str:
+        return self.path.name
+
+    @property
+    def rmse_plot(self) -> Path:
+        return self.path / RMSE_PLOT
+
+    # --- configuration and summary ---------------------------------------------------------------------------
+    def config(self) -> dict:
+        """The recorded configuration; OSError, yaml.YAMLError or ValueError when there is no readable one."""
+        record = yaml.safe_load((self.path / CONFIG).read_text())
+        if not isinstance(record, dict):
+            raise ValueError(f"{self.path / CONFIG} holds no configuration mapping")
+        return record
+
+    def write_config(self, record: dict) -> None:
+        (self.path / CONFIG).write_text(yaml.safe_dump(record, sort_keys=False))
+
+    def write_resumed_config(self, record: dict, iteration: int) -> None:
+        (self.path / f"config-resumed-{iteration}.yaml").write_text(yaml.safe_dump(record))
+
+    def summary(self) -> dict | None:
+        """summary.yaml, or None when it is missing or unreadable."""
+        try:
+            summary = yaml.safe_load((self.path / SUMMARY).read_text())
+        except (OSError, yaml.YAMLError):
+            return None
+        return summary if isinstance(summary, dict) else None
+
+    def write_summary(self, summary: dict) -> None:
+        (self.path / SUMMARY).write_text(yaml.safe_dump(summary, sort_keys=False))
+
+    def status(self) -> str:
+        """MISSING, COMPLETED (summary.yaml says completed: true) or UNFINISHED."""
+        if not self.path.exists():
+            return MISSING
+        summary = self.summary()
+        return COMPLETED if summary is not None and summary.get("completed") is True else UNFINISHED
+
+    # --- log segments ----------------------------------------------------------------------------------------
+    def log_segments(self) -> list[Path]:
+        """The log files of the run in the order they were written."""
+        first = self.path / f"{LOG_STEM}.mcap"
+        rest = sorted(self.path.glob(f"{LOG_STEM}-*.mcap"), key=lambda p: int(p.stem.rsplit("-", 1)[1]))
+        return ([first] if first.exists() else []) + rest
+
+    def next_log_segment(self) -> Path:
+        """Where a (resumed) run writes its log next."""
+        segments = self.log_segments()
+        return self.path / (f"{LOG_STEM}-{len(segments) + 1}.mcap" if segments else f"{LOG_STEM}.mcap")
+
+    def experiences(self) -> list[dict[str, Any]]:
+        """Every experience of the run over all its log segments, as musel_ros.log.reader rows; rows of an earlier
+        segment from the first iteration of a later one on (an unfinished batch) are superseded."""
+        rows: list[dict[str, Any]] = []
+        for path in self.log_segments():
+            segment = experiences_table(read_log(path, topics=[EXPERIENCE_TOPIC]))
+            if segment:
+                first = segment[0]["iteration"]
+                rows = [r for r in rows if r["iteration"] < first]
+            rows.extend(segment)
+        return rows
+
+    def messages(self, topic: str) -> list[Any]:
+        """The decoded messages of one topic over all log segments, in the order they were written."""
+        return [msg for path in self.log_segments() for msg in read_log(path, topics=[topic]).on(topic)]
+
+    # --- metrics ---------------------------------------------------------------------------------------------
+    def start_metrics(self) -> None:
+        """An empty metrics.csv with its header."""
+        with open(self.path / METRICS, "w", newline="") as f:
+            csv.writer(f).writerow(METRICS_COLUMNS)
+
+    def append_metrics(self, record: EvaluationRecord, elapsed_s: float) -> None:
+        with open(self.path / METRICS, "a", newline="") as f:
+            csv.writer(f).writerow([record.iteration, record.n_train, record.n_test, record.rmse,
+                                    *record.rmse_per_output, round(elapsed_s, 3)])
+
+    def evaluations(self) -> list[EvaluationRecord]:
+        """The evaluations of metrics.csv (empty when there is none)."""
+        try:
+            with open(self.path / METRICS, newline="") as f:
+                rows = list(csv.DictReader(f))
+        except FileNotFoundError:
+            return []
+        return [EvaluationRecord(int(r["iteration"]), int(r["n_train"]), int(r["n_test"]), float(r["rmse"]),
+                                 np.array([float(r["rmse_dx"]), float(r["rmse_dy"])])) for r in rows]
+
+    def metrics(self) -> tuple[np.ndarray, np.ndarray]:
+        """(iterations, rmse [m]) of metrics.csv."""
+        evaluations = self.evaluations()
+        return (np.array([e.iteration for e in evaluations], dtype=int),
+                np.array([e.rmse for e in evaluations], dtype=float))
+
+
+def default_run_id(task: str, strategy: str, seed: int) -> str:
+    return f"{time.strftime('%Y%m%d-%H%M%S')}-{task}-{strategy}-s{seed}"

@@ -1,0 +1,73 @@
+"""The musel_ros core called directly: the same steps the nodes perform, in the same order, without ROS."""
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from musel_ros.model.config import ModelConfig
+from musel_ros.model.effect_model import EffectModel
+from musel_ros.records import SelectionRecord, TrainingRecord
+from musel_ros.run.backend import Sink
+from musel_ros.selection import LearningProgressConfig, Selector, learning_progress_record
+from musel_ros.settings import to_dict
+from musel_ros.world.config import WorldConfig
+from musel_ros.world.push import PushWorld
+
+
+class InProcessBackend:
+    """A Backend (musel_ros.run.backend) whose world, model and selector live in this process.
+
+    The selection drives musel_ros.selection.Selector's two phases exactly as the selector node does: learner
+    errors -> begin (LP update, candidates) -> sigma -> finish."""
+
+    def __init__(self, world: WorldConfig, model: ModelConfig = ModelConfig(),
+                 progress: LearningProgressConfig = LearningProgressConfig(), sink: Sink | None = None):
+        self.world = PushWorld(world)
+        self.task_space = self.world.task_space
+        self.world_hash = world.config_hash()
+        self.model_config, self.progress_config = model, progress
+        self.sink = sink or (lambda record: None)
+        self.reset(model.seed)
+
+    def close(self):
+        self.world.close()
+
+    def configuration(self) -> dict:
+        return {"model": to_dict(self.model_config), "learning_progress": to_dict(self.progress_config)}
+
+    def attach(self, writer) -> None:
+        self.sink = writer
+
+    def wait_until_ready(self, timeout: float) -> None:
+        """Everything is in this process: always ready."""
+
+    def reset(self, seed: int) -> None:
+        self.model = EffectModel(self.task_space, dataclasses.replace(self.model_config, seed=seed))
+        self.selector = Selector(self.task_space, self.progress_config)
+        self.rounds = 0
+
+    def push(self, raw):
+        outcomes = self.world.push_batch(raw)
+        return np.array([o.effect for o in outcomes]), np.array([o.settled for o in outcomes])
+
+    def add(self, raw, effects):
+        self.model.add(raw, effects)
+
+    def train(self) -> TrainingRecord:
+        result = self.model.train_round()
+        self.rounds += 1
+        return TrainingRecord(self.rounds, self.model.n_samples, result.samples_trained, result.loss,
+                              result.wall_time, result.incident)
+
+    def select(self, strategy, m_cand, k, seed) -> SelectionRecord:
+        pending = self.selector.begin(strategy, m_cand, k, seed, self.rounds, self.model.inputs,
+                                      self.model.training_errors())
+        if pending.lp_updated:
+            self.sink(learning_progress_record(self.selector))
+        selection, _ = self.selector.finish(pending, self.model.predict(pending.candidates).sigma)
+        return SelectionRecord(pending.candidates[selection.picks], selection.pick_sigma,
+                               selection.pick_min_distance, selection.pick_learning_progress, selection.pick_utility)
+
+    def predict_mean(self, raw):
+        return self.model.predict(raw).mean

@@ -1,0 +1,87 @@
+"""Algorithm 1 of the paper (active learning with MUSEL), independent of where its parts run.
+
+`run_loop` drives a Backend (musel_ros.run.backend): m_init random experiences, then n_iter iterations of
+train -> select -> push -> add, evaluating the test RMSE every eval_every iterations. Every record goes to a sink
+(the run writer: MCAP log, metrics, live topics) as soon as it exists.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from tqdm import tqdm
+
+from musel_ros.records import EvaluationRecord, ExperienceRecord
+from musel_ros.run.backend import INIT_STREAM, SELECT_STREAM, Backend, Sink, stream_seed
+from musel_ros.run.config import RunConfig
+from musel_ros.world.test_grid import TestGrid
+
+INIT_STRATEGY = "init"      # strategy name of the m_init random experiences
+
+
+def evaluate(backend: Backend, grid: TestGrid, iteration: int, n_train: int) -> EvaluationRecord:
+    """RMSE over every test point and both effect components (Sec. 4.1)."""
+    error = backend.predict_mean(grid.inputs) - grid.effects
+    return EvaluationRecord(iteration, n_train, len(grid.inputs), float(np.sqrt(np.mean(error ** 2))),
+                            np.sqrt(np.mean(error ** 2, axis=0)))
+
+
+def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, progress: bool = True,
+             resume=None) -> int:
+    """Algorithm 1. Every record goes to sink as soon as it exists; returns the number of experiences.
+
+    With resume (a musel_ros.run.resume.Resumption, after `replay`), the loop continues after resume.iteration
+    instead of starting over.
+    A KeyboardInterrupt propagates after the records so far were handed to the sink."""
+    space = backend.task_space
+    if resume is None:
+        n_experiences, first = initial_experiences(backend, config, sink), 1
+    else:
+        n_experiences, first = resume.experiences, resume.iteration + 1
+    latest_rmse = np.nan
+    bar = tqdm(total=config.n_iter, initial=first - 1, desc=f"{config.task} {config.strategy} seed {config.seed}",
+               unit="it", disable=not progress, smoothing=0.05)
+    for iteration in range(first, config.n_iter + 1):
+        t0 = time.perf_counter()
+        status = backend.train()
+        t1 = time.perf_counter()
+        chosen = backend.select(config.strategy, config.m_cand, config.k,
+                                stream_seed(config.seed, SELECT_STREAM, iteration))
+        t2 = time.perf_counter()
+        effects, settled = backend.push(chosen.inputs)
+        t3 = time.perf_counter()
+        backend.add(chosen.inputs, effects)
+        sink(status)
+        for j, (raw, effect) in enumerate(zip(chosen.inputs, effects)):
+            sink(ExperienceRecord(iteration, config.strategy, raw, space.encode(raw)[0], effect,
+                                  float(chosen.sigma[j]), float(chosen.min_distance[j]),
+                                  float(chosen.learning_progress[j]), float(chosen.utility[j]), bool(settled[j]),
+                                  t1 - t0, t2 - t1, (t3 - t2) / len(effects)))
+            n_experiences += 1
+        if status.incident:
+            bar.write(f"iteration {iteration}: {status.incident}")
+        if iteration % config.eval_every == 0 or iteration == config.n_iter:
+            evaluation = evaluate(backend, grid, iteration, n_experiences)
+            latest_rmse = evaluation.rmse
+            sink(evaluation)
+        bar.set_postfix(n=n_experiences, rmse_mm=f"{1e3 * latest_rmse:.2f}", refresh=False)
+        bar.update()
+    bar.close()
+    if config.n_iter == 0:
+        sink(evaluate(backend, grid, 0, n_experiences))
+    return n_experiences
+
+
+def initial_experiences(backend: Backend, config: RunConfig, sink: Sink) -> int:
+    """Algorithm 1, lines 1-3: a fresh model and m_init random experiences; returns how many."""
+    space = backend.task_space
+    backend.reset(config.seed)
+    init_inputs = space.sample(config.m_init, np.random.default_rng(stream_seed(config.seed, INIT_STREAM)))
+    started = time.perf_counter()
+    effects, settled = backend.push(init_inputs)
+    push_time = (time.perf_counter() - started) / len(init_inputs)
+    backend.add(init_inputs, effects)
+    for raw, effect, ok in zip(init_inputs, effects, settled):
+        sink(ExperienceRecord(0, INIT_STRATEGY, raw, space.encode(raw)[0], effect, np.nan, np.nan, np.nan, np.nan,
+                              bool(ok), 0.0, 0.0, push_time))
+    return len(init_inputs)

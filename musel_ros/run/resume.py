@@ -1,0 +1,87 @@
+"""Resume a run from its log: rebuild the learner's and selector's state by replaying the logged experiences.
+
+Used by `musel-run --resume` (a stopped or killed run) and after a node of the graph went away (reconnect).
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from tqdm import tqdm
+
+from musel_ros.run.backend import SELECT_STREAM, Backend, ServiceError, stream_seed
+from musel_ros.run.config import RunConfig
+
+RECONNECT_PAUSE = 1.0  # [s] between attempts to rebuild the state in a graph that is coming back
+
+
+@dataclass(frozen=True)
+class Resumption:
+    """Where a resumed run picks up: the last complete iteration and the experiences logged up to it."""
+
+    iteration: int
+    experiences: int
+
+
+class ReplayMismatch(RuntimeError):
+    """A replayed selection differs from the logged one: the log is not from this configuration or code."""
+
+
+def logged_iterations(rows: list[dict], m_init: int, k: int) -> dict[int, tuple[np.ndarray, np.ndarray]]:
+    """Experience rows (run log order) -> iteration -> (inputs, effects) for the complete iterations 0..J.
+
+    Iteration 0 is complete with m_init experiences, the others with k; everything after the first incomplete
+    or missing iteration is dropped (it is redone on resume)."""
+    by_iteration: dict[int, list[dict]] = {}
+    for row in rows:
+        by_iteration.setdefault(int(row["iteration"]), []).append(row)
+    logged = {}
+    for iteration in range(len(by_iteration)):
+        group = by_iteration.get(iteration, [])
+        if len(group) != (m_init if iteration == 0 else k):
+            break
+        logged[iteration] = (np.array([[r["alpha"], r["pos_x"], r["pos_y"]] for r in group]),
+                             np.array([[r["effect_dx"], r["effect_dy"]] for r in group]))
+    return logged
+
+
+def replay(backend: Backend, config: RunConfig, logged: dict[int, tuple[np.ndarray, np.ndarray]],
+           progress: bool = True) -> Resumption:
+    """Rebuild the learner's and selector's state from logged experiences by redoing the run without pushing.
+
+    logged maps iteration -> (inputs k x 3, effects k x 2) for iterations 0..J (0: the m_init random ones). Every
+    training round and selection is repeated in the original order (training and selection are deterministic), so
+    the state after the replay equals the one the interrupted run had; each replayed selection is checked against
+    the logged inputs. Pushes are not repeated: their effects come from the log."""
+    backend.reset(config.seed)
+    inputs, effects = logged[0]
+    backend.add(inputs, effects)
+    count = len(inputs)
+    last = max(logged)
+    for iteration in tqdm(range(1, last + 1), desc="replaying the log", unit="it", disable=not progress):
+        backend.train()
+        chosen = backend.select(config.strategy, config.m_cand, config.k,
+                                stream_seed(config.seed, SELECT_STREAM, iteration))
+        inputs, effects = logged[iteration]
+        if not np.array_equal(chosen.inputs, inputs):
+            raise ReplayMismatch(f"iteration {iteration}: the replay selects {chosen.inputs.tolist()}, the log "
+                                 f"holds {inputs.tolist()}; was the run made with other settings or code?")
+        backend.add(inputs, effects)
+        count += len(inputs)
+    return Resumption(last, count)
+
+
+def rebuild(backend: Backend, config: RunConfig, logged: dict, timeout: float, progress: bool = True):
+    """After a node went away: wait for the graph, then replay the log into it, retrying while nodes are still
+    coming up (a dead node can look available until DDS drops it), for at most `timeout` seconds. Returns the
+    Resumption, or None when nothing was logged yet (the run starts over)."""
+    deadline = time.monotonic() + timeout
+    while True:
+        try:
+            backend.wait_until_ready(max(deadline - time.monotonic(), 0.0))
+            return replay(backend, config, logged, progress=progress) if logged else None
+        except ServiceError as exc:
+            if not exc.unavailable or time.monotonic() > deadline:
+                raise
+            time.sleep(RECONNECT_PAUSE)

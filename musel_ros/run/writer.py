@@ -1,0 +1,79 @@
+"""RunWriter: the loop's sink. Every record goes into the run's MCAP log (and onto its live topic, where the
+backend has live topics), every evaluation into metrics.csv; closing draws rmse.png.
+
+Records become ROS messages through a codec the caller passes (musel_ros.ros.convert.RecordCodec), so this module
+needs no ROS."""
+from __future__ import annotations
+
+import time
+from typing import Any, Callable, NamedTuple, Protocol
+
+from musel_ros.log.writer import McapWriter
+from musel_ros.names import EXPERIENCE_TOPIC
+from musel_ros.records import EvaluationRecord, LearningProgressRecord
+from musel_ros.run.folder import RunFolder
+
+
+class Encoded(NamedTuple):
+    topic: str
+    message: Any
+
+
+class Codec(Protocol):
+    def encode(self, record) -> Encoded: ...        # a run record as (topic, ROS message)
+    def serialize(self, message) -> bytes: ...     # CDR bytes of a ROS message
+
+
+class RunWriter:
+    """Args:
+        folder: the run folder.  record: the run's configuration (the log's run_config metadata).
+        codec: records -> messages -> CDR.  lp_log_every: log every n-th LP snapshot (by training round).
+        resumed: continue the folder: the log goes to the next segment, metrics.csv is appended to."""
+
+    def __init__(self, folder: RunFolder, record: dict, codec: Codec, lp_log_every: int = 1, resumed: bool = False):
+        self.folder, self.codec, self.started = folder, codec, time.monotonic()
+        self.log = McapWriter(folder.next_log_segment(), record, serialize=codec.serialize)
+        if resumed:
+            self.evaluations: list[EvaluationRecord] = folder.evaluations()
+        else:
+            self.evaluations = []
+            folder.start_metrics()
+        self.publish: Callable[[str, Any], None] | None = None  # set by a backend with live topics
+        self.experiences = 0
+        self.lp_log_every = lp_log_every
+
+    def __call__(self, record):
+        if isinstance(record, LearningProgressRecord) and record.round % self.lp_log_every:
+            return
+        topic, message = self.codec.encode(record)
+        self.log.write(topic, message)
+        if topic == EXPERIENCE_TOPIC:
+            self.experiences += 1
+        if self.publish is not None:
+            self.publish(topic, message)
+        if isinstance(record, EvaluationRecord):
+            self.evaluations.append(record)
+            self.folder.append_metrics(record, time.monotonic() - self.started)
+            self.log.flush()
+
+    def close(self):
+        self.log.close()
+        if self.evaluations:
+            plot_rmse(self.evaluations, self.folder.name, self.folder.rmse_plot)
+
+
+def plot_rmse(evaluations: list[EvaluationRecord], title: str, path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot([e.iteration for e in evaluations], [1e3 * e.rmse for e in evaluations], "o-")
+    ax.set_xlabel("iteration")
+    ax.set_ylabel("test RMSE [mm]")
+    ax.set_title(title, fontsize=9)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -1,0 +1,148 @@
+"""Aggregation of a study: ``summary.csv`` (test RMSE mean, SEM, std per task x strategy x checkpoint iteration,
+with n_seeds) and ``auc.csv`` (RMSE-AUC per task x strategy: trapezoid area under RMSE [m] vs iteration over each
+run's checkpoints, mean and SEM over seeds). SEM = sample std (ddof=1) / sqrt(n), NaN for n = 1. Only completed
+runs count."""
+from __future__ import annotations
+
+import csv
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Sequence
+
+import numpy as np
+import yaml
+
+from musel_ros.run.folder import COMPLETED, RunFolder
+from musel_ros.settings import from_dict, to_dict
+from musel_ros.strategies import STRATEGIES
+from musel_ros.study import StudyError
+from musel_ros.world.config import TASKS, WorldConfig
+
+RUNS_DIR = "runs"
+SUMMARY_CSV, AUC_CSV = "summary.csv", "auc.csv"
+
+
+@dataclass(frozen=True)
+class RunInfo:
+    """A completed run of a study folder."""
+
+    run_id: str
+    path: Path
+    task: str
+    strategy: str
+    seed: int
+    n_iter: int
+    k: int
+    world: dict
+
+    def world_config(self) -> WorldConfig:
+        return from_dict(WorldConfig, self.world)
+
+    def metrics(self) -> tuple[np.ndarray, np.ndarray]:
+        """(iterations, rmse [m]) of the run's evaluations."""
+        return RunFolder(self.path).metrics()
+
+
+def require_study(study_dir: Path) -> Path:
+    study_dir = Path(study_dir)
+    if not (study_dir / RUNS_DIR).is_dir():
+        raise StudyError(f"no study at {study_dir} (no {RUNS_DIR}/ folder in it)")
+    return study_dir
+
+
+def discover_runs(study_dir: Path) -> tuple[list[RunInfo], list[str]]:
+    """(completed runs sorted by task, strategy, seed; names of run folders that are not completed)."""
+    study_dir = require_study(study_dir)
+    runs, unfinished = [], []
+    for path in sorted(p for p in (study_dir / RUNS_DIR).iterdir() if p.is_dir()):
+        folder = RunFolder(path)
+        if folder.status() != COMPLETED:
+            unfinished.append(path.name)
+            continue
+        try:
+            record = folder.config()
+            run = record["run"]
+            runs.append(RunInfo(path.name, path, run["task"], run["strategy"], int(run["seed"]), int(run["n_iter"]),
+                                int(run.get("k", 1)), record.get("world") or to_dict(WorldConfig(task=run["task"]))))
+        except (OSError, yaml.YAMLError, ValueError, KeyError, TypeError):
+            unfinished.append(path.name)
+    order = {name: i for i, name in enumerate(STRATEGIES)}
+    runs.sort(key=lambda r: (TASKS.index(r.task) if r.task in TASKS else 99, order.get(r.strategy, 99), r.seed))
+    return runs, unfinished
+
+
+def mean_sem(values: Sequence[float]) -> tuple[float, float, float]:
+    """(mean, SEM, std) with the sample std (ddof=1); SEM and std are NaN for a single value."""
+    values = np.asarray(values, dtype=float)
+    if len(values) == 0:
+        return math.nan, math.nan, math.nan
+    if len(values) == 1:
+        return float(values[0]), math.nan, math.nan
+    std = float(np.std(values, ddof=1))
+    return float(np.mean(values)), std / math.sqrt(len(values)), std
+
+
+def rmse_auc(iterations: np.ndarray, rmse: np.ndarray) -> float:
+    """Trapezoid area under RMSE [m] vs iteration over the run's checkpoints [m x iterations]."""
+    return float(np.trapezoid(rmse, iterations)) if len(rmse) > 1 else 0.0
+
+
+def _groups(runs: Sequence[RunInfo]) -> dict[tuple[str, str], list[RunInfo]]:
+    groups: dict[tuple[str, str], list[RunInfo]] = {}
+    for run in runs:
+        groups.setdefault((run.task, run.strategy), []).append(run)
+    return groups
+
+
+SUMMARY_COLUMNS = ("task", "strategy", "iteration", "n_seeds", "rmse_mean", "rmse_sem", "rmse_std")
+AUC_COLUMNS = ("task", "strategy", "n_seeds", "iteration_first", "iteration_last", "auc_mean", "auc_sem", "auc_std")
+
+
+def summarize(runs: Sequence[RunInfo]) -> tuple[list[dict], list[dict]]:
+    """(summary rows, AUC rows) with SUMMARY_COLUMNS and AUC_COLUMNS; RMSE in m, AUC in m x iterations."""
+    summary, aucs = [], []
+    for (task, strategy), group in _groups(runs).items():
+        per_iteration: dict[int, list[float]] = {}
+        areas, firsts, lasts = [], [], []
+        for run in group:
+            iterations, rmse = run.metrics()
+            for i, value in zip(iterations, rmse):
+                per_iteration.setdefault(int(i), []).append(float(value))
+            areas.append(rmse_auc(iterations, rmse))
+            firsts.append(int(iterations[0]) if len(iterations) else 0)
+            lasts.append(int(iterations[-1]) if len(iterations) else 0)
+        for iteration in sorted(per_iteration):
+            mean, sem, std = mean_sem(per_iteration[iteration])
+            summary.append({"task": task, "strategy": strategy, "iteration": iteration,
+                            "n_seeds": len(per_iteration[iteration]), "rmse_mean": mean, "rmse_sem": sem,
+                            "rmse_std": std})
+        mean, sem, std = mean_sem(areas)
+        aucs.append({"task": task, "strategy": strategy, "n_seeds": len(group), "iteration_first": min(firsts),
+                     "iteration_last": max(lasts), "auc_mean": mean, "auc_sem": sem, "auc_std": std})
+    return summary, aucs
+
+
+def write_csv(path: Path, rows: Sequence[dict], columns: Sequence[str]) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(columns))
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({c: row[c] for c in columns})
+    return path
+
+
+def aggregate(study_dir: Path, out: Callable[[str], None] = print) -> tuple[Path, Path]:
+    """Write summary.csv and auc.csv of a study folder; returns their paths."""
+    study_dir = require_study(study_dir)
+    runs, unfinished = discover_runs(study_dir)
+    if not runs:
+        raise StudyError(f"no completed runs in {study_dir / RUNS_DIR}")
+    if unfinished:
+        out(f"aggregate: {len(unfinished)} run folders not completed, left out: {', '.join(unfinished)}")
+    summary, aucs = summarize(runs)
+    paths = (write_csv(study_dir / SUMMARY_CSV, summary, SUMMARY_COLUMNS),
+             write_csv(study_dir / AUC_CSV, aucs, AUC_COLUMNS))
+    out(f"aggregate: {len(runs)} runs in {len(aucs)} task x strategy groups -> {paths[0]}, {paths[1]}")
+    return paths

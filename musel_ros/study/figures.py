@@ -1,0 +1,225 @@
+"""The paper's figures from a study folder: RMSE curves (Fig. 3 left/right, Fig. 5), sampling histograms
+(Fig. 4), boundary counts (Table 1) and LP profiles (Fig. 2), each PNG with the CSV of its numbers next to it."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Callable, Sequence
+
+import numpy as np
+
+from musel_ros.study import StudyError
+from musel_ros.study.aggregate import RUNS_DIR, RunInfo, discover_runs, require_study, summarize, write_csv
+from musel_ros.study.analysis import (BOUNDARY_BAND_M, BOUNDARY_COLUMNS, BOUNDARY_STRATEGIES, HISTOGRAM_BINS,
+                                      LP_BINS_PER_AXIS, LP_PROFILE_COLUMNS, LP_PROFILE_REGIONS, boundary_counts,
+                                      lp_profiles, lp_region_bounds, sampling_histogram)
+from musel_ros.world.config import TASKS
+
+FIGURES_DIR = "figures"
+SINGLE_MEASURE = ("random", "sigma", "lp", "md", "musel")          # Fig. 3 left
+ABLATIONS = ("musel-no-sigma", "musel-no-lp", "musel-no-md", "musel")  # Fig. 3 right
+TWO_SPHERE_COMPARISON = ("random", "md", "musel")                    # Fig. 5
+HISTOGRAM_STRATEGIES = ("random", "musel")                           # Fig. 4
+LP_PROFILE_STRATEGY = "lp"
+COLORS = {"musel": "black", "random": "tab:gray", "sigma": "tab:red", "lp": "tab:green", "md": "tab:blue",
+          "musel-no-sigma": "tab:orange", "musel-no-lp": "tab:purple", "musel-no-md": "tab:cyan"}
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _rmse_panel(study_dir: Path, summary: list[dict], task: str, strategies: Sequence[str], stem: str, title: str,
+                out) -> Path | None:
+    present = [s for s in strategies if any(r["task"] == task and r["strategy"] == s for r in summary)]
+    missing = [s for s in strategies if s not in present]
+    if not present:
+        out(f"figures: {stem} skipped: no {task} runs of {', '.join(strategies)}")
+        return None
+    if missing:
+        out(f"figures: {stem}: {', '.join(missing)} missing on {task}, plotted without")
+    plt = _pyplot()
+    rows = [dict(r, rmse_mean_mm=1e3 * r["rmse_mean"], rmse_sem_mm=1e3 * r["rmse_sem"])
+            for s in present for r in summary if r["task"] == task and r["strategy"] == s]
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for s in present:
+        mine = [r for r in rows if r["strategy"] == s]
+        n = max(r["n_seeds"] for r in mine)
+        sem = np.nan_to_num([r["rmse_sem_mm"] for r in mine])
+        ax.errorbar([r["iteration"] for r in mine], [r["rmse_mean_mm"] for r in mine], yerr=sem, label=f"{s} (n={n})",
+                    color=COLORS.get(s), marker="o", ms=2.5, lw=1.2, capsize=2, elinewidth=0.8)
+    ax.set_xlabel("iteration")
+    ax.set_ylabel("test RMSE [mm] (mean ± SEM over seeds)")
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = study_dir / FIGURES_DIR / f"{stem}.png"
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    write_csv(path.with_suffix(".csv"), rows, ("task", "strategy", "iteration", "n_seeds", "rmse_mean_mm",
+                                               "rmse_sem_mm"))
+    return path
+
+
+def _histogram_figure(study_dir: Path, runs: Sequence[RunInfo], out) -> Path | None:
+    task, stem = "one_sphere", "sampling_histogram_one_sphere"
+    groups = {s: [r for r in runs if r.task == task and r.strategy == s] for s in HISTOGRAM_STRATEGIES}
+    missing = [s for s, g in groups.items() if not g]
+    if missing:
+        out(f"figures: {stem} skipped: no {task} runs of {', '.join(missing)}")
+        return None
+    from matplotlib.colors import LogNorm
+
+    plt = _pyplot()
+    space = groups[HISTOGRAM_STRATEGIES[0]][0].world_config().task_space()
+    histograms = {s: sampling_histogram(g) for s, g in groups.items()}
+    positive = np.concatenate([h[0][h[0] > 0] for h in histograms.values()])
+    norm = LogNorm(vmin=positive.min(), vmax=positive.max())
+    cmap = plt.get_cmap("viridis").with_extremes(bad="black")
+    x0, x1, y0, y1 = space.bounds
+    fig, axes = plt.subplots(1, len(groups), figsize=(5.2 * len(groups), 5.0), squeeze=False)
+    rows = []
+    for ax, (s, (h, xe, ye)) in zip(axes[0], histograms.items()):
+        image = ax.pcolormesh(xe, ye, np.ma.masked_equal(h, 0).T, norm=norm, cmap=cmap, shading="flat")
+        for x in np.linspace(x0, x1, LP_BINS_PER_AXIS + 1):
+            ax.axvline(x, color="white", lw=0.8)
+        for y in np.linspace(y0, y1, LP_BINS_PER_AXIS + 1):
+            ax.axhline(y, color="white", lw=0.8)
+        polygon = np.vstack([space.polygon, space.polygon[:1]])
+        ax.plot(polygon[:, 0], polygon[:, 1], color="tab:red", lw=1.0, ls="--")
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+        ax.set_aspect("equal")
+        ax.set_xlabel("pos_x [m]")
+        ax.set_ylabel("pos_y [m]")
+        ax.set_title(f"{s}: {len(groups[s])} seeds, iterations >= 1", fontsize=10)
+        for i in range(len(xe) - 1):
+            for j in range(len(ye) - 1):
+                rows.append({"strategy": s, "x_low": xe[i], "x_high": xe[i + 1], "y_low": ye[j], "y_high": ye[j + 1],
+                             "fraction": h[i, j]})
+    fig.colorbar(image, ax=axes[0].tolist(), shrink=0.8, label="share of selected samples (log)")
+    fig.suptitle(f"{task}: sampling histogram {HISTOGRAM_BINS}x{HISTOGRAM_BINS}; white: LP regions "
+                 f"({LP_BINS_PER_AXIS} per axis); red dashed: allowed region", fontsize=9)
+    path = study_dir / FIGURES_DIR / f"{stem}.png"
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    write_csv(path.with_suffix(".csv"), rows, ("strategy", "x_low", "x_high", "y_low", "y_high", "fraction"))
+    return path
+
+
+def _boundary_figure(study_dir: Path, runs: Sequence[RunInfo], out, band: float = BOUNDARY_BAND_M) -> Path | None:
+    stem = "boundary_counts"
+    rows = boundary_counts(runs, band=band)
+    if not rows:
+        out(f"figures: {stem} skipped: no runs of {', '.join(BOUNDARY_STRATEGIES)}")
+        return None
+    plt = _pyplot()
+    tasks = [t for t in TASKS if any(r["task"] == t for r in rows)]
+    fig, axes = plt.subplots(1, len(tasks), figsize=(6.0 * len(tasks), 4.0), squeeze=False)
+    for ax, task in zip(axes[0], tasks):
+        mine = [r for r in rows if r["task"] == task]
+        checkpoints = sorted({r["iteration"] for r in mine})
+        strategies = [s for s in BOUNDARY_STRATEGIES if any(r["strategy"] == s for r in mine)]
+        width = 0.8 / len(strategies)
+        x = np.arange(len(checkpoints))
+        for j, s in enumerate(strategies):
+            by = {r["iteration"]: r for r in mine if r["strategy"] == s}
+            missing = {"count_mean": math.nan, "count_sem": math.nan}
+            ax.bar(x + (j - (len(strategies) - 1) / 2) * width,
+                   [by.get(c, missing)["count_mean"] for c in checkpoints], width,
+                   yerr=np.nan_to_num([by.get(c, missing)["count_sem"] for c in checkpoints]), capsize=2,
+                   color=COLORS.get(s), label=f"{s} (n={max(r['n_seeds'] for r in by.values())})")
+        uniform = {r["iteration"]: r["uniform_expected"] for r in mine}
+        ax.plot(x, [uniform[c] for c in checkpoints], "k_", ms=18, mew=1.5, label="uniform expectation")
+        ax.set_xticks(x, [str(c) for c in checkpoints])
+        ax.set_xlabel("iteration")
+        ax.set_ylabel(f"selected samples within {1e3 * band:.0f} mm of the region edge")
+        ax.set_title(task, fontsize=10)
+        ax.grid(alpha=0.3, axis="y")
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = study_dir / FIGURES_DIR / f"{stem}.png"
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    write_csv(path.with_suffix(".csv"), rows, BOUNDARY_COLUMNS)
+    return path
+
+
+def _lp_figure(study_dir: Path, runs: Sequence[RunInfo], out) -> Path | None:
+    task, stem = "one_sphere", "lp_profiles_one_sphere"
+    group = [r for r in runs if r.task == task and r.strategy == LP_PROFILE_STRATEGY]
+    if not group:
+        out(f"figures: {stem} skipped: no {task} runs of {LP_PROFILE_STRATEGY}")
+        return None
+    rows = lp_profiles(group)
+    if not rows:
+        out(f"figures: {stem} skipped: the {LP_PROFILE_STRATEGY} runs logged no LP snapshots")
+        return None
+    plt = _pyplot()
+    space = group[0].world_config().task_space()
+    fig, axes = plt.subplots(1, 2, figsize=(12.0, 4.4))
+    seeds = sorted({r["seed"] for r in rows})
+    for color, (name, region) in zip(("tab:blue", "tab:orange", "tab:green", "tab:red"), LP_PROFILE_REGIONS.items()):
+        b = lp_region_bounds(space, region)
+        label = (f"{name} {region}: alpha [{math.degrees(b[0, 0]):.1f}, {math.degrees(b[0, 1]):.1f}] deg, "
+                 f"x [{b[1, 0]:.3f}, {b[1, 1]:.3f}), y [{b[2, 0]:.3f}, {b[2, 1]:.3f}) m")
+        series = {}
+        for seed in seeds:
+            mine = [r for r in rows if r["region"] == name and r["seed"] == seed]
+            series[seed] = {r["iteration"]: r["learning_progress"] for r in mine}
+        common = sorted(set.intersection(*(set(v) for v in series.values())))
+        for ax in axes:
+            for values in series.values():
+                ax.plot(list(values), list(values.values()), color=color, lw=0.6, alpha=0.45)
+            ax.plot(common, [np.mean([v[i] for v in series.values()]) for i in common], color=color, lw=2.0,
+                    label=label)
+    axes[1].set_yscale("log")
+    for ax, scale in zip(axes, ("linear", "log")):
+        ax.set_xlabel("iteration (training round of the snapshot)")
+        ax.set_ylabel(f"learning progress LP ({scale} scale)")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    fig.suptitle(f"{task}, strategy {LP_PROFILE_STRATEGY}: LP of two regions, thin lines one per seed "
+                 f"({len(group)}), thick their mean", fontsize=9)
+    fig.tight_layout()
+    path = study_dir / FIGURES_DIR / f"{stem}.png"
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    write_csv(path.with_suffix(".csv"), rows, LP_PROFILE_COLUMNS)
+    return path
+
+
+def make_figures(study_dir: Path, out: Callable[[str], None] = print, band: float = BOUNDARY_BAND_M) -> list[Path]:
+    """Every figure the study's runs allow, into <study>/figures/ (PNG + CSV each); returns the PNG paths.
+
+    band: width [m] of the boundary band of the boundary counts."""
+    if not band > 0:
+        raise StudyError(f"the boundary band must be positive, got {band}")
+    study_dir = require_study(study_dir)
+    runs, unfinished = discover_runs(study_dir)
+    if not runs:
+        raise StudyError(f"no completed runs in {study_dir / RUNS_DIR}")
+    if unfinished:
+        out(f"figures: {len(unfinished)} run folders not completed, left out: {', '.join(unfinished)}")
+    (study_dir / FIGURES_DIR).mkdir(parents=True, exist_ok=True)
+    summary, _ = summarize(runs)
+    made = [
+        _rmse_panel(study_dir, summary, "one_sphere", SINGLE_MEASURE, "rmse_one_sphere_single",
+                    "one sphere: single-measure strategies vs MUSEL (Fig. 3 left)", out),
+        _rmse_panel(study_dir, summary, "one_sphere", ABLATIONS, "rmse_one_sphere_ablations",
+                    "one sphere: MUSEL ablations (Fig. 3 right)", out),
+        _rmse_panel(study_dir, summary, "two_sphere", TWO_SPHERE_COMPARISON, "rmse_two_sphere",
+                    "two spheres: MUSEL vs MD and random (Fig. 5)", out),
+        _histogram_figure(study_dir, runs, out),
+        _boundary_figure(study_dir, runs, out, band),
+        _lp_figure(study_dir, runs, out),
+    ]
+    made = [p for p in made if p is not None]
+    out(f"figures: {len(made)} figures in {study_dir / FIGURES_DIR}: {', '.join(p.name for p in made)}")
+    return made

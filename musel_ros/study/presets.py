@@ -1,0 +1,139 @@
+"""Study presets (paper Sec. 4.1): which tasks x strategies x seeds to run, for how many iterations, on which test
+grid; `customize` overrides any of it (the CLI's --tasks --strategies --seeds --n-iter --eval-every --grid)."""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from typing import Callable, Sequence
+
+from musel_ros.run.config import RunConfig
+from musel_ros.strategies import STRATEGIES
+from musel_ros.study import StudyError
+from musel_ros.world.config import TASKS
+
+
+@dataclass(frozen=True)
+class Preset:
+    """What a study runs: plan[task][strategy] = number of seeds (seeds 0..n-1), shared run settings.
+
+    grid: test-grid points per axis (alpha x y) for every task; () = the paper's grid of each task.
+    """
+
+    name: str
+    plan: dict
+    n_iter: int
+    eval_every: int
+    grid: tuple[int, ...] = ()
+    lp_log_every: int = 10
+    description: str = ""
+
+    def runs(self) -> list[RunConfig]:
+        """One RunConfig per run, in plan order (tasks, then strategies, then seeds)."""
+        configs = []
+        for task, strategies in self.plan.items():
+            for strategy, n_seeds in strategies.items():
+                for seed in range(n_seeds):
+                    configs.append(run_config(self, task, strategy, seed))
+        return configs
+
+    def to_dict(self) -> dict:
+        return {"name": self.name, "description": self.description, "n_iter": self.n_iter,
+                "eval_every": self.eval_every, "grid": list(self.grid), "lp_log_every": self.lp_log_every,
+                "plan": {t: dict(s) for t, s in self.plan.items()}}
+
+
+def run_config(preset: Preset, task: str, strategy: str, seed: int) -> RunConfig:
+    try:
+        return RunConfig(task=task, strategy=strategy, seed=seed, n_iter=preset.n_iter,
+                         eval_every=preset.eval_every, grid=tuple(preset.grid), grid_workers=1,
+                         lp_log_every=preset.lp_log_every)
+    except ValueError as exc:
+        raise StudyError(str(exc)) from None
+
+
+def run_id(config: RunConfig) -> str:
+    return f"{config.task}-{config.strategy}-s{config.seed}"
+
+
+def preset_paper() -> Preset:
+    """The paper's study (Sec. 4.1): both tasks, all eight strategies, 10 seeds, 3000 iterations, paper grids.
+
+    160 runs. Estimate on this 2-core machine with 2 workers (cost model above): ~300 s a run side by side, about
+    6.8 h in all, plus ~3 min per paper test grid that is not cached yet.
+    """
+    return Preset("paper", {task: {s: 10 for s in STRATEGIES} for task in TASKS}, n_iter=3000, eval_every=100,
+                  description=_first_line(preset_paper))
+
+
+def preset_quick() -> Preset:
+    """The paper's comparisons in under an hour on this 2-core machine: 1000 iterations, eval every 50, paper grids.
+
+    one_sphere: random, md, musel x 5 seeds; sigma, lp, musel-no-sigma, musel-no-lp, musel-no-md x 3 seeds.
+    two_sphere: random, md, musel x 5 seeds. 45 runs.
+
+    Budget, with 2 workers (cost model above). Measured with OMP_NUM_THREADS=1: a 100-iteration one_sphere run
+    took 4.7 s of loop (push 34 ms, training 2-3 ms, selection 4 ms an iteration) + 3.7 s start, alone on one core;
+    a round's training time grows with the samples (25.6 ms at 1000, 45 ms from 2000 on, measured per round); a
+    1000-iteration run took 53 s alone (model: 56 s); two runs side by side each took 1.37x as long as one alone.
+    So ~77 s per one_sphere run and ~80 s per two_sphere run side by side: 45 runs / 2 workers = ~29 min, plus
+    ~3 min for the two_sphere paper grid (6900 pushes) when it is not cached (and ~3.5 min more for the one_sphere
+    grid, 9000 pushes): ~33 min, ~36 min with no grid cached. `study.py run --preset quick --dry-run` prints the
+    estimate for what is left to run.
+    """
+    core = ("random", "md", "musel")
+    others = ("sigma", "lp", "musel-no-sigma", "musel-no-lp", "musel-no-md")
+    one = {s: 5 for s in core}
+    one.update({s: 3 for s in others})
+    plan = {"one_sphere": {s: one[s] for s in STRATEGIES}, "two_sphere": {s: 5 for s in core}}
+    return Preset("quick", plan, n_iter=1000, eval_every=50, description=_first_line(preset_quick))
+
+
+PRESETS: dict[str, Callable[[], Preset]] = {"quick": preset_quick, "paper": preset_paper}
+
+
+def _first_line(fn) -> str:
+    return fn.__doc__.strip().splitlines()[0]
+
+
+def get_preset(name: str) -> Preset:
+    try:
+        return PRESETS[name]()
+    except KeyError:
+        raise StudyError(f"unknown preset {name!r}; valid: {', '.join(PRESETS)}") from None
+
+
+def customize(preset: Preset, tasks: Sequence[str] | None = None, strategies: Sequence[str] | None = None,
+              seeds: int | None = None, n_iter: int | None = None, eval_every: int | None = None,
+              grid: Sequence[int] | None = None, lp_log_every: int | None = None) -> Preset:
+    """The preset with overrides. tasks: run only these (a task not in the preset needs strategies); strategies:
+    every task runs exactly these (seeds as in the preset for that task and strategy, else its largest count);
+    seeds: every (task, strategy) runs seeds 0..seeds-1; the rest replace the shared settings."""
+    for task in tasks or ():
+        if task not in TASKS:
+            raise StudyError(f"unknown task {task!r}; valid: {', '.join(TASKS)}")
+    for strategy in strategies or ():
+        if strategy not in STRATEGIES:
+            raise StudyError(f"unknown strategy {strategy!r}; valid: {', '.join(STRATEGIES)}")
+    if seeds is not None and seeds < 1:
+        raise StudyError(f"seeds must be at least 1, got {seeds}")
+    default_seeds = max((n for s in preset.plan.values() for n in s.values()), default=1)
+    plan = {}
+    for task in (tasks or list(preset.plan)):
+        base = preset.plan.get(task)
+        if base is None and not strategies:
+            raise StudyError(f"task {task} is not in preset {preset.name}: name its strategies with --strategies")
+        base = base or {}
+        chosen = {s: base.get(s, default_seeds) for s in strategies} if strategies else dict(base)
+        if seeds is not None:
+            chosen = {s: seeds for s in chosen}
+        plan[task] = chosen
+    changed = dataclasses.replace(
+        preset, plan=plan,
+        n_iter=preset.n_iter if n_iter is None else n_iter,
+        eval_every=preset.eval_every if eval_every is None else eval_every,
+        grid=preset.grid if grid is None else tuple(grid),
+        lp_log_every=preset.lp_log_every if lp_log_every is None else lp_log_every)
+    if changed.n_iter < 1:
+        raise StudyError(f"n_iter must be at least 1, got {changed.n_iter}")
+    changed.runs()  # validates every run's settings
+    return changed

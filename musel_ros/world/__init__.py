@@ -1,0 +1,1 @@
+"""The push world: its settings (config, no pybullet), the pybullet scene, the push, and cached test grids."""

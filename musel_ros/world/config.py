@@ -1,0 +1,100 @@
+"""The push world's settings (paper Sec. 4.1, Fig. 2): everything that shapes an effect, and the task space it
+implies. No pybullet: the run configuration, the CLI and the study read this without loading the simulator.
+
+The table is confined by four walls and a diagonal wall across the (x_max, y_max) corner, which breaks the
+symmetry. push(alpha) at the sphere's initial position (x, y) moves the pusher to
+p_start = (x - r cos a, y - r sin a), strikes along the line to p_end = (x + r cos a, y + r sin a) (paper Eq. 9),
+withdraws, and waits until every sphere rests (musel_ros.world.push).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from musel_ros.settings import setting, settings_hash
+from musel_ros.task import TaskSpace
+
+SIM_VERSION = 1  # bump when a code change alters effects: it is part of the config hash that keys cached grids
+TASKS = ("one_sphere", "two_sphere")
+ARM_MODES = ("full", "fast")
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    """Everything that shapes an effect; its hash keys cached test grids. Lengths in m, times in s, angles in rad."""
+
+    task: str = setting("one_sphere", "one_sphere, or two_sphere (a second, fixed-start sphere moves under physics)")
+    arm_mode: str = setting("full", "full: IK every control step; fast: sparse IK and an arm-less settle phase")
+    # The arm reaches p_start and p_end with the tool pointing down at 0.36-0.80 m from its base (measured), so the
+    # arena sits in that band.
+    arena_x: tuple[float, float] = setting((0.34, 0.80), "x of the inner faces of the end walls [m]")
+    arena_y: tuple[float, float] = setting((-0.26, 0.26), "y of the inner faces of the side walls [m]")
+    diagonal_leg: float = setting(0.18, "length the diagonal wall cuts off both edges at the (x_max, y_max) corner [m]")
+    wall_height: float = setting(0.08, "wall height [m]")
+    wall_thickness: float = setting(0.02, "wall thickness [m]")
+    sphere_radius: float = setting(0.03, "radius of both spheres [m]")
+    sphere_mass: float = setting(0.1, "mass of each sphere [kg]")
+    second_sphere_xy: tuple[float, float] = setting((0.66, -0.06), "start of the second sphere (two_sphere) [m]")
+    pusher_radius: float = setting(0.012, "radius of the capsule pusher on the flange [m]")
+    pusher_length: float = setting(0.08, "length of the pusher's cylinder part [m]")
+    push_distance: float = setting(0.07, "r of Eq. 9: p_start/p_end = pos -/+ r (cos a, sin a) [m]")
+    wall_clearance: float = setting(0.01, "gap kept between the pusher's sweep and any wall or the second sphere [m]")
+    alpha_range: tuple[float, float] = setting((-math.pi / 3, math.pi / 3), "push angle range [rad]")
+    time_step: float = setting(1.0 / 240.0, "physics time step [s]")
+    solver_iterations: int = setting(50, "constraint solver iterations per step")
+    lateral_friction: float = setting(0.3, "sliding friction of table, walls, spheres and pusher")
+    rolling_friction: float = setting(2e-3, "rolling friction of the spheres (without it they roll for > 15 s)")
+    spinning_friction: float = setting(1e-3, "spinning friction of the spheres")
+    sphere_restitution: float = setting(0.6, "restitution of spheres, table and pusher")
+    wall_restitution: float = setting(0.8, "restitution of the walls")
+    hold_time: float = setting(0.05, "time the arm holds at p_start before the strike [s]")
+    strike_time: float = setting(0.50, "p_start -> p_end duration [s] (0.28 m/s: 1.2 mm per step, << radius)")
+    withdraw_height: float = setting(0.08, "lift of the pusher after the strike [m]")
+    withdraw_time: float = setting(0.10, "duration of the lift [s]")
+    motor_force: float = setting(300.0, "joint motor force limit [N m] (the iiwa's effort limit)")
+    position_gain: float = setting(0.3, "joint position-control gain")
+    ik_iterations: int = setting(100, "IK iterations per solve when placing the arm at p_start")
+    ik_residual: float = setting(1e-6, "IK residual threshold [m]")
+    motion_ik_iterations: int = setting(3, "IK iterations per control step (targets move < 3 mm from a seeded pose)")
+    fast_ik_stride: int = setting(8, "fast mode: IK at every n-th waypoint, joint targets interpolated between")
+    rest_speed: float = setting(1e-3, "rest rule: every sphere slower than this [m/s] ...")
+    rest_steps: int = setting(10, "... for this many consecutive steps")
+    max_settle_time: float = setting(10.0, "cap of the settle phase [s]; a capped push reports settled=false")
+
+    def __post_init__(self):
+        if self.task not in TASKS:
+            raise ValueError(f"task must be one of {TASKS}, got {self.task!r}")
+        if self.arm_mode not in ARM_MODES:
+            raise ValueError(f"arm_mode must be one of {ARM_MODES}, got {self.arm_mode!r}")
+        if self.push_distance <= self.sphere_radius + self.pusher_radius:
+            raise ValueError("push_distance must exceed sphere_radius + pusher_radius (the pusher starts clear)")
+        if not 0 < self.time_step <= 0.01:
+            raise ValueError(f"time_step must be in (0, 0.01] s, got {self.time_step}")
+
+    @property
+    def has_second_sphere(self) -> bool:
+        return self.task == "two_sphere"
+
+    @property
+    def pusher_clearance(self) -> float:
+        """Distance from the sphere's centre that the pusher sweeps during a push, plus the clearance."""
+        return self.push_distance + self.pusher_radius + self.wall_clearance
+
+    def task_space(self) -> TaskSpace:
+        """Positions from which p_start and p_end, for every alpha, keep the pusher clear of every wall."""
+        d = self.pusher_clearance
+        x0, x1 = self.arena_x[0] + d, self.arena_x[1] - d
+        y0, y1 = self.arena_y[0] + d, self.arena_y[1] - d
+        # The diagonal wall's face lies on x + y = c; keep the pusher circle d away from it.
+        c = self.arena_x[1] + self.arena_y[1] - self.diagonal_leg - d * math.sqrt(2)
+        polygon = np.array([[x0, y0], [x1, y0], [x1, c - x1], [c - y1, y1], [x0, y1]])
+        disks = np.zeros((0, 3))
+        if self.has_second_sphere:
+            disks = np.array([[*self.second_sphere_xy, d + self.sphere_radius]])
+        return TaskSpace(alpha_range=self.alpha_range, polygon=polygon, excluded_disks=disks)
+
+    def config_hash(self) -> str:
+        """Short content hash: equal configurations give equal effects, so they share cached grids."""
+        return settings_hash(self, salt=f"sim-v{SIM_VERSION}")
