@@ -12,7 +12,7 @@ into another run (36.60 vs 39.41 mm final RMSE for the same `make run` on two ma
     which exposed that a push's effect can depend on what ran before it in the process; until that is fixed,
     pinning them would trade a rare machine dependence for a certain resume failure (docs/REPRODUCIBILITY.md).
 With the pins, the fingerprint stayed the same when MKL was limited to AVX2 or SSE4.2, OpenBLAS set to another core
-type or oneDNN limited to SSE4.1 (tests/test_fingerprint.py). Cost: results/bench_numerics.json.
+type or oneDNN limited to SSE4.1 (tests/test_fingerprint.py). Cost: scripts/bench_numerics.py.
 
 The values must be in the environment before MKL and numpy load. In the project's venv, scripts/bootstrap.sh
 installs a site hook (`musel_numerics.pth`, written by `write_site_hook`) that puts PINNED_ENV into the
