@@ -4,7 +4,8 @@
 Each mode runs `musel-run --in-process` (one sphere, musel, seed 0, --n-iter iterations, a 3 x 4 x 4 test grid)
 --repeats times, interleaved, in fresh processes; per mode it reports the median train / select / push time per
 iteration (from the logged experiences) and their sum per iteration, and the ratios pinned / native.
-Writes results/bench_numerics.json. docs/REPRODUCIBILITY.md explains the pins.
+Then it runs scripts/bench_loop.py --in-process-only (one iteration at n = 100, 1000, 2000 training samples) in both
+modes and adds its medians and ratios. Writes results/bench_numerics.json. docs/REPRODUCIBILITY.md explains the pins.
 """
 from __future__ import annotations
 
@@ -62,11 +63,25 @@ def main(argv=None) -> int:
     keys = (*PHASES, "loop_per_iteration")
     medians = {mode: {f"{k}_ms": float(np.median([s[k] for s in runs])) for k in keys} for mode, runs in samples.items()}
     ratios = {f"{k}_pinned_over_native": medians["pinned"][f"{k}_ms"] / medians["native"][f"{k}_ms"] for k in keys}
+    loop = {}
+    with tempfile.TemporaryDirectory(prefix="musel-bench-loop-") as tmp:
+        for mode in samples:
+            out = Path(tmp) / f"{mode}.json"
+            quick = ["--quick"] if args.quick else []
+            subprocess.run([sys.executable, str(Path(__file__).with_name("bench_loop.py")), "--in-process-only",
+                            "--out", str(out), *quick], env=environment(mode), check=True, capture_output=True)
+            loop[mode] = {n: row["in_process"] for n, row in json.loads(out.read_text())["sizes"].items()}
+    loop["total_pinned_over_native"] = {n: loop["pinned"][n]["total_median_ms"] / loop["native"][n]["total_median_ms"]
+                                        for n in loop["pinned"]}
+    loop["train_pinned_over_native"] = {n: loop["pinned"][n]["train_median_ms"] / loop["native"][n]["train_median_ms"]
+                                        for n in loop["pinned"]}
     report = {"n_iter": n_iter, "repeats": repeats, "cpus": os.cpu_count(), "processor": platform.processor(),
-              "pins": PINNED_ENV, "median_per_iteration": medians, "ratios": ratios}
+              "pins": PINNED_ENV, "median_per_iteration": medians, "ratios": ratios,
+              "bench_loop": loop}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(report, indent=2) + "\n")
-    print(json.dumps(ratios, indent=2))
+    print(json.dumps({**ratios, "bench_loop_total": loop["total_pinned_over_native"],
+                      "bench_loop_train": loop["train_pinned_over_native"]}, indent=2))
     print(f"wrote {args.out}")
     return 0
 
