@@ -6,7 +6,9 @@ rests. The effect is the pushed sphere's displacement (dx, dy). The world's sett
 
 Determinism: the same (alpha, x, y) gives a bitwise-identical effect whatever was pushed before and in any process.
 That needs deterministicOverlappingPairs, restoring one saved state before every push, a collision pass after the
-restore and re-issued motor targets (measured: without them 1-2 of 40 pushes depended on earlier pushes).
+restore and re-issued motor targets (measured: without them 1-2 of 40 pushes depended on earlier pushes). A rare
+dependence on earlier motion remains (about 1 in 400 pushes, usually in the last bit, more at chaotic inputs):
+docs/SIMULATION.md, "Known limit".
 """
 from __future__ import annotations
 
