@@ -83,7 +83,6 @@ def run(args) -> int:
 
 
 def main(argv=None) -> int:
-    numerics.pin_process()  # the runs inherit the pinned environment
     args = build_parser().parse_args(argv)
     try:
         if args.command == "run":
@@ -107,4 +106,5 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
+    numerics.pin_process()  # the runs inherit the pinned environment
     sys.exit(main())
