@@ -84,3 +84,25 @@ def test_resume_of_a_folder_that_is_not_a_run_exits_with_one_line(tmp_path):
     result = musel_run("--resume", str(tmp_path / "nothing"))
     lines = [line for line in result.stderr.splitlines() if line.strip() and "pybullet" not in line]
     assert result.returncode == 2 and len(lines) == 1 and "cannot resume" in lines[0]
+
+
+def test_the_study_reads_every_log_segment_of_a_resumed_run(uninterrupted, killed, tmp_path):
+    """Histograms, boundary counts and LP profiles read a resumed run through RunFolder: all its segments, with the
+    same selections as the uninterrupted run (its first segment alone holds only the iterations before the kill)."""
+    from musel_ros.study.aggregate import discover_runs
+    from musel_ros.study.analysis import lp_profiles, selected_positions
+
+    if len(RunFolder(killed).log_segments()) < 2:
+        assert musel_run("--resume", str(killed)).returncode == 0
+    study = tmp_path / "study"
+    (study / "runs").mkdir(parents=True)
+    for name, run in (("resumed", killed), ("reference", uninterrupted)):
+        (study / "runs" / name).symlink_to(run)
+    runs = {run.run_id: run for run in discover_runs(study)[0]}
+    resumed, reference = selected_positions(runs["resumed"]), selected_positions(runs["reference"])
+    assert len(resumed[0]) == N_ITER and np.array_equal(resumed[1], reference[1])
+    first_segment = read_log(RunFolder(killed).log_segments()[0]).on("/musel/experience")
+    assert len(first_segment) < N_ITER  # so the equality above needed the later segment
+    profiles = lp_profiles([runs["resumed"]])
+    assert max(row["iteration"] for row in profiles) > max((m.iteration for m in read_log(
+        RunFolder(killed).log_segments()[0]).on("/musel/selector/learning_progress")), default=0)
