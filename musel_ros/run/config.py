@@ -27,10 +27,7 @@ class RunConfig:
     lp_log_every: int = setting(10, "log the LP of every region every this many training rounds (7^3 values)")
 
     def __post_init__(self):
-        if self.task not in TASKS:
-            raise ValueError(f"task must be one of {', '.join(TASKS)}, got {self.task!r}")
-        if self.arm_mode not in ARM_MODES:
-            raise ValueError(f"arm_mode must be one of {', '.join(ARM_MODES)}, got {self.arm_mode!r}")
+        self.world_config()  # task and arm_mode: WorldConfig says what is wrong
         check_request(self.strategy, self.m_cand, self.k)
         if self.seed < 0:
             raise ValueError(f"seed must be >= 0, got {self.seed}")

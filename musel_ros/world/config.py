@@ -65,9 +65,9 @@ class WorldConfig:
 
     def __post_init__(self):
         if self.task not in TASKS:
-            raise ValueError(f"task must be one of {TASKS}, got {self.task!r}")
+            raise ValueError(f"task must be one of {', '.join(TASKS)}, got {self.task!r}")
         if self.arm_mode not in ARM_MODES:
-            raise ValueError(f"arm_mode must be one of {ARM_MODES}, got {self.arm_mode!r}")
+            raise ValueError(f"arm_mode must be one of {', '.join(ARM_MODES)}, got {self.arm_mode!r}")
         if self.push_distance <= self.sphere_radius + self.pusher_radius:
             raise ValueError("push_distance must exceed sphere_radius + pusher_radius (the pusher starts clear)")
         if not 0 < self.time_step <= 0.01:
