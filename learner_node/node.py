@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import dataclasses
 import sys
-from pathlib import Path
 
 import torch
 from rcl_interfaces.msg import ParameterDescriptor
@@ -18,17 +17,18 @@ from rclpy.node import Node
 from musel_msgs.msg import TrainingStatus
 from musel_msgs.srv import AddExperiences, Checkpoint, Predict, Reset, Train, TrainingErrors
 from musel_ros import names
+from musel_ros.model import checkpoints
 from musel_ros.model.config import ModelConfig
 from musel_ros.model.effect_model import EffectModel
 from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, flat,
-                                        refuse_undeclared_parameters, rows, run_node)
+                                        refuse_undeclared_parameters, rows, run_node, serve)
 from musel_ros.ros.task_client import TaskDescriptionClient
 from musel_ros.task import EFFECT_DIM, INPUT_DIM
+from musel_ros.world.test_grid import default_cache_dir
 
 STATUS_QUEUE = 10
 MAX_ROWS = 100_000
 MAX_ROUNDS = 100
-REFUSED = (ValueError, RuntimeError, OSError)  # bad request data, no data yet, unreadable checkpoint
 
 
 class LearnerNode(Node):
@@ -40,6 +40,9 @@ class LearnerNode(Node):
         threads = self.declare_parameter("torch_threads", 1, ParameterDescriptor(
             description="torch CPU threads (the model is small and shares the CPU with the graph)",
             read_only=True)).value
+        checkpoint_dir = (overrides or {}).get("checkpoint_dir", str(default_cache_dir() / "checkpoints"))
+        self.checkpoint_dir = self.declare_parameter("checkpoint_dir", checkpoint_dir, ParameterDescriptor(
+            description="folder of save/load_checkpoint: a request names a file inside it", read_only=True)).value
         self.max_rows = declare_limit(self, "max_rows", MAX_ROWS, "most rows one add or predict call may carry")
         self.max_rounds = declare_limit(self, "max_rounds", MAX_ROUNDS,
                                         "most training rounds one Train call may ask for")
@@ -62,22 +65,9 @@ class LearnerNode(Node):
             (Checkpoint, names.SAVE_CHECKPOINT, self.on_save),
             (Checkpoint, names.LOAD_CHECKPOINT, self.on_load),
         ]:
-            self.create_service(srv, f"~/{name}", self._guarded(callback))
+            serve(self, srv, f"~/{name}", callback)
         self.get_logger().info(f"task {description.task} (config {description.config_hash}): model ready, "
                                f"seed {self.config.seed}")
-
-    def _guarded(self, callback):
-        """Turn a bad request into success=false with the reason; the node keeps serving."""
-        def serve(request, response):
-            try:
-                callback(request, response)
-            except REFUSED as exc:
-                self.get_logger().warning(f"refused request: {exc}")
-                response.success, response.message = False, str(exc)
-                return response
-            response.success = True
-            return response
-        return serve
 
     def on_add_experiences(self, request, response):
         check_limit(request.rows, self.max_rows, "rows", "max_rows")
@@ -118,15 +108,12 @@ class LearnerNode(Node):
         response.message = f"empty model with seed {request.seed}"
 
     def on_save(self, request, response):
-        path = Path(request.path).expanduser()
-        path.parent.mkdir(parents=True, exist_ok=True)
+        path = checkpoints.for_saving(self.checkpoint_dir, request.path)
         self.model.save(path)
         response.message = f"saved {self.model.n_samples} samples to {path}"
 
     def on_load(self, request, response):
-        path = Path(request.path).expanduser()
-        if not path.is_file():
-            raise ValueError(f"no checkpoint at {path}")
+        path = checkpoints.for_loading(self.checkpoint_dir, request.path)
         model = EffectModel.load(path)
         if model.task_space != self.model.task_space:
             raise ValueError(f"{path} was trained on a different task space than the sim node serves")

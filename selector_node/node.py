@@ -23,7 +23,7 @@ from musel_msgs.srv import Predict, Select, TrainingErrors
 from musel_ros import names
 from musel_ros.ros.convert import to_message
 from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, flat,
-                                        refuse_undeclared_parameters, run_node)
+                                        refuse_undeclared_parameters, run_node, serve)
 from musel_ros.ros.task_client import TaskDescriptionClient
 from musel_ros.selection import LearningProgressConfig, Selector, learning_progress_record
 from musel_ros.strategies import check_request
@@ -74,7 +74,7 @@ class SelectorNode(Node):
     def _on_task(self, space, description):
         """The select service appears only now, so a client that sees it can rely on the input space."""
         self.selector = Selector(space, self.config)
-        self.create_service(Select, f"~/{names.SELECT}", self.on_select)
+        serve(self, Select, f"~/{names.SELECT}", self.on_select)
         self.get_logger().info(f"task {description.task} (config {description.config_hash}): selecting")
 
     async def _call(self, client, request):
@@ -95,17 +95,10 @@ class SelectorNode(Node):
         return response
 
     async def on_select(self, request, response):
-        try:
-            # Refuse a bad request before asking the learner anything (begin checks it again, cheaply).
-            check_request(request.strategy, request.m_cand, request.k, request.seed)
-            check_limit(request.m_cand, self.max_candidates, "m_cand", "max_candidates")
-            await self._select(request, response)
-        except (ValueError, LearnerUnavailable, LearnerRefused) as exc:
-            self.get_logger().warning(f"refused select: {exc}")
-            response.success, response.message = False, str(exc)
-            return response
-        response.success = True
-        return response
+        # Refuse a bad request before asking the learner anything (begin checks it again, cheaply).
+        check_request(request.strategy, request.m_cand, request.k, request.seed)
+        check_limit(request.m_cand, self.max_candidates, "m_cand", "max_candidates")
+        await self._select(request, response)
 
     async def _select(self, request, response):
         selector, timings = self.selector, {}

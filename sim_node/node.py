@@ -1,7 +1,7 @@
 """sim_node: serves the pybullet push task over ROS 2 (push, batch push, task description).
 
-The work happens in musel_ros.world.push; this node maps requests to it. A refused request answers success=false with
-the reason and the node keeps serving.
+The work happens in musel_ros.world.push; this node maps requests to it. A refused request (InvalidInputError is a ValueError) answers
+success=false with the reason and the node keeps serving (musel_ros.ros.node_support.serve).
 """
 from __future__ import annotations
 
@@ -15,8 +15,8 @@ from musel_msgs.msg import PushResult
 from musel_msgs.srv import DescribeTask, Push, PushBatch
 from musel_ros import names
 from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, flat,
-                                        refuse_undeclared_parameters, rows, run_node)
-from musel_ros.task import EFFECT_DIM, INPUT_DIM, InvalidInputError
+                                        refuse_undeclared_parameters, rows, run_node, serve)
+from musel_ros.task import EFFECT_DIM, INPUT_DIM
 from musel_ros.world.config import WorldConfig
 from musel_ros.world.push import PushWorld
 
@@ -33,9 +33,9 @@ class SimNode(Node):
                                             "most pushes one PushBatch call may ask for (each takes ~30 ms)")
         refuse_undeclared_parameters(self)
         self.world = PushWorld(self.config, gui=gui)
-        self.create_service(Push, f"~/{names.PUSH}", self.on_push)
-        self.create_service(PushBatch, f"~/{names.PUSH_BATCH}", self.on_push_batch)
-        self.create_service(DescribeTask, f"~/{names.DESCRIBE_TASK}", self.on_describe_task)
+        serve(self, Push, f"~/{names.PUSH}", self.on_push)
+        serve(self, PushBatch, f"~/{names.PUSH_BATCH}", self.on_push_batch)
+        serve(self, DescribeTask, f"~/{names.DESCRIBE_TASK}", self.on_describe_task)
         self.get_logger().info(f"serving task {self.config.task} ({self.config.arm_mode} arm), "
                                f"config hash {self.config.config_hash()}")
 
@@ -44,31 +44,23 @@ class SimNode(Node):
         super().destroy_node()
 
     def on_push(self, request, response):
-        try:
-            outcome = self.world.push(request.alpha, request.pos_x, request.pos_y)
-        except InvalidInputError as exc:
-            return self._refuse(response, exc)
+        outcome = self.world.push(request.alpha, request.pos_x, request.pos_y)
         response.result = PushResult(
             alpha=request.alpha, pos_x=request.pos_x, pos_y=request.pos_y,
             effect_dx=float(outcome.effect[0]), effect_dy=float(outcome.effect[1]),
             second_dx=float(outcome.second_effect[0]), second_dy=float(outcome.second_effect[1]),
             settled=outcome.settled, sim_time=outcome.sim_time)
-        response.success, response.message = True, "" if outcome.settled else "push hit the settle time cap"
-        return response
+        response.message = "" if outcome.settled else "push hit the settle time cap"
 
     def on_push_batch(self, request, response):
-        try:
-            check_limit(request.rows, self.max_batch_rows, "rows", "max_batch_rows")
-            outcomes = self.world.push_batch(rows(request.inputs, request.rows, INPUT_DIM, "inputs"))
-        except (InvalidInputError, ValueError) as exc:
-            return self._refuse(response, exc)
+        check_limit(request.rows, self.max_batch_rows, "rows", "max_batch_rows")
+        outcomes = self.world.push_batch(rows(request.inputs, request.rows, INPUT_DIM, "inputs"))
         response.effects = flat([o.effect for o in outcomes])
         response.second_effects = flat([o.second_effect for o in outcomes])
         response.settled = [o.settled for o in outcomes]
         response.sim_times = [o.sim_time for o in outcomes]
         capped = response.settled.count(False)
-        response.success, response.message = True, f"{capped} pushes hit the settle time cap" if capped else ""
-        return response
+        response.message = f"{capped} pushes hit the settle time cap" if capped else ""
 
     def on_describe_task(self, request, response):
         space, config = self.world.task_space, self.config
@@ -82,13 +74,6 @@ class SimNode(Node):
         response.second_sphere_xy = flat(config.second_sphere_xy if config.has_second_sphere
                                          else (np.nan,) * EFFECT_DIM)
         response.config_hash = config.config_hash()
-        response.success = True
-        return response
-
-    def _refuse(self, response, exc: Exception):
-        self.get_logger().warning(f"refused request: {exc}")
-        response.success, response.message = False, str(exc)
-        return response
 
 
 def main(args=None):

@@ -2,6 +2,7 @@
 inputs (NaN, inf, huge and empty arrays, mismatched lengths, unknown names) each get an answer — success=false with
 a message when invalid — and the node still serves a valid request afterwards."""
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -145,4 +146,45 @@ def test_reset_fuzz(graph, seed):
     answered(response, valid=seed >= 0)
     graph.call(AddExperiences, "/musel/learner/add_experiences",
                AddExperiences.Request(rows=1, inputs=[0.0, 0.5, 0.0], effects=[0.1, 0.0]))
+    still_serves(graph)
+
+
+class Unexpected(Exception):
+    """An exception type no handler of any node knows."""
+
+
+@pytest.mark.parametrize("node, attribute, call", [
+    (0, "world", lambda g: g.call(Push, "/musel/sim/push", Push.Request(alpha=0.0, pos_x=0.5, pos_y=0.0))),
+    (1, "model", lambda g: g.call(Predict, "/musel/learner/predict", Predict.Request(rows=1, inputs=[0.0, 0.5, 0.0]))),
+    (2, "selector", lambda g: g.call(Select, "/musel/selector/select",
+                                     Select.Request(strategy="musel", m_cand=20, k=1, seed=0))),
+])
+def test_an_unexpected_exception_in_a_callback_is_answered_and_the_node_keeps_serving(graph, node, attribute, call):
+    """The one guard of musel_ros.ros.node_support.serve: every node turns any exception into success=false."""
+    class Exploding:
+        def __getattr__(self, name):
+            def explode(*args, **kwargs):
+                raise Unexpected(f"injected into {attribute}.{name}")
+            return explode
+
+    owner = graph.nodes[node]
+    real = getattr(owner, attribute)
+    setattr(owner, attribute, Exploding())
+    try:
+        response = call(graph)
+    finally:
+        setattr(owner, attribute, real)
+    assert not response.success and response.message.startswith("internal error: Unexpected: injected into")
+    still_serves(graph)
+
+
+def test_loading_existing_files_that_are_not_checkpoints_is_refused(graph, tmp_path):
+    learner = graph.nodes[1]
+    inside = Path(learner.checkpoint_dir)
+    inside.mkdir(parents=True, exist_ok=True)
+    (inside / "notes.txt").write_text("root:x:0:0:root:/root:/bin/bash\n")
+    (inside / "empty.pt").write_bytes(b"")
+    for path in ["notes.txt", "empty.pt", str(inside / "notes.txt"), "/etc/passwd", "../../etc/passwd", "."]:
+        response = graph.call(Checkpoint, "/musel/learner/load_checkpoint", Checkpoint.Request(path=path))
+        answered(response, valid=False)
     still_serves(graph)

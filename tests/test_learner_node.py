@@ -16,11 +16,16 @@ def smooth_effects(raw):
 
 
 @pytest.fixture
-def graph(ros_context):
+def checkpoint_dir(tmp_path):
+    return tmp_path / "checkpoints"
+
+
+@pytest.fixture
+def graph(ros_context, checkpoint_dir):
     from learner_node.node import LearnerNode
     from sim_node.node import SimNode
 
-    learner = LearnerNode(context=ros_context)
+    learner = LearnerNode(overrides={"checkpoint_dir": str(checkpoint_dir)}, context=ros_context)
     g = Graph(ros_context, SimNode(context=ros_context), learner)
     g.spin_until(lambda: learner.model is not None)
     yield g
@@ -97,7 +102,7 @@ def test_checkpoint_round_trip_predicts_identically(graph, data, tmp_path):
     graph.call(Train, L + "train", Train.Request(rounds=2))
     probe = WorldConfig().task_space().sample(50, np.random.default_rng(2))
     before = predict(graph, probe)
-    path = str(tmp_path / "ckpt" / "learner.pt")
+    path = "learner.pt"  # inside the learner's checkpoint_dir
     assert graph.call(Checkpoint, L + "save_checkpoint", Checkpoint.Request(path=path)).success
     assert graph.call(Reset, L + "reset", Reset.Request(seed=5)).success
     assert not predict(graph, probe).success
@@ -107,9 +112,44 @@ def test_checkpoint_round_trip_predicts_identically(graph, data, tmp_path):
     assert list(after.mean) == list(before.mean) and list(after.sigma) == list(before.sigma)
 
 
-def test_unknown_checkpoint_path_is_refused(graph, tmp_path):
-    response = graph.call(Checkpoint, L + "load_checkpoint", Checkpoint.Request(path=str(tmp_path / "none.pt")))
-    assert not response.success and "no checkpoint" in response.message
+def checkpoint(graph, service, path):
+    return graph.call(Checkpoint, L + service, Checkpoint.Request(path=str(path)))
+
+
+def test_unknown_checkpoint_name_is_refused(graph):
+    response = checkpoint(graph, "load_checkpoint", "none.pt")
+    assert not response.success and "no checkpoint 'none.pt'" in response.message
+
+
+def test_checkpoints_stay_inside_checkpoint_dir(graph, data, checkpoint_dir, tmp_path):
+    add(graph, *data)
+    outside = tmp_path / "outside.pt"
+    (checkpoint_dir / "sub").mkdir(parents=True)
+    (checkpoint_dir / "out").symlink_to(tmp_path)
+    for name, words in [(outside, "must be a file name inside"), ("../outside.pt", "no '..'"),
+                        ("out/outside.pt", "leads outside"), ("new/learner.pt", "creates no folders"), ("", "empty")]:
+        response = checkpoint(graph, "save_checkpoint", name)
+        assert not response.success and words in response.message, (name, response.message)
+    assert not outside.exists() and not (checkpoint_dir / "new").exists()
+    assert checkpoint(graph, "save_checkpoint", "sub/learner.pt").success  # a folder that exists inside is fine
+    assert (checkpoint_dir / "sub" / "learner.pt").read_bytes().startswith(b"MUSEL-EFFECT-MODEL-CHECKPOINT")
+
+
+def test_an_unrelated_file_is_neither_overwritten_nor_loaded(graph, data, checkpoint_dir):
+    add(graph, *data)
+    checkpoint_dir.mkdir(parents=True, exist_ok=True)
+    unrelated = checkpoint_dir / "passwd"
+    unrelated.write_text("root:x:0:0:root:/root:/bin/bash\n")
+    saved = checkpoint(graph, "save_checkpoint", "passwd")
+    assert not saved.success and "not a MUSEL checkpoint: not overwritten" in saved.message
+    assert unrelated.read_text() == "root:x:0:0:root:/root:/bin/bash\n"
+    loaded = checkpoint(graph, "load_checkpoint", "passwd")
+    assert not loaded.success and "is not a MUSEL checkpoint" in loaded.message
+    forged = checkpoint_dir / "forged.pt"  # the header, then garbage: torch's unpickler fails, the node does not
+    forged.write_bytes(b"MUSEL-EFFECT-MODEL-CHECKPOINT\n" + bytes(range(256)))
+    damaged = checkpoint(graph, "load_checkpoint", "forged.pt")
+    assert not damaged.success and "damaged checkpoint" in damaged.message
+    assert predict(graph, np.array([[0.0, 0.5, 0.0]])).success
 
 
 def test_services_appear_only_once_the_task_description_arrived(ros_context):

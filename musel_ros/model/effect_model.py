@@ -3,6 +3,7 @@ numerically guarded steps, prediction with sigma (Sec. 3.3) and checkpoints. See
 from __future__ import annotations
 
 import dataclasses
+import io
 import math
 import os
 import time
@@ -12,6 +13,7 @@ import numpy as np
 import torch
 from linear_operator.utils.errors import NotPSDError
 
+from musel_ros.model.checkpoints import MAGIC
 from musel_ros.model.config import JITTER_GROWTH, ModelConfig
 from musel_ros.model.elbo import OBJECTIVES
 from musel_ros.model.gp import DTYPE, EffectGP, build_feature_extractor, build_likelihood
@@ -19,7 +21,7 @@ from musel_ros.model.optim import FlatAdam
 from musel_ros.task import EFFECT_DIM, ENCODED_DIM, INPUT_DIM, TaskSpace, as_rows
 
 INITIAL_CAPACITY = 256                # training-set rows preallocated; doubled when full
-CHECKPOINT_FORMAT = 1
+CHECKPOINT_FORMAT = 2  # 2: the file starts with musel_ros.model.checkpoints.MAGIC
 
 
 @dataclass(frozen=True)
@@ -261,8 +263,9 @@ class EffectModel:
 
     # ------------------------------------------------------------------------------------------------- checkpoints
     def save(self, path: str | os.PathLike) -> None:
-        """Write parameters, Adam state, training set, counts and the Generator state to `path` (torch.save)."""
+        """Write MAGIC, then parameters, Adam state, training set, counts and the Generator state (torch.save)."""
         n = self.n_samples
+        buffer = io.BytesIO()
         torch.save({
             "format": CHECKPOINT_FORMAT,
             "config": dataclasses.asdict(self.config),
@@ -278,12 +281,22 @@ class EffectModel:
             "training_counts": torch.from_numpy(self._data.counts[:n].copy()),
             "rng_state": self._rng.bit_generator.state,
             "mean_initialised": self._mean_initialised,
-        }, path)
+        }, buffer)
+        with open(path, "wb") as f:
+            f.write(MAGIC + buffer.getvalue())
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> EffectModel:
-        """A model that predicts and continues training exactly as the saved one would."""
-        state = torch.load(path, weights_only=True)
+        """A model that predicts and continues training exactly as the saved one would; ValueError for a file that
+        is not one of our checkpoints (checked before torch reads it) or a damaged one."""
+        with open(path, "rb") as f:
+            data = f.read()
+        if not data.startswith(MAGIC):
+            raise ValueError(f"{path}: not an EffectModel checkpoint (no checkpoint header)")
+        try:
+            state = torch.load(io.BytesIO(data[len(MAGIC):]), weights_only=True)
+        except Exception as exc:  # noqa: BLE001: torch's unpickler raises many types on a damaged file
+            raise ValueError(f"{path}: a damaged checkpoint ({type(exc).__name__}: {exc})") from None
         if not isinstance(state, dict) or state.get("format") != CHECKPOINT_FORMAT:
             raise ValueError(f"{path}: not an EffectModel checkpoint of format {CHECKPOINT_FORMAT}")
         space = state["task_space"]

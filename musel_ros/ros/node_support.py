@@ -1,11 +1,13 @@
-"""What every node of the graph shares: settings as read-only ROS parameters, request-size limits, flat-array
-conversions, waiting on a future, and the main loop."""
+"""What every node of the graph shares: settings as read-only ROS parameters, the service guard, request-size
+limits, flat-array conversions, waiting on a future, and the main loop."""
 from __future__ import annotations
 
 import array
 import dataclasses
+import inspect
 import sys
 import time
+import traceback
 from typing import Callable
 
 import numpy as np
@@ -31,6 +33,43 @@ def declare_settings(node: Node, cls, overrides: dict | None = None):
         descriptor = ParameterDescriptor(description=f.metadata.get(DOC_KEY, ""), read_only=True)
         values[f.name] = node.declare_parameter(f.name, default, descriptor).value
     return from_dict(cls, values)
+
+
+REFUSED = (ValueError, RuntimeError, OSError)  # a bad request, no data yet, a file that cannot be read
+
+
+def serve(node: Node, srv_type, name: str, callback, **kwargs):
+    """Create a service whose callback can never take the node down (anyone on the DDS domain may call it).
+
+    callback(request, response) fills the response (sync or async). It answers success=true when the callback
+    returns; a refusal (REFUSED) answers success=false with its message; any other exception answers success=false
+    with "internal error: ..." and its traceback goes to the node's log. Either way the node keeps serving."""
+    def answer_error(response, exc: BaseException):
+        if isinstance(exc, REFUSED):
+            node.get_logger().warning(f"refused {name}: {exc}")
+            response.success, response.message = False, str(exc)
+        else:
+            node.get_logger().error(f"internal error in {name}: {traceback.format_exc()}")
+            response.success, response.message = False, f"internal error: {type(exc).__name__}: {exc}"
+        return response
+
+    if inspect.iscoroutinefunction(callback):
+        async def guarded(request, response):
+            try:
+                await callback(request, response)
+            except Exception as exc:  # noqa: BLE001: every exception becomes an answer (see the docstring)
+                return answer_error(response, exc)
+            response.success = True
+            return response
+    else:
+        def guarded(request, response):
+            try:
+                callback(request, response)
+            except Exception as exc:  # noqa: BLE001
+                return answer_error(response, exc)
+            response.success = True
+            return response
+    return node.create_service(srv_type, name, guarded, **kwargs)
 
 
 def rows(flat, n_rows: int, n_cols: int, name: str) -> np.ndarray:

@@ -1,0 +1,57 @@
+"""Checkpoint files of the effect model, confined to one folder.
+
+Anyone on the DDS domain can call the learner's save/load services, so a request names a file *inside* the
+learner's checkpoint_dir: no absolute path, no `..`, no symlink that leads out, no new directories. Every
+checkpoint starts with MAGIC, so a save never overwrites a file that is not a checkpoint of this project, and a
+load refuses one before torch reads a byte of it.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+MAGIC = b"MUSEL-EFFECT-MODEL-CHECKPOINT\n"
+
+
+def is_checkpoint(path: Path) -> bool:
+    """The file starts with MAGIC."""
+    try:
+        with open(path, "rb") as f:
+            return f.read(len(MAGIC)) == MAGIC
+    except OSError:
+        return False
+
+
+def confined(directory: str | Path, name: str) -> Path:
+    """The file `name` inside `directory` (created if missing), or ValueError saying why the name is not allowed."""
+    if not name:
+        raise ValueError("name a checkpoint file inside the learner's checkpoint_dir, got an empty path")
+    relative = Path(name)
+    if relative.is_absolute() or ".." in relative.parts:
+        raise ValueError(f"checkpoint {name!r} must be a file name inside checkpoint_dir {directory} "
+                         "(no absolute path, no '..')")
+    root = Path(directory).expanduser()
+    root.mkdir(parents=True, exist_ok=True)
+    root = root.resolve()
+    target = (root / relative).resolve()
+    if root not in target.parents:
+        raise ValueError(f"checkpoint {name!r} leads outside checkpoint_dir {root}")
+    if not target.parent.is_dir():
+        raise ValueError(f"checkpoint {name!r}: no folder {target.parent.relative_to(root)} in checkpoint_dir {root} "
+                         "(the learner creates no folders)")
+    return target
+
+
+def for_saving(directory: str | Path, name: str) -> Path:
+    target = confined(directory, name)
+    if target.exists() and not (target.is_file() and is_checkpoint(target)):
+        raise ValueError(f"{target} exists and is not a MUSEL checkpoint: not overwritten")
+    return target
+
+
+def for_loading(directory: str | Path, name: str) -> Path:
+    target = confined(directory, name)
+    if not target.is_file():
+        raise ValueError(f"no checkpoint {name!r} in checkpoint_dir {target.parent}")
+    if not is_checkpoint(target):
+        raise ValueError(f"{target} is not a MUSEL checkpoint (it does not start with the checkpoint header)")
+    return target
