@@ -41,7 +41,9 @@ def build_parser() -> OneLineParser:
     docs = describe(RunConfig)
     for field in dataclasses.fields(RunConfig):
         flag = "--" + field.name.replace("_", "-")
-        if isinstance(field.default, tuple):
+        if field.name == "settings":
+            parser.add_argument(flag, nargs="+", metavar="NAME=VALUE", help=docs[field.name])
+        elif isinstance(field.default, tuple):
             parser.add_argument(flag, type=int, nargs=3, metavar=("ALPHA", "X", "Y"), help=docs[field.name])
         else:
             parser.add_argument(flag, type=type(field.default), default=field.default, help=docs[field.name])
@@ -109,7 +111,7 @@ def run_in_process(args, config, grid, record, codec, options) -> int:
     # than free cores slow a round down by 100x (measured with two runs on two cores).
     torch.set_num_threads(args.torch_threads)
     record["torch_threads"] = args.torch_threads
-    backend = InProcessBackend(config.world_config())
+    backend = InProcessBackend(config.world_config(), config.model_config(), config.progress_config())
     try:
         return execute(backend, config, grid, record, codec, options)
     finally:

@@ -17,26 +17,9 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from musel_ros.records import LearningProgressRecord
-from musel_ros.settings import setting
+from musel_ros.selection_config import LearningProgressConfig  # noqa: F401: the selector's settings, used here
 from musel_ros.strategies import LEARNING_PROGRESS, MIN_DISTANCE, SIGMA, check_request, check_strategy
 from musel_ros.task import INPUT_DIM
-
-@dataclass(frozen=True)
-class LearningProgressConfig:
-    """Learning-progress settings; defaults from the paper (Sec. 4.1)."""
-
-    lp_bins: tuple[int, int, int] = setting((7, 7, 7), "LP regions per axis over raw (alpha, pos_x, pos_y)")
-    lp_window: int = setting(10, "p: error-history points per region used for the LP slope")
-    lp_floor: float = setting(1e-4, "LP when the error does not decrease (and the lower clamp)")
-
-    def __post_init__(self):
-        if len(self.lp_bins) != INPUT_DIM or min(self.lp_bins) < 1:
-            raise ValueError(f"lp_bins must be {INPUT_DIM} positive integers, got {self.lp_bins}")
-        if self.lp_window < 2:
-            raise ValueError(f"lp_window must be at least 2 (a slope needs two points), got {self.lp_window}")
-        if not 0 < self.lp_floor <= 1:
-            raise ValueError(f"lp_floor must be in (0, 1], got {self.lp_floor}")
-
 
 def min_distance(candidates: np.ndarray, train: np.ndarray) -> np.ndarray:
     """l(x) of Eq. 5: C x D candidates, N x D training inputs (encoded) -> C exact Euclidean distances to the
@@ -56,6 +39,12 @@ def lp_from_slope(slope: np.ndarray, floor: float) -> np.ndarray:
     return np.clip(lp, floor, 1.0)
 
 
+def history_mean(history: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """Mean of the first `lengths` entries per row (R,); 0 for an empty row."""
+    valid = np.arange(history.shape[1])[None, :] < lengths[:, None]
+    return np.where(valid, history, 0).sum(1) / np.maximum(lengths, 1)
+
+
 def history_slope(history: np.ndarray, lengths: np.ndarray) -> np.ndarray:
     """Least-squares slope of E^t against t = 1..n per row; R x p history (oldest first), n = lengths (>= 2)."""
     p = history.shape[1]
@@ -71,29 +60,34 @@ def history_slope(history: np.ndarray, lengths: np.ndarray) -> np.ndarray:
 
 
 class LearningProgress:
-    """Region-wise learning progress (Sec. 3.4, Eqs. 6-7).
+    """Region-wise learning progress (Sec. 3.4, Eqs. 6-7); the readings are LearningProgressConfig's.
 
     The raw input box is split into equal regions (bins per axis). After each training round, update() receives
-    the model's error on every executed input; each region that holds inputs appends E^t(r), their mean error, to
-    its history (the last `window` kept). LP(r) follows from the least-squares slope over t = 1..p; a region with
-    fewer than two history points has LP = 1 (nothing is known yet, so it is not discounted).
+    the model's error on every executed input, in insertion order; each region that holds inputs (every_round) or
+    that received new inputs since the last update (new_samples) appends E^t(r), the mean error of its inputs, to
+    its history (the last `window` kept). LP(r) follows from the least-squares slope over t = 1..p, raw or
+    normalized; a region with fewer than `min_history` points has LP = 1 (nothing is known yet, so it is not
+    discounted).
 
     Args:
         lower, upper: corners of the raw input box (alpha, x, y), shape (3,).
-        bins: regions per axis, shape (3,).
-        window: p, history points kept per region.
+        bins: regions per axis, shape (3,).  window: p, history points kept per region.
         floor: LP for a non-decreasing error, and the lower clamp.
+        normalization, history, min_history: see LearningProgressConfig.
     """
 
-    def __init__(self, lower, upper, bins=(7, 7, 7), window: int = 10, floor: float = 1e-4):
+    def __init__(self, lower, upper, bins=(7, 7, 7), window: int = 10, floor: float = 1e-4,
+                 normalization: str = "none", history: str = "every_round", min_history: int = 2):
         self.lower = np.asarray(lower, dtype=float)
         self.upper = np.asarray(upper, dtype=float)
         self.bins = np.asarray(bins, dtype=int)
         self.window, self.floor = int(window), float(floor)
+        self.normalization, self.history_rule, self.min_history = normalization, history, int(min_history)
         self.n_regions = int(np.prod(self.bins))
         self.history = np.full((self.n_regions, self.window), np.nan)  # oldest first in [:length]
         self.lengths = np.zeros(self.n_regions, dtype=int)
         self.updates = 0
+        self.seen = 0  # inputs received by earlier updates (the training set only grows)
 
     def regions(self, raw: np.ndarray) -> np.ndarray:
         """N x 3 raw inputs -> N flat region indices (C order over alpha, x, y); edges fall into the last bin."""
@@ -110,7 +104,12 @@ class LearningProgress:
             raise ValueError(f"{len(region)} inputs but {len(errors)} errors")
         sums = np.bincount(region, weights=errors, minlength=self.n_regions)
         counts = np.bincount(region, minlength=self.n_regions)
-        for r in np.flatnonzero(counts):
+        if self.history_rule == "new_samples":
+            appending = np.flatnonzero(np.bincount(region[self.seen:], minlength=self.n_regions))
+        else:
+            appending = np.flatnonzero(counts)
+        self.seen = len(region)
+        for r in appending:
             mean = sums[r] / counts[r]
             if self.lengths[r] == self.window:
                 self.history[r, :-1] = self.history[r, 1:]
@@ -122,8 +121,12 @@ class LearningProgress:
 
     def region_values(self) -> np.ndarray:
         """LP of every region, shape (R,)."""
-        lp = lp_from_slope(history_slope(self.history, self.lengths), self.floor)
-        return np.where(self.lengths >= 2, lp, 1.0)
+        slope = history_slope(self.history, self.lengths)
+        if self.normalization == "window_mean":  # slope of E / mean(E) against tau = t / p
+            mean = history_mean(self.history, self.lengths)
+            slope = np.divide(self.window * slope, mean, out=np.zeros_like(slope), where=mean > 0)
+        lp = lp_from_slope(slope, self.floor)
+        return np.where(self.lengths >= self.min_history, lp, 1.0)
 
     def __call__(self, raw: np.ndarray) -> np.ndarray:
         """LP(x) for N x 3 raw inputs, shape (N,)."""
@@ -226,7 +229,8 @@ class Selector:
 
     def _new_progress(self) -> LearningProgress:
         c = self.config
-        return LearningProgress(self.task_space.lower, self.task_space.upper, c.lp_bins, c.lp_window, c.lp_floor)
+        return LearningProgress(self.task_space.lower, self.task_space.upper, c.lp_bins, c.lp_window, c.lp_floor,
+                                c.lp_normalization, c.lp_history, c.lp_min_history)
 
     def observe(self, round_: int, train_raw: np.ndarray, errors: np.ndarray) -> bool:
         """Take the learner's per-sample errors after `round_`; True when they made a new LP update."""
@@ -250,9 +254,10 @@ class Selector:
     def finish(self, pending: PendingSelection, sigma: np.ndarray) -> tuple[Selection, np.ndarray]:
         """Phase two: the greedy top-k selection with the candidates' sigma (C,), and the candidates' LP (C,)."""
         lp = self.progress(pending.candidates)
-        space = self.task_space
-        selection = select_top_k(pending.strategy, pending.k, space.encode(pending.candidates),
-                                 space.encode(pending.train_raw), sigma, lp, pending.rng)
+        unit_box = self.config.md_space == "unit_box"
+        encode = self.task_space.encode
+        selection = select_top_k(pending.strategy, pending.k, encode(pending.candidates, unit_box),
+                                 encode(pending.train_raw, unit_box), sigma, lp, pending.rng)
         return selection, lp
 
 

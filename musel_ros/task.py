@@ -140,9 +140,12 @@ class TaskSpace:
             out = np.concatenate([out, batch[self.contains(batch)]])
         return out[:n]
 
-    def encode(self, raw: np.ndarray) -> np.ndarray:
-        """N x 3 raw inputs -> N x 4 model inputs (sin a, cos a, x and y scaled to [0, 1] over the bounds)."""
+    def encode(self, raw: np.ndarray, unit_box: bool = True) -> np.ndarray:
+        """N x 3 raw inputs -> N x 4 model inputs (sin a, cos a, x and y scaled to [0, 1] over the bounds); with
+        unit_box=False the positions stay in metres (the paper's x, Sec. 4.1)."""
         raw = np.asarray(raw, dtype=float).reshape(-1, INPUT_DIM)
+        if not unit_box:
+            return np.column_stack([np.sin(raw[:, 0]), np.cos(raw[:, 0]), raw[:, 1], raw[:, 2]])
         b = self.bounds
         return np.column_stack([
             np.sin(raw[:, 0]), np.cos(raw[:, 0]),

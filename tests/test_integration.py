@@ -107,11 +107,16 @@ def error_lines(stderr):
 
 def test_start_nodes_script_runs_a_short_experiment_across_processes(tmp_path):
     domain = str(1 + (os.getpid() + 37) % 100)
+    # First a run whose settings the nodes do not run with (refused in one line, no folder), then a real one.
+    both = ('"$0" --n-iter 1 --grid 2 3 3 --runs-dir "$1/refused" --no-progress --settings lp_normalization=window_mean;'
+            ' echo "refused run exited $?" >&2;'
+            ' exec "$0" --n-iter 4 --grid 2 3 3 --eval-every 2 --runs-dir "$1" --no-progress')
     result = subprocess.run(
-        ["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", domain, "--", str(VENV_BIN / "musel-run"),
-         "--n-iter", "4", "--grid", "2", "3", "3", "--eval-every", "2", "--runs-dir", str(tmp_path),
-         "--no-progress"], capture_output=True, text=True, timeout=300)
+        ["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", domain, "--", "bash", "-c", both,
+         str(VENV_BIN / "musel-run"), str(tmp_path)], capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stderr
+    assert "refused run exited 1" in result.stderr and not (tmp_path / "refused").exists()
+    assert "lp_normalization='none' (run: 'window_mean')" in result.stderr
     (run_dir,) = tmp_path.iterdir()
     contents = read_log(run_dir / "experiences.mcap")
     assert contents.complete and len(contents.on("/musel/experience")) == 5
@@ -163,3 +168,15 @@ def test_missing_nodes_are_named_in_one_line(tmp_path):
     assert result.returncode == 1 and len(lines) == 1, result.stderr
     assert "/musel/learner/train" in lines[0] and "/musel/selector/select" in lines[0]
     assert not any(tmp_path.iterdir()), "no run folder for a run that never started"
+
+
+def test_a_run_setting_reaches_the_in_process_selector_and_is_recorded(tmp_path):
+    """--settings md_space=metres changes what is selected (so it is not ignored) and config.yaml records it."""
+    common = ["--in-process", "--n-iter", "12", "--grid", "2", "3", "3", "--eval-every", "12", "--no-progress"]
+    for name, extra in (("default", []), ("metres", ["--settings", "md_space=metres"])):
+        assert run_cli(*common, "--runs-dir", str(tmp_path), "--run-id", name, *extra).returncode == 0
+    record = yaml.safe_load((tmp_path / "metres" / "config.yaml").read_text())
+    assert record["run"]["settings"] == ["md_space=metres"] and record["learning_progress"]["md_space"] == "metres"
+    default, metres = (np.array([[r["alpha"], r["pos_x"], r["pos_y"]] for r in RunFolder(tmp_path / n).experiences()])
+                       for n in ("default", "metres"))
+    assert np.array_equal(default[0], metres[0]) and not np.array_equal(default, metres)

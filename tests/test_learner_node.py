@@ -58,8 +58,16 @@ def test_add_train_predict_errors_round_trip(graph, data):
     candidates = WorldConfig().task_space().sample(N_CANDIDATES, np.random.default_rng(1))
     p = predict(graph, candidates)
     assert p.success and len(p.mean) == len(p.std) == 2 * N_CANDIDATES and len(p.sigma) == N_CANDIDATES
-    std = np.reshape(p.std, (-1, 2))
-    assert np.all(std > 0) and np.allclose(p.sigma, np.sqrt((std ** 2).sum(1)))
+    # The same data, seed and rounds in this process, without ROS, predict the same bits.
+    from musel_ros.model.config import ModelConfig
+    from musel_ros.model.effect_model import EffectModel
+
+    direct = EffectModel(WorldConfig().task_space(), ModelConfig())
+    direct.add(raw, effects)
+    for _ in range(3):
+        direct.train_round()
+    expected = direct.predict(candidates)
+    assert list(p.mean) == expected.mean.ravel().tolist() and list(p.sigma) == expected.sigma.tolist()
     errors = graph.call(TrainingErrors, L + "training_errors", TrainingErrors.Request())
     assert errors.success and errors.rows == N_SAMPLES and errors.round == 3
     assert np.array_equal(np.reshape(errors.inputs, (-1, 3)), raw) and np.all(np.asarray(errors.errors) >= 0)

@@ -71,14 +71,17 @@ def test_sigma_is_larger_far_from_data_and_shrinks_when_data_arrives_there():
     assert model.predict(far[150:]).sigma.mean() < 0.75 * sigma_far     # measured: 0.25-0.48x
 
 
-def test_prediction_std_includes_the_likelihood_noise_and_sigma_aggregates_it():
-    model = trained_model(n=200, rounds=5)
-    prediction = model.predict(TASK.sample(50, np.random.default_rng(2)))
-    assert isinstance(prediction, Prediction)
-    assert prediction.mean.shape == prediction.std.shape == (50, 2) and prediction.sigma.shape == (50,)
-    noise_variance = model._likelihood.task_noises.detach().numpy() * model.config.effect_scale ** 2
-    assert np.all(prediction.std ** 2 >= noise_variance * (1 - 1e-4))
-    np.testing.assert_allclose(prediction.sigma, np.sqrt((prediction.std ** 2).sum(axis=1)), rtol=1e-12)
+def test_sigma_source_predictive_exceeds_latent_by_the_constant_noise():
+    """Homoscedastic noise: sigma_predictive^2 - sigma_latent^2 is the same at every input, and positive; so the
+    predictive sigma carries the noise, the latent one does not (each reading of ModelConfig.sigma_source)."""
+    query = TASK.sample(50, np.random.default_rng(2))
+    predictive = trained_model(n=200, rounds=5).predict(query)
+    latent = trained_model(n=200, rounds=5, sigma_source="latent").predict(query)
+    assert isinstance(predictive, Prediction) and predictive.std.shape == (50, 2) and predictive.sigma.shape == (50,)
+    assert np.array_equal(predictive.mean, latent.mean) and np.array_equal(predictive.std, latent.std)
+    gap = predictive.sigma ** 2 - latent.sigma ** 2
+    assert gap.min() > 1e-6 and np.ptp(gap) < 1e-3 * gap.mean()
+    assert np.all(latent.sigma < predictive.sigma)
 
 
 def test_training_errors_are_prediction_errors_in_insertion_order():

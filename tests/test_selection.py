@@ -4,24 +4,63 @@ import math
 import numpy as np
 import pytest
 
-from musel_ros.selection import (LearningProgress, LearningProgressConfig, history_slope, lp_from_slope, min_distance,
-                                 select_top_k, utility)
+from musel_ros.selection import (LearningProgress, LearningProgressConfig, history_slope, min_distance, select_top_k,
+                                 utility)
 from musel_ros.strategies import STRATEGIES, check_request, check_strategy
 
 LOWER, UPPER = np.array([-1.0, 0.0, 0.0]), np.array([1.0, 1.0, 1.0])
 
 
-def lp_after(errors_per_round, window=10):
+def lp_after(errors_per_round, window=10, **reading):
     """LP of one region (the whole box) after one update per listed error."""
-    lp = LearningProgress(LOWER, UPPER, bins=(1, 1, 1), window=window)
+    lp = LearningProgress(LOWER, UPPER, bins=(1, 1, 1), window=window, **reading)
     for e in errors_per_round:
         lp.update([[0.0, 0.5, 0.5]], [e])
     return lp.region_values()[0]
 
 
+HALVING_M = np.linspace(0.02, 0.01, 10)  # a region's error halves linearly over the window, 2 cm -> 1 cm
+
+
 def test_decreasing_error_gives_lp_from_the_slope():
-    # E = 1.0, 0.8, ..., slope -0.2 per round.
-    assert lp_after([1.0, 0.8, 0.6, 0.4]) == pytest.approx(-(2 / math.pi) * math.atan(-0.2))
+    # E = 1.0, 0.8, ..., slope -0.2 per round: (2/pi) atan(0.2) = 0.125666 (worked by hand).
+    assert lp_after([1.0, 0.8, 0.6, 0.4]) == pytest.approx(0.125666, abs=1e-6)
+
+
+def test_normalized_lp_is_units_free_and_a_halving_gives_about_0_41():
+    # slope -0.01/9 m per round, window mean 0.015 m: m~ = 10 (-0.001111) / 0.015 = -0.7407; (2/pi) atan(0.7407) = 0.4059
+    in_metres = lp_after(HALVING_M, normalization="window_mean")
+    in_millimetres = lp_after(1e3 * HALVING_M, normalization="window_mean")
+    assert in_metres == pytest.approx(0.40588, abs=1e-4) and in_millimetres == pytest.approx(in_metres, rel=1e-12)
+
+
+def test_the_raw_slope_collapses_lp_at_metre_scale():
+    """The literal reading (lp_normalization none): the same halving in metres gives LP ~ 7e-4, in mm ~ 0.41."""
+    assert lp_after(HALVING_M) == pytest.approx(7.0736e-4, rel=1e-3)
+    assert lp_after(1e3 * HALVING_M) > 0.4
+
+
+def test_normalized_lp_of_a_flat_or_noisy_flat_error_is_at_or_near_the_floor():
+    noisy = 0.01 + 1e-4 * np.random.default_rng(0).standard_normal(10)
+    assert lp_after(np.full(10, 0.01), normalization="window_mean") == pytest.approx(1e-4)
+    assert lp_after(noisy, normalization="window_mean") < 0.05
+    assert lp_after(0.9 * HALVING_M[::-1], normalization="window_mean") == pytest.approx(1e-4)  # rising error
+
+
+def test_new_samples_history_grows_only_where_new_samples_arrived():
+    low, high = [-0.5, 0.5, 0.5], [0.5, 0.5, 0.5]
+    readings = {rule: LearningProgress(LOWER, UPPER, bins=(2, 1, 1), history=rule)
+                for rule in ("every_round", "new_samples")}
+    for lp in readings.values():
+        lp.update([low, high], [0.2, 0.3])
+        lp.update([low, high, low], [0.1, 0.3, 0.1])  # only the low region got a new sample
+    assert readings["every_round"].lengths.tolist() == [2, 2]
+    assert readings["new_samples"].lengths.tolist() == [2, 1]
+
+
+def test_min_history_holds_lp_at_one_until_enough_points():
+    assert lp_after([0.3, 0.2], min_history=3) == 1.0
+    assert lp_after([0.3, 0.2, 0.1], min_history=3) == pytest.approx(0.063451, abs=1e-6)  # (2/pi) atan(0.1)
 
 
 def test_flat_error_gives_the_floor():
@@ -36,14 +75,14 @@ def test_short_history_gives_one():
     assert lp_after([]) == 1.0 and lp_after([0.3]) == 1.0
 
 
-def test_steep_decrease_is_clamped_to_one():
-    assert lp_after([100.0, 0.0]) == pytest.approx((2 / math.pi) * math.atan(100.0))
-    assert lp_from_slope(np.array([-1e9]), 1e-4)[0] <= 1.0
+def test_a_steep_decrease_gives_lp_just_below_one():
+    # slope -100 per round: (2/pi) atan(100) = 0.993634 (worked by hand); Eq. 7 never exceeds 1.
+    assert lp_after([100.0, 0.0]) == pytest.approx(0.993634, abs=1e-6)
 
 
 def test_only_the_last_p_points_count():
     # Rising first, then falling: with p = 3 only the falling tail is seen.
-    assert lp_after([0.1, 0.5, 0.9, 0.6, 0.3], window=3) == pytest.approx(-(2 / math.pi) * math.atan(-0.3))
+    assert lp_after([0.1, 0.5, 0.9, 0.6, 0.3], window=3) == pytest.approx(0.185547, abs=1e-6)  # (2/pi) atan(0.3)
 
 
 def test_slope_is_least_squares_over_t():
@@ -84,20 +123,16 @@ def test_md_strategy_picks_the_candidate_farthest_from_the_data():
     assert pick == np.argmax(min_distance(candidates, train))
 
 
-def test_musel_utility_is_the_product_and_ablations_drop_exactly_their_factor():
-    rng = np.random.default_rng(2)
-    s, l, p = rng.random(50) + 0.1, rng.random(50) + 0.1, rng.random(50) + 0.1
-    assert np.allclose(utility("musel", s, l, p), s * l * p)
-    assert np.allclose(utility("musel-no-sigma", s, l, p), l * p)
-    assert np.allclose(utility("musel-no-lp", s, l, p), s * l)
-    assert np.allclose(utility("musel-no-md", s, l, p), s * p)
-    assert np.allclose(utility("sigma", s, l, p), s)
-    assert np.allclose(utility("lp", s, l, p), p)
-    assert np.allclose(utility("md", s, l, p), l)
-    assert np.all(utility("random", s, l, p) == 1.0)
+def test_each_strategys_utility_on_a_hand_worked_example():
+    s, l, p = np.array([1.0, 2.0, 3.0]), np.array([3.0, 2.0, 1.0]), np.array([1.0, 1.0, 0.5])
+    expected = {"musel": [3, 4, 1.5], "musel-no-sigma": [3, 2, 0.5], "musel-no-lp": [3, 4, 3],
+                "musel-no-md": [1, 2, 1.5], "sigma": [1, 2, 3], "lp": [1, 1, 0.5], "md": [3, 2, 1], "random": [1, 1, 1]}
+    assert set(expected) == set(STRATEGIES)
+    for strategy, values in expected.items():
+        assert utility(strategy, s, l, p).tolist() == values, strategy
 
 
-@pytest.mark.parametrize("strategy", STRATEGIES)
+@pytest.mark.parametrize("strategy", [s for s in STRATEGIES if s != "musel"])  # musel uses every factor
 def test_each_strategy_ignores_the_factors_it_does_not_use(strategy):
     rng = np.random.default_rng(3)
     candidates, train = rng.random((100, 4)), rng.random((20, 4))
@@ -145,8 +180,10 @@ def test_pick_factors_report_what_the_pick_was_chosen_with():
     candidates, train = rng.random((100, 4)), rng.random((30, 4))
     s, p = rng.random(100), rng.random(100)
     sel = select_top_k("musel", 4, candidates, train, s, p, rng)
-    assert np.allclose(sel.pick_utility, sel.pick_sigma * sel.pick_min_distance * sel.pick_learning_progress)
-    assert sel.pick_min_distance[0] == sel.candidate_min_distance[sel.picks[0]]
+    assert sel.pick_sigma.tolist() == s[sel.picks].tolist() and sel.pick_learning_progress.tolist() == p[sel.picks].tolist()
+    assert sel.pick_min_distance[0] == min_distance(candidates[sel.picks[:1]], train)[0]  # brute force below
+    assert sel.pick_min_distance[1] == pytest.approx(min(np.linalg.norm(train - candidates[sel.picks[1]], axis=1).min(),
+                                                         np.linalg.norm(candidates[sel.picks[0]] - candidates[sel.picks[1]])))
 
 
 @pytest.mark.parametrize("request_args, words", [

@@ -7,8 +7,8 @@ import pytest
 from rclpy.executors import MultiThreadedExecutor
 
 from musel_msgs.msg import LearningProgressSnapshot
-from musel_msgs.srv import AddExperiences, Reset, Select, Train
-from musel_ros.strategies import STRATEGIES
+from musel_msgs.srv import AddExperiences, Predict, Reset, Select, Train
+from musel_ros.strategies import STRATEGIES, STRATEGY_FACTORS
 from musel_ros.world.config import WorldConfig
 from rosutil import Graph
 
@@ -48,9 +48,12 @@ def test_select_round_trip_with_real_sigma(graph, strategy):
     assert picks.shape == (3, 3) and WorldConfig().task_space().contains(picks).all()
     assert np.all(np.asarray(response.sigma) > 0) and len(response.candidate_sigma) == M_CAND
     assert set(response.timing_names) >= {"learner_errors", "lp_update_and_sampling", "sigma", "lp_md_and_ranking"}
-    if strategy == "musel":
-        assert np.allclose(response.utility, np.multiply(np.multiply(response.sigma, response.min_distance),
-                                                         response.learning_progress))
+    # The candidates' sigma is the learner's, asked directly (another path than the selector's await).
+    direct = graph.call(Predict, "/musel/learner/predict", Predict.Request(rows=M_CAND, inputs=response.candidates))
+    assert list(direct.sigma) == list(response.candidate_sigma)
+    if {"sigma", "md"} & set(STRATEGY_FACTORS[strategy]):  # with LP alone or none, utilities tie
+        first = int(np.argmax(response.candidate_utility))
+        assert np.array_equal(picks[0], np.reshape(response.candidates, (-1, 3))[first])  # the best one first
     if strategy == "sigma":
         assert response.utility[0] == pytest.approx(max(response.candidate_sigma))
 
@@ -104,3 +107,20 @@ def test_learner_that_is_down_gives_an_answer_in_bounded_time(ros_context):
         assert not response.success and "not available" in response.message
     finally:
         g.close()
+
+
+def test_the_selectors_lp_and_md_readings_are_its_parameters(ros_context):
+    """ROS parameters reach the selection (a node that ignored them would keep the defaults)."""
+    from selector_node.node import SelectorNode
+
+    node = SelectorNode(overrides={"lp_normalization": "window_mean", "lp_history": "new_samples",
+                                   "md_space": "metres"}, context=ros_context)
+    try:
+        assert node.get_parameter("lp_normalization").value == "window_mean"
+        node._on_task(WorldConfig().task_space(), type("Description", (), {"task": "one_sphere",
+                                                                           "config_hash": "-"})())
+        progress = node.selector.progress
+        assert (progress.normalization, progress.history_rule, node.selector.config.md_space) == (
+            "window_mean", "new_samples", "metres")
+    finally:
+        node.destroy_node()

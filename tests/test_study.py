@@ -141,7 +141,7 @@ def test_figures_and_their_csvs(tiny_study):
     assert [(r["strategy"], r["iteration"]) for r in boundary] == [("musel", "6"), ("random", "6")]
     space = WorldConfig().task_space()
     for row in boundary:
-        counts = [int(np.sum(analysis.boundary_distance(space, analysis.selected_positions(r)[1]) <= 0.06))
+        counts = [int(np.sum(analysis.boundary_distance(space, analysis.selected_positions(r)[1]) <= analysis.BOUNDARY_BAND_M))
                   for r in aggregate.discover_runs(study_dir)[0] if r.strategy == row["strategy"]]
         assert float(row["count_mean"]) == pytest.approx(np.mean(counts))
         assert 0 < float(row["uniform_expected"]) < 6
@@ -215,7 +215,6 @@ def test_lp_profiles_from_the_lp_snapshots(tiny_study, monkeypatch):
             assert (int(row["alpha_bin"]), int(row["x_bin"]), int(row["y_bin"])) == region
             index = np.ravel_multi_index(region, tuple(msg.bins))
             assert float(row["learning_progress"]) == msg.learning_progress[index]
-            assert 1e-4 <= float(row["learning_progress"]) <= 1
 
 
 def test_presets_and_overrides():

@@ -9,6 +9,7 @@ from musel_ros.settings import setting
 NOISE_FLOOR = 1e-4                    # lower bound of the likelihood noise variance (gpytorch's default), scaled units
 JITTER_GROWTH = 10.0                  # each retry after a failed Cholesky multiplies the diagonal jitter by this
 ELBO_IMPLEMENTATIONS = ("fused", "gpytorch")
+SIGMA_SOURCES = ("predictive", "latent")
 
 
 @dataclass(frozen=True)
@@ -31,6 +32,10 @@ class ModelConfig:
     cholesky_jitter: float = setting(1e-4, "added to diag K_zz before its Cholesky (gpytorch's float32 default)")
     jitter_retries: int = setting(3, f"after a failed Cholesky, retries, each with {JITTER_GROWTH:g}x the jitter")
     elbo: str = setting("fused", "fused: hand-written ELBO and gradient; gpytorch: VariationalELBO and autograd")
+    # Sec. 3.3: "We take the std output of SVDKL for input x ..., denoted sigma(x), as the total uncertainty": the
+    # predictive std of y (latent variance plus likelihood noise). latent reads it as the std of f alone.
+    sigma_source: str = setting("predictive", f"sigma(x): {' | '.join(SIGMA_SOURCES)} (predictive: latent + "
+                                              "likelihood noise, the paper's total uncertainty; latent: f only)")
     seed: int = setting(0, "seed of the initial weights, inducing points, tie-breaking and minibatch order")
 
     def __post_init__(self):
@@ -48,5 +53,7 @@ class ModelConfig:
                              f"(the noise floor at effect_scale={self.effect_scale} m), got {self.initial_noise_std}")
         if self.jitter_retries < 0:
             raise ValueError(f"jitter_retries must be >= 0, got {self.jitter_retries}")
+        if self.sigma_source not in SIGMA_SOURCES:
+            raise ValueError(f"sigma_source must be one of {', '.join(SIGMA_SOURCES)}, got {self.sigma_source!r}")
         if self.elbo not in ELBO_IMPLEMENTATIONS:
             raise ValueError(f"elbo must be one of {ELBO_IMPLEMENTATIONS}, got {self.elbo!r}")

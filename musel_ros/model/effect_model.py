@@ -234,13 +234,18 @@ class EffectModel:
 
     # ------------------------------------------------------------------------------------------------- prediction
     def predict(self, raw) -> Prediction:
-        """Predictive mean and total std (latent variance + likelihood noise) of the effect at raw inputs N x 3."""
+        """Predictive mean and total std (latent variance + likelihood noise) of the effect at raw inputs N x 3;
+        sigma as ModelConfig.sigma_source says (predictive: from the total std; latent: from f's std alone)."""
         raw = as_rows(raw, INPUT_DIM, "inputs", "(alpha, pos_x, pos_y)")
         mean, variance = self._predict_scaled(torch.from_numpy(self.task_space.encode(raw)).to(DTYPE))
         scale = self.config.effect_scale
         variance = variance.clamp_min(0.0).numpy().astype(float) * scale ** 2
-        return Prediction(mean=mean.numpy().astype(float) * scale, std=np.sqrt(variance),
-                          sigma=np.sqrt(variance.sum(axis=1)))
+        if self.config.sigma_source == "latent":
+            noise = self._likelihood.task_noises.detach().numpy().astype(float) * scale ** 2
+            sigma = np.sqrt(np.clip(variance - noise, 0.0, None).sum(axis=1))
+        else:
+            sigma = np.sqrt(variance.sum(axis=1))
+        return Prediction(mean=mean.numpy().astype(float) * scale, std=np.sqrt(variance), sigma=sigma)
 
     def training_errors(self) -> np.ndarray:
         """e(x') = ||y_hat(x') - y(x')|| [m] for every training sample, insertion order (the LP errors, Sec. 3.3)."""

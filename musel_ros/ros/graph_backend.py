@@ -51,10 +51,22 @@ class GraphBackend:
         description = self._call("describe_task", DescribeTask.Request())
         self.task_space = task_space_from_description(description)
         self.world_hash = description.config_hash
+        self._parameters = None
         self.publishers = {topic: node.create_publisher(msg_type, topic, QUEUE) for topic, msg_type in PUBLISHED.items()}
 
     def configuration(self) -> dict:
         """Every parameter of the graph's nodes, read through their parameter services (the record of a run)."""
+        if self._parameters is None:
+            self._parameters = self._fetch_parameters()
+        return {"nodes": self._parameters}
+
+    def settings(self) -> dict:
+        """The learner's and the selector's parameters by name (the settings a run may override)."""
+        nodes = self.configuration()["nodes"]
+        return {**nodes.get(names.node_path(names.LEARNER_NODE), {}),
+                **nodes.get(names.node_path(names.SELECTOR_NODE), {})}
+
+    def _fetch_parameters(self) -> dict:
         result = {}
         for name in map(names.node_path, names.NODES):
             values = {}
@@ -70,7 +82,7 @@ class GraphBackend:
             self.node.destroy_client(listing)
             self.node.destroy_client(getter)
             result[name] = values
-        return {"nodes": result}
+        return result
 
     def attach(self, writer) -> None:
         """The selector's LP snapshots go to writer; writer publishes the orchestrator's own topics live."""

@@ -43,6 +43,7 @@ class Backend(Protocol):
     def select(self, strategy: str, m_cand: int, k: int, seed: int) -> SelectionRecord: ...
     def predict_mean(self, raw: np.ndarray) -> np.ndarray: ...                      # N x 2
     def configuration(self) -> dict: ...     # what the run record says about where the run ran
+    def settings(self) -> dict: ...          # the effective learner and selector settings, by name
     def attach(self, writer) -> None: ...     # route LP snapshots to writer (and live topics, where there are any)
     def wait_until_ready(self, timeout: float) -> None: ...  # raise ServiceError(unavailable) if not in time
     def close(self) -> None: ...

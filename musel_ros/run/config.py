@@ -1,12 +1,71 @@
 """RunConfig: one run of Algorithm 1, with the paper's defaults (Sec. 4.1). No torch, no pybullet: `musel-run --help`
-and the study read it without loading the model or the simulator."""
+and the study read it without loading the model or the simulator.
+
+A run may override the learner's and the selector's settings (the paper's open choices, e.g.
+lp_normalization=window_mean): `settings`, as NAME=VALUE strings. A study names such a run by its label,
+`<strategy>@NAME=VALUE+NAME=VALUE` (e.g. musel@lp_normalization=window_mean).
+"""
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
+from typing import Any
 
+from musel_ros.model.config import ModelConfig
+from musel_ros.selection_config import LearningProgressConfig
 from musel_ros.settings import setting
 from musel_ros.strategies import STRATEGIES, check_request
 from musel_ros.world.config import ARM_MODES, TASKS, WorldConfig
+
+LABEL_SEPARATOR, SETTING_SEPARATOR = "@", "+"
+NOT_OVERRIDABLE = ("seed",)  # the model's seed is the run's
+
+
+def parse_value(field: dataclasses.Field, text: str) -> Any:
+    """A setting's value from text, typed like the field's default (tuples: comma-separated)."""
+    default = field.default
+    if isinstance(default, bool):
+        if text.lower() not in ("true", "false"):
+            raise ValueError(f"{field.name} takes true or false, got {text!r}")
+        return text.lower() == "true"
+    if isinstance(default, tuple):
+        return tuple(type(default[0])(v) for v in text.split(",")) if default else tuple(text.split(","))
+    return type(default)(text)
+
+
+def split_overrides(settings: tuple[str, ...]) -> tuple[dict, dict]:
+    """NAME=VALUE strings -> (ModelConfig overrides, LearningProgressConfig overrides), typed; ValueError names a
+    setting that is unknown, not overridable or badly written."""
+    owners = [(ModelConfig, {}), (LearningProgressConfig, {})]
+    for item in settings:
+        name, equals, text = item.partition("=")
+        if not equals or not name:
+            raise ValueError(f"a setting is NAME=VALUE, got {item!r}")
+        if name in NOT_OVERRIDABLE:
+            raise ValueError(f"{name} is not a run setting: the run's seed sets it")
+        for cls, values in owners:
+            fields = {f.name: f for f in dataclasses.fields(cls)}
+            if name in fields:
+                try:
+                    values[name] = parse_value(fields[name], text)
+                except (TypeError, ValueError) as exc:
+                    raise ValueError(f"setting {item!r}: {exc}") from None
+                break
+        else:
+            known = sorted(f.name for cls, _ in owners for f in dataclasses.fields(cls) if f.name not in NOT_OVERRIDABLE)
+            raise ValueError(f"unknown setting {name!r}; known: {', '.join(known)}")
+    return owners[0][1], owners[1][1]
+
+
+def label(strategy: str, settings: tuple[str, ...]) -> str:
+    """The study's name of a strategy run with settings: strategy@NAME=VALUE+NAME=VALUE (just strategy without)."""
+    return strategy + (LABEL_SEPARATOR + SETTING_SEPARATOR.join(settings) if settings else "")
+
+
+def parse_label(text: str) -> tuple[str, tuple[str, ...]]:
+    """label -> (strategy, settings)."""
+    strategy, _, rest = text.partition(LABEL_SEPARATOR)
+    return strategy, tuple(sorted(rest.split(SETTING_SEPARATOR))) if rest else ()
 
 
 @dataclass(frozen=True)
@@ -25,6 +84,8 @@ class RunConfig:
     grid_workers: int = setting(2, "worker processes that simulate a missing test grid")
     arm_mode: str = setting("full", f"arm mode of the world: {', '.join(ARM_MODES)}")
     lp_log_every: int = setting(10, "log the LP of every region every this many training rounds (7^3 values)")
+    settings: tuple[str, ...] = setting((), "NAME=VALUE overrides of the learner's and selector's settings (e.g. "
+                                            "lp_normalization=window_mean); on the graph the nodes must run with them")
 
     def __post_init__(self):
         self.world_config()  # task and arm_mode: WorldConfig says what is wrong
@@ -37,6 +98,23 @@ class RunConfig:
                 raise ValueError(f"{name} must be at least {minimum}, got {getattr(self, name)}")
         if self.grid and (len(self.grid) != 3 or min(self.grid) < 1):
             raise ValueError(f"grid must be 3 positive point counts (alpha x y), got {list(self.grid)}")
+        object.__setattr__(self, "settings", tuple(sorted(self.settings)))
+        self.model_config(), self.progress_config()  # the overrides make valid settings
+
+    @property
+    def label(self) -> str:
+        return label(self.strategy, self.settings)
+
+    def model_config(self) -> ModelConfig:
+        return dataclasses.replace(ModelConfig(seed=self.seed), **split_overrides(self.settings)[0])
+
+    def progress_config(self) -> LearningProgressConfig:
+        return dataclasses.replace(LearningProgressConfig(), **split_overrides(self.settings)[1])
+
+    def overrides(self) -> dict[str, Any]:
+        """Every overridden setting with its typed value."""
+        model, progress = split_overrides(self.settings)
+        return {**model, **progress}
 
     def world_config(self) -> WorldConfig:
         return WorldConfig(task=self.task, arm_mode=self.arm_mode)

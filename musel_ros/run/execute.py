@@ -48,6 +48,11 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
             "same settings")
         return EXIT_FAILED
     record.update(backend.configuration())
+    mismatch = settings_mismatch(config, backend.settings())
+    if mismatch:
+        say(f"error: the graph's nodes run {mismatch}; start them with these settings (-p NAME:=VALUE) or "
+            "run without the overrides")
+        return EXIT_FAILED
     status, folder, writer = EXIT_DONE, None, None
     try:
         resumption = None
@@ -82,6 +87,15 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
     if folder is not None:
         _summarize(folder, writer, status)
     return status
+
+
+def settings_mismatch(config: RunConfig, effective: dict) -> str:
+    """'' when the backend runs every setting the run overrides, else 'NAME=VALUE (run: VALUE), ...'."""
+    def plain(value):
+        return list(value) if isinstance(value, (list, tuple)) else value
+    wrong = [f"{name}={effective.get(name)!r} (run: {value!r})" for name, value in config.overrides().items()
+             if plain(effective.get(name)) != plain(value)]
+    return ", ".join(wrong)
 
 
 def _run_with_reconnects(backend, config, grid, writer, folder, resumption, options):

@@ -36,6 +36,9 @@ class InProcessBackend:
     def configuration(self) -> dict:
         return {"model": to_dict(self.model_config), "learning_progress": to_dict(self.progress_config)}
 
+    def settings(self) -> dict:
+        return {**to_dict(self.model_config), **to_dict(self.progress_config)}
+
     def attach(self, writer) -> None:
         self.sink = writer
 

@@ -13,6 +13,7 @@ from typing import Callable, Sequence
 import numpy as np
 import yaml
 
+from musel_ros.run.config import label, parse_label
 from musel_ros.run.folder import COMPLETED, RunFolder
 from musel_ros.settings import from_dict, to_dict
 from musel_ros.strategies import STRATEGIES
@@ -63,12 +64,14 @@ def discover_runs(study_dir: Path) -> tuple[list[RunInfo], list[str]]:
         try:
             record = folder.config()
             run = record["run"]
-            runs.append(RunInfo(path.name, path, run["task"], run["strategy"], int(run["seed"]), int(run["n_iter"]),
+            strategy = label(run["strategy"], tuple(run.get("settings") or ()))
+            runs.append(RunInfo(path.name, path, run["task"], strategy, int(run["seed"]), int(run["n_iter"]),
                                 int(run.get("k", 1)), record.get("world") or to_dict(WorldConfig(task=run["task"]))))
         except (OSError, yaml.YAMLError, ValueError, KeyError, TypeError):
             unfinished.append(path.name)
     order = {name: i for i, name in enumerate(STRATEGIES)}
-    runs.sort(key=lambda r: (TASKS.index(r.task) if r.task in TASKS else 99, order.get(r.strategy, 99), r.seed))
+    runs.sort(key=lambda r: (TASKS.index(r.task) if r.task in TASKS else 99,
+                             order.get(parse_label(r.strategy)[0], 99), r.strategy, r.seed))
     return runs, unfinished
 
 
@@ -133,16 +136,19 @@ def write_csv(path: Path, rows: Sequence[dict], columns: Sequence[str]) -> Path:
     return path
 
 
-def aggregate(study_dir: Path, out: Callable[[str], None] = print) -> tuple[Path, Path]:
-    """Write summary.csv and auc.csv of a study folder; returns their paths."""
+def aggregate(study_dir: Path, out: Callable[[str], None] = print) -> tuple[Path, Path, Path]:
+    """Write summary.csv, auc.csv and paired.csv (musel_ros.study.paired) of a study folder; returns their paths."""
     study_dir = require_study(study_dir)
     runs, unfinished = discover_runs(study_dir)
     if not runs:
         raise StudyError(f"no completed runs in {study_dir / RUNS_DIR}")
     if unfinished:
         out(f"aggregate: {len(unfinished)} run folders not completed, left out: {', '.join(unfinished)}")
+    from musel_ros.study.paired import PAIRED_COLUMNS, PAIRED_CSV, paired_rows
+
     summary, aucs = summarize(runs)
     paths = (write_csv(study_dir / SUMMARY_CSV, summary, SUMMARY_COLUMNS),
-             write_csv(study_dir / AUC_CSV, aucs, AUC_COLUMNS))
-    out(f"aggregate: {len(runs)} runs in {len(aucs)} task x strategy groups -> {paths[0]}, {paths[1]}")
+             write_csv(study_dir / AUC_CSV, aucs, AUC_COLUMNS),
+             write_csv(study_dir / PAIRED_CSV, paired_rows(runs), PAIRED_COLUMNS))
+    out(f"aggregate: {len(runs)} runs in {len(aucs)} task x strategy groups -> {', '.join(map(str, paths))}")
     return paths

@@ -6,7 +6,7 @@ import dataclasses
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
-from musel_ros.run.config import RunConfig
+from musel_ros.run.config import RunConfig, parse_label
 from musel_ros.strategies import STRATEGIES
 from musel_ros.study import StudyError
 from musel_ros.world.config import TASKS
@@ -43,8 +43,10 @@ class Preset:
 
 
 def run_config(preset: Preset, task: str, strategy: str, seed: int) -> RunConfig:
+    """The run of one plan entry; `strategy` is a label: a strategy, or strategy@NAME=VALUE+... (a variant)."""
+    base, settings = parse_label(strategy)
     try:
-        return RunConfig(task=task, strategy=strategy, seed=seed, n_iter=preset.n_iter,
+        return RunConfig(task=task, strategy=base, settings=settings, seed=seed, n_iter=preset.n_iter,
                          eval_every=preset.eval_every, grid=tuple(preset.grid), grid_workers=1,
                          lp_log_every=preset.lp_log_every)
     except ValueError as exc:
@@ -52,7 +54,7 @@ def run_config(preset: Preset, task: str, strategy: str, seed: int) -> RunConfig
 
 
 def run_id(config: RunConfig) -> str:
-    return f"{config.task}-{config.strategy}-s{config.seed}"
+    return f"{config.task}-{config.label}-s{config.seed}"
 
 
 def preset_paper() -> Preset:
@@ -112,7 +114,7 @@ def customize(preset: Preset, tasks: Sequence[str] | None = None, strategies: Se
         if task not in TASKS:
             raise StudyError(f"unknown task {task!r}; valid: {', '.join(TASKS)}")
     for strategy in strategies or ():
-        if strategy not in STRATEGIES:
+        if parse_label(strategy)[0] not in STRATEGIES:
             raise StudyError(f"unknown strategy {strategy!r}; valid: {', '.join(STRATEGIES)}")
     if seeds is not None and seeds < 1:
         raise StudyError(f"seeds must be at least 1, got {seeds}")

@@ -57,6 +57,7 @@ def _recorded_run(run_dir: Path) -> dict:
 def check_finished(run_dir: Path, config: RunConfig) -> None:
     """StudyError when a finished run was made with other settings than this study asks for."""
     recorded = _recorded_run(run_dir)
+    recorded.setdefault("settings", [])  # runs recorded before settings existed ran with none
     recorded.pop("grid_workers", None)
     expected = run_record(config)
     diff = [f"{k}={recorded.get(k)!r} (study: {v!r})" for k, v in expected.items() if recorded.get(k) != v]
