@@ -48,11 +48,18 @@ class SelectionRecord:
 
 @dataclass(frozen=True)
 class EvaluationRecord:
+    """A test-grid evaluation (musel_ros.run.evaluation says what each quantity is); NaN where not measured
+    (metrics of runs made before the uncertainty quality was recorded)."""
+
     iteration: int
     n_train: int
     n_test: int
     rmse: float
     rmse_per_output: np.ndarray
+    nll: float = float("nan")
+    within_1_sigma: float = float("nan")
+    within_2_sigma: float = float("nan")
+    sigma_error_spearman: float = float("nan")
 
 
 @dataclass(frozen=True)

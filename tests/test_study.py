@@ -113,8 +113,14 @@ def test_figures_and_their_csvs(tiny_study):
     assert status == 0
     figures = study_dir / "figures"
     for stem in ("rmse_one_sphere_single", "rmse_one_sphere_ablations", "sampling_histogram_one_sphere",
-                 "boundary_counts"):
+                 "boundary_counts", "uncertainty_quality"):
         assert (figures / f"{stem}.png").stat().st_size > 1000 and (figures / f"{stem}.csv").exists()
+    # The calibration figure's numbers are the seeds' mean of what each run's metrics.csv recorded.
+    calibration = read_csv(figures / "uncertainty_quality.csv")
+    row = next(r for r in calibration if r["strategy"] == "musel")
+    recorded = [next(e for e in RunFolder(run.path).evaluations() if e.iteration == int(row["iteration"]))
+                for run in aggregate.discover_runs(study_dir)[0] if run.strategy == "musel"]
+    assert float(row["within_2_sigma_mean"]) == pytest.approx(np.mean([e.within_2_sigma for e in recorded]))
     assert "rmse_two_sphere skipped" in output and "lp_profiles_one_sphere skipped" in output
     assert "sigma, lp, md missing on one_sphere" in output
 

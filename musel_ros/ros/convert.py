@@ -23,7 +23,10 @@ def to_message(record) -> Encoded:
     if isinstance(record, EvaluationRecord):
         return Encoded(EVALUATION_TOPIC, Evaluation(iteration=record.iteration, n_train=record.n_train,
                                                     n_test=record.n_test, rmse=record.rmse,
-                                                    rmse_per_output=np.asarray(record.rmse_per_output)))
+                                                    rmse_per_output=np.asarray(record.rmse_per_output),
+                                                    nll=record.nll, within_1_sigma=record.within_1_sigma,
+                                                    within_2_sigma=record.within_2_sigma,
+                                                    sigma_error_spearman=record.sigma_error_spearman))
     if isinstance(record, TrainingRecord):
         return Encoded(TRAINING_STATUS_TOPIC, TrainingStatus(
             round=record.round, n_samples=record.n_samples, samples_trained=record.samples_trained,

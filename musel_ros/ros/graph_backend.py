@@ -141,9 +141,10 @@ class GraphBackend:
         return SelectionRecord(np.reshape(r.selected, (-1, INPUT_DIM)), np.asarray(r.sigma),
                                np.asarray(r.min_distance), np.asarray(r.learning_progress), np.asarray(r.utility))
 
-    def predict_mean(self, raw):
+    def predict(self, raw):
         response = self._call("predict", Predict.Request(rows=len(raw), inputs=flat(raw)))
-        return np.reshape(response.mean, (-1, EFFECT_DIM))
+        return (np.reshape(response.mean, (-1, EFFECT_DIM)), np.reshape(response.std, (-1, EFFECT_DIM)),
+                np.asarray(response.sigma))
 
     def publish(self, topic: str, message) -> None:
         """Publish a logged message live if the topic is the orchestrator's own (the nodes publish the rest)."""

@@ -26,7 +26,9 @@ from musel_ros.records import EvaluationRecord
 
 LOG_STEM = "experiences"
 CONFIG, SUMMARY, METRICS, RMSE_PLOT = "config.yaml", "summary.yaml", "metrics.csv", "rmse.png"
-METRICS_COLUMNS = ("iteration", "n_train", "n_test", "rmse", "rmse_dx", "rmse_dy", "elapsed_s")
+METRICS_COLUMNS = ("iteration", "n_train", "n_test", "rmse", "rmse_dx", "rmse_dy", "elapsed_s", "nll", "within_1_sigma",
+                   "within_2_sigma", "sigma_error_spearman")
+QUALITY_COLUMNS = METRICS_COLUMNS[7:]  # absent from the metrics of runs made before they were recorded
 MISSING, COMPLETED, UNFINISHED = "missing", "completed", "unfinished"
 
 
@@ -123,7 +125,8 @@ class RunFolder:
     def append_metrics(self, record: EvaluationRecord, elapsed_s: float) -> None:
         with open(self.path / METRICS, "a", newline="") as f:
             csv.writer(f).writerow([record.iteration, record.n_train, record.n_test, record.rmse,
-                                    *record.rmse_per_output, round(elapsed_s, 3)])
+                                    *record.rmse_per_output, round(elapsed_s, 3),
+                                    *(getattr(record, name) for name in QUALITY_COLUMNS)])
 
     def evaluations(self) -> list[EvaluationRecord]:
         """The evaluations of metrics.csv (empty when there is none)."""
@@ -133,7 +136,8 @@ class RunFolder:
         except FileNotFoundError:
             return []
         return [EvaluationRecord(int(r["iteration"]), int(r["n_train"]), int(r["n_test"]), float(r["rmse"]),
-                                 np.array([float(r["rmse_dx"]), float(r["rmse_dy"])])) for r in rows]
+                                 np.array([float(r["rmse_dx"]), float(r["rmse_dy"])]),
+                                 **{name: float(r.get(name) or "nan") for name in QUALITY_COLUMNS}) for r in rows]
 
     def metrics(self) -> tuple[np.ndarray, np.ndarray]:
         """(iterations, rmse [m]) of metrics.csv."""

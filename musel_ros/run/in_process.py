@@ -72,5 +72,6 @@ class InProcessBackend:
         return SelectionRecord(pending.candidates[selection.picks], selection.pick_sigma,
                                selection.pick_min_distance, selection.pick_learning_progress, selection.pick_utility)
 
-    def predict_mean(self, raw):
-        return self.model.predict(raw).mean
+    def predict(self, raw):
+        prediction = self.model.predict(raw)
+        return prediction.mean, prediction.std, prediction.sigma

@@ -11,19 +11,13 @@ import time
 import numpy as np
 from tqdm import tqdm
 
-from musel_ros.records import EvaluationRecord, ExperienceRecord
+from musel_ros.records import ExperienceRecord
 from musel_ros.run.backend import INIT_STREAM, SELECT_STREAM, Backend, Sink, stream_seed
 from musel_ros.run.config import RunConfig
+from musel_ros.run.evaluation import evaluate
 from musel_ros.world.test_grid import TestGrid
 
 INIT_STRATEGY = "init"      # strategy name of the m_init random experiences
-
-
-def evaluate(backend: Backend, grid: TestGrid, iteration: int, n_train: int) -> EvaluationRecord:
-    """RMSE over every test point and both effect components (Sec. 4.1)."""
-    error = backend.predict_mean(grid.inputs) - grid.effects
-    return EvaluationRecord(iteration, n_train, len(grid.inputs), float(np.sqrt(np.mean(error ** 2))),
-                            np.sqrt(np.mean(error ** 2, axis=0)))
 
 
 def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, progress: bool = True,

@@ -98,7 +98,9 @@ def _groups(runs: Sequence[RunInfo]) -> dict[tuple[str, str], list[RunInfo]]:
     return groups
 
 
-SUMMARY_COLUMNS = ("task", "strategy", "iteration", "n_seeds", "rmse_mean", "rmse_sem", "rmse_std")
+SUMMARY_COLUMNS = ("task", "strategy", "iteration", "n_seeds", "rmse_mean", "rmse_sem", "rmse_std", "nll_mean",
+                   "within_1_sigma_mean", "within_2_sigma_mean", "sigma_error_spearman_mean")
+QUALITY = ("nll", "within_1_sigma", "within_2_sigma", "sigma_error_spearman")
 AUC_COLUMNS = ("task", "strategy", "n_seeds", "iteration_first", "iteration_last", "auc_mean", "auc_sem", "auc_std")
 
 
@@ -107,19 +109,24 @@ def summarize(runs: Sequence[RunInfo]) -> tuple[list[dict], list[dict]]:
     summary, aucs = [], []
     for (task, strategy), group in _groups(runs).items():
         per_iteration: dict[int, list[float]] = {}
+        quality: dict[int, list[list[float]]] = {}
         areas, firsts, lasts = [], [], []
         for run in group:
             iterations, rmse = run.metrics()
             for i, value in zip(iterations, rmse):
                 per_iteration.setdefault(int(i), []).append(float(value))
+            for evaluation in RunFolder(run.path).evaluations():
+                quality.setdefault(evaluation.iteration, []).append([getattr(evaluation, q) for q in QUALITY])
             areas.append(rmse_auc(iterations, rmse))
             firsts.append(int(iterations[0]) if len(iterations) else 0)
             lasts.append(int(iterations[-1]) if len(iterations) else 0)
         for iteration in sorted(per_iteration):
             mean, sem, std = mean_sem(per_iteration[iteration])
+            means = np.nanmean(quality[iteration], axis=0) if np.isfinite(quality[iteration]).any() else \
+                [math.nan] * len(QUALITY)
             summary.append({"task": task, "strategy": strategy, "iteration": iteration,
                             "n_seeds": len(per_iteration[iteration]), "rmse_mean": mean, "rmse_sem": sem,
-                            "rmse_std": std})
+                            "rmse_std": std, **{f"{q}_mean": float(m) for q, m in zip(QUALITY, means)}})
         mean, sem, std = mean_sem(areas)
         aucs.append({"task": task, "strategy": strategy, "n_seeds": len(group), "iteration_first": min(firsts),
                      "iteration_last": max(lasts), "auc_mean": mean, "auc_sem": sem, "auc_std": std})

@@ -195,6 +195,50 @@ def _lp_figure(study_dir: Path, runs: Sequence[RunInfo], out) -> Path | None:
     return path
 
 
+CALIBRATION_COLUMNS = ("task", "strategy", "iteration", "n_seeds", "within_1_sigma_mean", "within_2_sigma_mean",
+                       "nll_mean", "sigma_error_spearman_mean")
+NOMINAL_COVERAGE = {1: 0.6827, 2: 0.9545}  # a calibrated Gaussian's share within 1 and 2 std
+
+
+def _calibration_figure(study_dir: Path, summary: list[dict], out) -> Path | None:
+    """Uncertainty quality per checkpoint: coverage of 1 and 2 predictive std, and sigma's rank correlation with
+    the error (musel_ros.run.evaluation), mean over seeds."""
+    stem = "uncertainty_quality"
+    rows = [r for r in summary if math.isfinite(r.get("within_1_sigma_mean", math.nan))]
+    if not rows:
+        out(f"figures: {stem} skipped: the runs recorded no uncertainty quality (made before it was measured)")
+        return None
+    plt = _pyplot()
+    tasks = [t for t in TASKS if any(r["task"] == t for r in rows)]
+    fig, axes = plt.subplots(2, len(tasks), figsize=(6.0 * len(tasks), 7.0), squeeze=False)
+    for column, task in enumerate(tasks):
+        mine = [r for r in rows if r["task"] == task]
+        for strategy in dict.fromkeys(r["strategy"] for r in mine):
+            series = [r for r in mine if r["strategy"] == strategy]
+            iterations = [r["iteration"] for r in series]
+            color = COLORS.get(strategy)
+            axes[0][column].plot(iterations, [r["within_1_sigma_mean"] for r in series], color=color, label=strategy)
+            axes[0][column].plot(iterations, [r["within_2_sigma_mean"] for r in series], color=color, ls="--")
+            axes[1][column].plot(iterations, [r["sigma_error_spearman_mean"] for r in series], color=color,
+                                 label=strategy)
+        for k, share in NOMINAL_COVERAGE.items():
+            axes[0][column].axhline(share, color="k", lw=0.8, ls=":" if k == 1 else "-.")
+        axes[0][column].set_title(f"{task}: errors within 1 std (solid) and 2 std (dashed); calibrated: dotted",
+                                  fontsize=9)
+        axes[0][column].set_ylabel("share of test errors")
+        axes[1][column].set_ylabel("Spearman(sigma, |error|)")
+        axes[1][column].set_xlabel("iteration")
+        for ax in axes[:, column]:
+            ax.grid(alpha=0.3)
+        axes[0][column].legend(fontsize=7)
+    fig.tight_layout()
+    path = study_dir / FIGURES_DIR / f"{stem}.png"
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    write_csv(path.with_suffix(".csv"), rows, CALIBRATION_COLUMNS)
+    return path
+
+
 def make_figures(study_dir: Path, out: Callable[[str], None] = print, band: float = BOUNDARY_BAND_M) -> list[Path]:
     """Every figure the study's runs allow, into <study>/figures/ (PNG + CSV each); returns the PNG paths.
 
@@ -219,6 +263,7 @@ def make_figures(study_dir: Path, out: Callable[[str], None] = print, band: floa
         _histogram_figure(study_dir, runs, out),
         _boundary_figure(study_dir, runs, out, band),
         _lp_figure(study_dir, runs, out),
+        _calibration_figure(study_dir, summary, out),
     ]
     made = [p for p in made if p is not None]
     out(f"figures: {len(made)} figures in {study_dir / FIGURES_DIR}: {', '.join(p.name for p in made)}")

@@ -1,0 +1,39 @@
+"""Test-grid evaluation of a run (paper Sec. 4.1): the RMSE over every test point and both effect components, and
+how well the model's uncertainty matches its errors, since MUSEL stands on sigma.
+
+Uncertainty quality, from the predictive mean and std per output and the selection's sigma per point:
+  nll                   mean Gaussian negative log-likelihood of the true effect per point and output [nats, with
+                        effects in metres]: 0.5 log(2 pi s^2) + e^2 / (2 s^2)
+  within_1_sigma/2      share of (point, output) errors with |e| <= 1 / 2 predictive std (68.3 % / 95.4 % if the
+                        predictive distribution were calibrated and Gaussian)
+  sigma_error_spearman  Spearman rank correlation of sigma(x) with the error norm ||e(x)|| over the test points
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy import stats
+
+from musel_ros.records import EvaluationRecord
+from musel_ros.run.backend import Backend
+from musel_ros.world.test_grid import TestGrid
+
+
+def uncertainty_quality(mean: np.ndarray, std: np.ndarray, sigma: np.ndarray, truth: np.ndarray) -> dict[str, float]:
+    """mean, std, truth: N x D; sigma: N. The quantities of the module docstring."""
+    error = np.asarray(mean, dtype=float) - np.asarray(truth, dtype=float)
+    std = np.asarray(std, dtype=float)
+    nll = 0.5 * np.log(2 * np.pi * std ** 2) + error ** 2 / (2 * std ** 2)
+    norm = np.linalg.norm(error, axis=1)
+    ranked = len(error) > 1 and np.ptp(sigma) > 0 and np.ptp(norm) > 0  # a constant ranks nothing
+    spearman = stats.spearmanr(sigma, norm).statistic if ranked else np.nan
+    return {"nll": float(np.mean(nll)), "within_1_sigma": float(np.mean(np.abs(error) <= std)),
+            "within_2_sigma": float(np.mean(np.abs(error) <= 2 * std)), "sigma_error_spearman": float(spearman)}
+
+
+def evaluate(backend: Backend, grid: TestGrid, iteration: int, n_train: int) -> EvaluationRecord:
+    """The RMSE of the backend's model over the test grid, with its uncertainty quality."""
+    mean, std, sigma = backend.predict(grid.inputs)
+    error = mean - grid.effects
+    return EvaluationRecord(iteration, n_train, len(grid.inputs), float(np.sqrt(np.mean(error ** 2))),
+                            np.sqrt(np.mean(error ** 2, axis=0)),
+                            **uncertainty_quality(mean, std, sigma, grid.effects))
