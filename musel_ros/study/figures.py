@@ -8,6 +8,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from musel_ros.run.config import parse_label
 from musel_ros.study import StudyError
 from musel_ros.study.aggregate import RUNS_DIR, RunInfo, discover_runs, require_study, summarize, write_csv
 from musel_ros.study.analysis import (BOUNDARY_BAND_M, BOUNDARY_COLUMNS, BOUNDARY_STRATEGIES, HISTOGRAM_BINS,
@@ -21,6 +22,8 @@ ABLATIONS = ("musel-no-sigma", "musel-no-lp", "musel-no-md", "musel")  # Fig. 3 
 TWO_SPHERE_COMPARISON = ("random", "md", "musel")                    # Fig. 5
 HISTOGRAM_STRATEGIES = ("random", "musel")                           # Fig. 4
 LP_PROFILE_STRATEGY = "lp"
+VARIANT_STYLES = ("-", "--", ":", "-.")   # a strategy's variants: same colour, another line and marker
+VARIANT_MARKERS = ("o", "s", "^", "v", "D")
 COLORS = {"musel": "black", "random": "tab:gray", "sigma": "tab:red", "lp": "tab:green", "md": "tab:blue",
           "musel-no-sigma": "tab:orange", "musel-no-lp": "tab:purple", "musel-no-md": "tab:cyan"}
 
@@ -36,8 +39,10 @@ def _pyplot():
 
 def _rmse_panel(study_dir: Path, summary: list[dict], task: str, strategies: Sequence[str], stem: str, title: str,
                 out) -> Path | None:
-    present = [s for s in strategies if any(r["task"] == task and r["strategy"] == s for r in summary)]
-    missing = [s for s in strategies if s not in present]
+    labels = list(dict.fromkeys(r["strategy"] for r in summary if r["task"] == task))
+    # Each strategy of the panel with its variants (strategy@settings, docs/READINGS.md) beside it.
+    present = [label for s in strategies for label in labels if parse_label(label)[0] == s]
+    missing = [s for s in strategies if not any(parse_label(label)[0] == s for label in present)]
     if not present:
         out(f"figures: {stem} skipped: no {task} runs of {', '.join(strategies)}")
         return None
@@ -51,8 +56,11 @@ def _rmse_panel(study_dir: Path, summary: list[dict], task: str, strategies: Seq
         mine = [r for r in rows if r["strategy"] == s]
         n = max(r["n_seeds"] for r in mine)
         sem = np.nan_to_num([r["rmse_sem_mm"] for r in mine])
+        base, settings = parse_label(s)
+        variant = [label for label in present if parse_label(label)[0] == base].index(s)  # 0: the plain strategy
         ax.errorbar([r["iteration"] for r in mine], [r["rmse_mean_mm"] for r in mine], yerr=sem, label=f"{s} (n={n})",
-                    color=COLORS.get(s), marker="o", ms=2.5, lw=1.2, capsize=2, elinewidth=0.8)
+                    color=COLORS.get(base), ls=VARIANT_STYLES[variant % len(VARIANT_STYLES)],
+                    marker=VARIANT_MARKERS[variant % len(VARIANT_MARKERS)], ms=2.5, lw=1.2, capsize=2, elinewidth=0.8)
     ax.set_xlabel("iteration")
     ax.set_ylabel("test RMSE [mm] (mean ± SEM over seeds)")
     ax.set_title(title, fontsize=10)
