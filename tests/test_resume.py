@@ -106,3 +106,19 @@ def test_the_study_reads_every_log_segment_of_a_resumed_run(uninterrupted, kille
     profiles = lp_profiles([runs["resumed"]])
     assert max(row["iteration"] for row in profiles) > max((m.iteration for m in read_log(
         RunFolder(killed).log_segments()[0]).on("/musel/selector/learning_progress")), default=0)
+
+
+def test_an_evaluation_lost_to_the_interruption_is_redone(tmp_path):
+    """A run stopped between an evaluation iteration's push and its evaluation: --resume evaluates it first."""
+    runs = tmp_path / "runs"
+    args = ["--in-process", "--n-iter", "20", "--grid", "2", "3", "3", "--eval-every", "10", "--seed", "2",
+            "--no-progress", "--runs-dir", str(runs)]
+    assert musel_run(*args, "--run-id", "reference").returncode == 0
+    assert musel_run(*args, "--run-id", "cut").returncode == 0
+    metrics = (runs / "cut" / "metrics.csv").read_text().splitlines()
+    (runs / "cut" / "metrics.csv").write_text("\n".join(metrics[:-1]) + "\n")  # the evaluation at 20 was lost
+    result = musel_run("--resume", str(runs / "cut"))
+    assert result.returncode == 0, result.stderr
+    cut, reference = (RunFolder(runs / name).evaluations() for name in ("cut", "reference"))
+    assert [e.iteration for e in cut] == [10, 20]
+    assert cut[-1].rmse == reference[-1].rmse  # the same model, evaluated after the replay

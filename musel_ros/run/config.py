@@ -101,6 +101,10 @@ class RunConfig:
         object.__setattr__(self, "settings", tuple(sorted(self.settings)))
         self.model_config(), self.progress_config()  # the overrides make valid settings
 
+    def evaluates_at(self, iteration: int) -> bool:
+        """Algorithm 1 evaluates the test RMSE after this iteration (every eval_every, and after the last)."""
+        return iteration % self.eval_every == 0 or iteration == self.n_iter
+
     @property
     def label(self) -> str:
         return label(self.strategy, self.settings)

@@ -14,7 +14,7 @@ from musel_ros.run.backend import Backend, ServiceError
 from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import RunFolder, default_run_id
 from musel_ros.run.loop import run_loop
-from musel_ros.run.resume import ReplayMismatch, logged_iterations, rebuild, replay
+from musel_ros.run.resume import ReplayMismatch, logged_iterations, rebuild, replay, with_lost_evaluation
 from musel_ros.run.writer import Codec, RunWriter
 from musel_ros.world.test_grid import TestGrid
 
@@ -62,7 +62,8 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
             if not logged:
                 say(f"error: {folder.path} holds no complete experience to resume from")
                 return EXIT_FAILED
-            resumption = replay(backend, config, logged, progress=options.progress)
+            resumption = with_lost_evaluation(replay(backend, config, logged, progress=options.progress), config,
+                                              {e.iteration for e in folder.evaluations()})
             record["resumed"] = record.pop("started")
             folder.write_resumed_config(record, resumption.iteration)
         else:
@@ -114,7 +115,9 @@ def _run_with_reconnects(backend, config, grid, writer, folder, resumption, opti
                 f"(reconnect {reconnects} of {options.max_reconnects})")
             writer.log.flush()
             logged = logged_iterations(folder.experiences(), config.m_init, config.k)
-            resumption = rebuild(backend, config, logged, options.reconnect_timeout, options.progress)
+            resumption = with_lost_evaluation(
+                rebuild(backend, config, logged, options.reconnect_timeout, options.progress), config,
+                {e.iteration for e in writer.evaluations})
             where = f"after iteration {resumption.iteration}" if resumption else "from the start"
             say(f"reconnected, state rebuilt from the log; continuing {where}")
 

@@ -25,13 +25,15 @@ def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, pr
     """Algorithm 1. Every record goes to sink as soon as it exists; returns the number of experiences.
 
     With resume (a musel_ros.run.resume.Resumption, after `replay`), the loop continues after resume.iteration
-    instead of starting over.
+    instead of starting over (evaluating that iteration first if its evaluation was lost).
     A KeyboardInterrupt propagates after the records so far were handed to the sink."""
     space = backend.task_space
     if resume is None:
         n_experiences, first = initial_experiences(backend, config, sink), 1
     else:
         n_experiences, first = resume.experiences, resume.iteration + 1
+        if resume.evaluate_first:  # the interruption came between that iteration's push and its evaluation
+            sink(evaluate(backend, grid, resume.iteration, n_experiences))
     latest_rmse = np.nan
     bar = tqdm(total=config.n_iter, initial=first - 1, desc=f"{config.task} {config.strategy} seed {config.seed}",
                unit="it", disable=not progress, smoothing=0.05)
@@ -54,7 +56,7 @@ def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, pr
             n_experiences += 1
         if status.incident:
             bar.write(f"iteration {iteration}: {status.incident}")
-        if iteration % config.eval_every == 0 or iteration == config.n_iter:
+        if config.evaluates_at(iteration):
             evaluation = evaluate(backend, grid, iteration, n_experiences)
             latest_rmse = evaluation.rmse
             sink(evaluation)

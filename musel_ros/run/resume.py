@@ -4,6 +4,7 @@ Used by `musel-run --resume` (a stopped or killed run) and after a node of the g
 """
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 
@@ -18,10 +19,20 @@ RECONNECT_PAUSE = 1.0  # [s] between attempts to rebuild the state in a graph th
 
 @dataclass(frozen=True)
 class Resumption:
-    """Where a resumed run picks up: the last complete iteration and the experiences logged up to it."""
+    """Where a resumed run picks up: the last complete iteration and the experiences logged up to it.
+    evaluate_first: that iteration was due an evaluation that the interruption lost (redo it before going on)."""
 
     iteration: int
     experiences: int
+    evaluate_first: bool = False
+
+
+def with_lost_evaluation(resumption: Resumption | None, config: RunConfig, evaluated: set[int]) -> Resumption | None:
+    """The resumption, marked to evaluate first when its iteration was due an evaluation not among `evaluated`."""
+    if resumption is None or resumption.iteration == 0:
+        return resumption
+    lost = config.evaluates_at(resumption.iteration) and resumption.iteration not in evaluated
+    return dataclasses.replace(resumption, evaluate_first=lost)
 
 
 class ReplayMismatch(RuntimeError):
