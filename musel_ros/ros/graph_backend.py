@@ -52,6 +52,7 @@ class GraphBackend:
         self.task_space = task_space_from_description(description)
         self.world_hash = description.config_hash
         self._parameters = None
+        self._expected = None  # the learner's sample count and round as this run's calls made them (after a reset)
         self.publishers = {topic: node.create_publisher(msg_type, topic, QUEUE) for topic, msg_type in PUBLISHED.items()}
 
     def configuration(self) -> dict:
@@ -125,16 +126,34 @@ class GraphBackend:
 
     def reset(self, seed: int) -> None:
         self._call("reset", Reset.Request(seed=seed))
+        self._expected = {"samples": 0, "round": 0}
+
+    def _check(self, what: str, found: int, expected: int) -> None:
+        """A call that timed out may still reach its node later (each service has its own DDS writer, so a late
+        request can land after the reset of a rebuild): compare the learner's counts with what this run sent, and
+        treat a difference like a lost node, so that the state is rebuilt from the log again."""
+        if found != expected:
+            raise ServiceError(f"the learner reports {what} {found}, this run expects {expected}: a request from "
+                               "before an outage arrived late")
 
     def push(self, raw):
         response = self._call("push_batch", PushBatch.Request(rows=len(raw), inputs=flat(raw)))
         return np.reshape(response.effects, (-1, EFFECT_DIM)), np.array(response.settled, dtype=bool)
 
     def add(self, raw, effects):
-        self._call("add_experiences", AddExperiences.Request(rows=len(raw), inputs=flat(raw), effects=flat(effects)))
+        response = self._call("add_experiences", AddExperiences.Request(rows=len(raw), inputs=flat(raw),
+                                                                         effects=flat(effects)))
+        if self._expected is not None:
+            self._expected["samples"] += len(raw)
+            self._check("n_samples", response.n_samples, self._expected["samples"])
 
     def train(self) -> TrainingRecord:
-        return from_training_status(self._call("train", Train.Request(rounds=1)).status)
+        record = from_training_status(self._call("train", Train.Request(rounds=1)).status)
+        if self._expected is not None:
+            self._expected["round"] += 1
+            self._check("training round", record.round, self._expected["round"])
+            self._check("n_samples", record.n_samples, self._expected["samples"])
+        return record
 
     def select(self, strategy, m_cand, k, seed) -> SelectionRecord:
         r = self._call("select", Select.Request(strategy=strategy, m_cand=m_cand, k=k, seed=seed))

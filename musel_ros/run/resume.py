@@ -85,8 +85,8 @@ def replay(backend: Backend, config: RunConfig, logged: dict[int, tuple[np.ndarr
 
 def rebuild(backend: Backend, config: RunConfig, logged: dict, timeout: float, progress: bool = True):
     """After a node went away: wait for the graph, then replay the log into it, retrying while nodes are still
-    coming up (a dead node can look available until DDS drops it), for at most `timeout` seconds. Returns the
-    Resumption, or None when nothing was logged yet (the run starts over)."""
+    coming up (a dead node can look available until DDS drops it) or late requests disturb the replay, for at
+    most `timeout` seconds. Returns the Resumption, or None when nothing was logged yet (the run starts over)."""
     deadline = time.monotonic() + timeout
     while True:
         try:
@@ -95,4 +95,9 @@ def rebuild(backend: Backend, config: RunConfig, logged: dict, timeout: float, p
         except ServiceError as exc:
             if not exc.unavailable or time.monotonic() > deadline:
                 raise
-            time.sleep(RECONNECT_PAUSE)
+        except ReplayMismatch:
+            # This run wrote the log, so a replay can only differ when a request sent before the outage reached
+            # a node late, after the replay's reset; replay again (a lasting mismatch still ends the run).
+            if time.monotonic() > deadline:
+                raise
+        time.sleep(RECONNECT_PAUSE)
