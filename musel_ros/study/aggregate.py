@@ -112,10 +112,11 @@ def summarize(runs: Sequence[RunInfo]) -> tuple[list[dict], list[dict]]:
         quality: dict[int, list[list[float]]] = {}
         areas, firsts, lasts = [], [], []
         for run in group:
-            iterations, rmse = run.metrics()
-            for i, value in zip(iterations, rmse):
-                per_iteration.setdefault(int(i), []).append(float(value))
-            for evaluation in RunFolder(run.path).evaluations():
+            evaluations = RunFolder(run.path).evaluations()  # metrics.csv, read once per run
+            iterations = np.array([e.iteration for e in evaluations], dtype=int)
+            rmse = np.array([e.rmse for e in evaluations], dtype=float)
+            for evaluation in evaluations:
+                per_iteration.setdefault(evaluation.iteration, []).append(evaluation.rmse)
                 quality.setdefault(evaluation.iteration, []).append([getattr(evaluation, q) for q in QUALITY])
             areas.append(rmse_auc(iterations, rmse))
             firsts.append(int(iterations[0]) if len(iterations) else 0)
@@ -143,14 +144,20 @@ def write_csv(path: Path, rows: Sequence[dict], columns: Sequence[str]) -> Path:
     return path
 
 
-def aggregate(study_dir: Path, out: Callable[[str], None] = print) -> tuple[Path, Path, Path]:
-    """Write summary.csv, auc.csv and paired.csv (musel_ros.study.paired) of a study folder; returns their paths."""
-    study_dir = require_study(study_dir)
+def completed_runs(study_dir: Path, out: Callable[[str], None], who: str) -> list[RunInfo]:
+    """The completed runs of a study folder (StudyError when there is none); unfinished folders are reported."""
     runs, unfinished = discover_runs(study_dir)
     if not runs:
         raise StudyError(f"no completed runs in {study_dir / RUNS_DIR}")
     if unfinished:
-        out(f"aggregate: {len(unfinished)} run folders not completed, left out: {', '.join(unfinished)}")
+        out(f"{who}: {len(unfinished)} run folders not completed, left out: {', '.join(unfinished)}")
+    return runs
+
+
+def aggregate(study_dir: Path, out: Callable[[str], None] = print) -> tuple[Path, Path, Path]:
+    """Write summary.csv, auc.csv and paired.csv (musel_ros.study.paired) of a study folder; returns their paths."""
+    study_dir = require_study(study_dir)
+    runs = completed_runs(study_dir, out, "aggregate")
     from musel_ros.study.paired import PAIRED_COLUMNS, PAIRED_CSV, paired_rows
 
     summary, aucs = summarize(runs)

@@ -10,7 +10,7 @@ import numpy as np
 
 from musel_ros.run.config import parse_label
 from musel_ros.study import StudyError
-from musel_ros.study.aggregate import RUNS_DIR, RunInfo, discover_runs, require_study, summarize, write_csv
+from musel_ros.study.aggregate import RunInfo, completed_runs, require_study, summarize, write_csv
 from musel_ros.study.analysis import (BOUNDARY_BAND_M, BOUNDARY_COLUMNS, BOUNDARY_STRATEGIES, HISTOGRAM_BINS,
                                       LP_BINS_PER_AXIS, LP_PROFILE_COLUMNS, LP_PROFILE_REGIONS, boundary_counts,
                                       lp_profiles, lp_region_bounds, sampling_histogram)
@@ -254,11 +254,7 @@ def make_figures(study_dir: Path, out: Callable[[str], None] = print, band: floa
     if not band > 0:
         raise StudyError(f"the boundary band must be positive, got {band}")
     study_dir = require_study(study_dir)
-    runs, unfinished = discover_runs(study_dir)
-    if not runs:
-        raise StudyError(f"no completed runs in {study_dir / RUNS_DIR}")
-    if unfinished:
-        out(f"figures: {len(unfinished)} run folders not completed, left out: {', '.join(unfinished)}")
+    runs = completed_runs(study_dir, out, "figures")
     (study_dir / FIGURES_DIR).mkdir(parents=True, exist_ok=True)
     summary, _ = summarize(runs)
     made = [
