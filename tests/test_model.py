@@ -8,11 +8,12 @@ import torch
 
 from musel_ros.model.config import ModelConfig
 from musel_ros.model.effect_model import EffectModel, Prediction, RoundResult
+from musel_ros.model.group import ModelGroup
 from musel_ros.model.optim import FlatAdam
 from musel_ros.synthetic import TASK, smooth_effect
+from musel_ros.task import EFFECT_DIM
 
 torch.set_num_threads(1)
-
 
 
 def trained_model(n: int, rounds: int, seed: int = 0, **config) -> EffectModel:
@@ -194,36 +195,61 @@ def test_an_infinite_target_skips_steps_and_reports_instead_of_raising():
     assert np.all(np.isfinite(model.predict(model.inputs).mean))
 
 
-def test_a_failing_cholesky_is_retried_with_more_jitter_then_skipped(monkeypatch):
-    model = trained_model(n=100, rounds=1)
-    real_cholesky = torch.linalg.cholesky
+def _failing_cholesky(monkeypatch, fail):
+    """torch.linalg.cholesky_ex reporting failure (info = 1) for the batch elements where fail(call, element)."""
+    real = torch.linalg.cholesky_ex
     calls = []
 
-    def failing_twice(matrix, *args, **kwargs):
+    def cholesky_ex(matrix, *args, **kwargs):
         calls.append(1)
-        if len(calls) <= 2:
-            raise torch.linalg.LinAlgError("forced")
-        return real_cholesky(matrix, *args, **kwargs)
+        chol, info = real(matrix, *args, **kwargs)
+        forced = torch.tensor([fail(len(calls), i) for i in range(len(info))], dtype=info.dtype)
+        return chol, torch.where(forced == 1, forced, info)
 
-    monkeypatch.setattr(torch.linalg, "cholesky", failing_twice)
+    monkeypatch.setattr(torch.linalg, "cholesky_ex", cholesky_ex)
+
+
+def test_a_failing_cholesky_is_retried_with_more_jitter_then_skipped(monkeypatch):
+    model = trained_model(n=100, rounds=1)
+    _failing_cholesky(monkeypatch, lambda call, element: call <= 2)
     result = model.train_round()
     assert "succeeded with jitter 1.0e-02" in result.incident
-
-    def always_failing(matrix, *args, **kwargs):
-        raise torch.linalg.LinAlgError("forced")
-
-    monkeypatch.setattr(torch.linalg, "cholesky", always_failing)
+    _failing_cholesky(monkeypatch, lambda call, element: True)
     result = model.train_round()
     assert "step skipped" in result.incident and math.isnan(result.loss)
-    monkeypatch.setattr(torch.linalg, "cholesky", real_cholesky)
+    monkeypatch.undo()
     assert np.all(np.isfinite(model.predict(model.inputs).mean))
+
+
+def test_a_cholesky_failing_in_one_model_of_a_group_leaves_the_others_as_if_alone(monkeypatch):
+    """Model 1 of three needs more jitter in its first step; models 0 and 2 end bitwise as they do alone."""
+    def models():
+        out = [EffectModel(TASK, ModelConfig(seed=seed)) for seed in range(3)]
+        for seed, model in enumerate(out):
+            inputs = TASK.sample(100, np.random.default_rng(10 + seed))
+            model.add(inputs, smooth_effect(inputs))
+        return out
+
+    alone = models()
+    expected = [m.train_round() for m in alone]
+    grouped = models()
+    group = ModelGroup(grouped)
+    outputs = EFFECT_DIM  # K_zz batch elements per model: one per output GP
+    _failing_cholesky(monkeypatch, lambda call, element: call <= 2 and element // outputs == 1)
+    results = group.train_round()
+    assert results[1].incident == "step 1/2: K_zz not positive definite; succeeded with jitter 1.0e-02"
+    for row in (0, 2):
+        assert results[row].incident == "" and results[row].loss == expected[row].loss
+        assert torch.equal(group.flat.values[row], alone[row].group.flat.values[0])
+    assert not torch.equal(group.flat.values[1], alone[1].group.flat.values[0])
 
 
 def test_parameters_that_become_nan_are_restored(monkeypatch):
     model = trained_model(n=100, rounds=1)
     query = model.inputs
     before = model.predict(query).mean
-    monkeypatch.setattr(model._optimizer, "step", lambda grad: model._flat.values.fill_(float("nan")))
+    monkeypatch.setattr(model.group.optimizer, "step",
+                        lambda grad, active=None: model.group.flat.values.fill_(float("nan")))
     result = model.train_round()
     assert "restored" in result.incident
     np.testing.assert_array_equal(model.predict(query).mean, before)
@@ -238,14 +264,16 @@ def test_fused_elbo_gradient_and_predictive_match_gpytorch():
                                (reference._likelihood, fused._likelihood)]:
         ref_module.load_state_dict(module.state_dict())
     inputs, targets = fused._data.model_inputs[:64], fused._data.model_targets[:64].mT
-    loss = fused._objective.loss_and_gradient(inputs, targets, 300, 1e-4)
-    ref_loss = reference._objective.loss_and_gradient(inputs, targets, 300, 1e-4)
+    (loss,), _ = fused.group.objective.loss_and_gradient(inputs[None], targets[None], 300, [1e-4])
+    (ref_loss,), _ = reference.group.objective.loss_and_gradient(inputs[None], targets[None], 300, [1e-4])
     assert loss == pytest.approx(ref_loss, rel=1e-5)
 
     def named_gradients(model):
         names = {id(p): n for module in (model._features, model._gp, model._likelihood)
                  for n, p in module.named_parameters()}
-        return {names[id(p)]: g for p, g in zip(model._objective.parameters, model._flat.gradient_views)}
+        flat = model.group.flat
+        return {names[id(p)]: g for p, g in zip(model.group.objective.parameter_lists[0],
+                                                 flat.row_views(flat.gradient, 0))}
 
     gradients, ref_gradients = named_gradients(fused), named_gradients(reference)
     assert gradients.keys() == ref_gradients.keys()
@@ -259,14 +287,59 @@ def test_fused_elbo_gradient_and_predictive_match_gpytorch():
     assert result.incident == "" and math.isfinite(result.loss)
 
 
-def test_flat_adam_matches_torch_adam():
+def test_flat_adam_matches_torch_adam_row_by_row_with_a_skipped_step():
+    """Two rows, one torch.optim.Adam each; row 1 skips step 5 (as a model of a group whose step failed)."""
     rng = torch.Generator().manual_seed(0)
-    ours, theirs = torch.randn(50, generator=rng), torch.nn.Parameter(torch.empty(50))
-    theirs.data.copy_(ours)
-    adam, torch_adam = FlatAdam(ours, lr=5e-3), torch.optim.Adam([theirs], lr=5e-3, foreach=False)
-    for _ in range(20):
-        grad = torch.randn(50, generator=rng)
-        adam.step(grad)
-        theirs.grad = grad.clone()
-        torch_adam.step()
-    torch.testing.assert_close(ours, theirs.detach(), rtol=1e-6, atol=1e-7)
+    ours = torch.randn(2, 50, generator=rng)
+    theirs = [torch.nn.Parameter(ours[row].clone()) for row in range(2)]
+    adam = FlatAdam(ours, lr=5e-3)
+    torch_adams = [torch.optim.Adam([p], lr=5e-3, foreach=False) for p in theirs]
+    for step in range(20):
+        grad = torch.randn(2, 50, generator=rng)
+        active = [True, step != 5]
+        adam.step(grad, active)
+        for row in range(2):
+            if active[row]:
+                theirs[row].grad = grad[row].clone()
+                torch_adams[row].step()
+    assert adam.steps == [20, 19]
+    for row in range(2):
+        torch.testing.assert_close(ours[row], theirs[row].detach(), rtol=1e-6, atol=1e-7)
+
+
+# ----------------------------------------------------------------------------------------------------- groups
+def test_models_in_a_group_train_and_predict_bitwise_as_they_do_alone():
+    """Three seeds, each with its own data, over rounds that add samples: the group's rows equal the lone models'
+    parameters bit for bit, and so do losses, predictions and training errors."""
+    def add_data(models, round_):
+        for seed, model in enumerate(models):
+            inputs = TASK.sample(120 if round_ == 0 else 25, np.random.default_rng(100 * seed + round_))
+            model.add(inputs, smooth_effect(inputs))
+
+    alone = [EffectModel(TASK, ModelConfig(seed=seed)) for seed in range(3)]
+    grouped = [EffectModel(TASK, ModelConfig(seed=seed)) for seed in range(3)]
+    group = ModelGroup(grouped)
+    for round_ in range(4):
+        add_data(alone, round_)
+        add_data(grouped, round_)
+        expected = [m.train_round() for m in alone]
+        assert [r.loss for r in group.train_round()] == [r.loss for r in expected]
+    for row, model in enumerate(alone):
+        assert torch.equal(group.flat.values[row], model.group.flat.values[0])
+    query = TASK.sample(300, np.random.default_rng(5))
+    for model, prediction in zip(alone, group.predict(range(3), [query] * 3)):
+        np.testing.assert_array_equal(prediction.sigma, model.predict(query).sigma)
+        np.testing.assert_array_equal(prediction.mean, model.predict(query).mean)
+    for model, errors in zip(alone, group.training_errors(range(3))):
+        np.testing.assert_array_equal(errors, model.training_errors())
+
+
+def test_a_group_refuses_models_out_of_lockstep_and_a_member_does_not_train_alone():
+    models = [trained_model(n=50, rounds=0, seed=0), trained_model(n=60, rounds=0, seed=1)]
+    group = ModelGroup(models)
+    with pytest.raises(ValueError, match="lockstep"):
+        group.train_round()
+    with pytest.raises(RuntimeError, match="group of several"):
+        models[0].train_round()
+    with pytest.raises(ValueError, match="share every model setting"):
+        ModelGroup([trained_model(n=50, rounds=0), trained_model(n=50, rounds=0, n_inducing=10)])

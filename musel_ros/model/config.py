@@ -1,6 +1,7 @@
 """Settings of the SVDKL effect model, without torch: the learner node's parameters and a run's record read them."""
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -37,6 +38,11 @@ class ModelConfig:
     sigma_source: str = setting("predictive", f"sigma(x): {' | '.join(SIGMA_SOURCES)} (predictive: latent + "
                                               "likelihood noise, the paper's total uncertainty; latent: f only)")
     seed: int = setting(0, "seed of the initial weights, inducing points, tie-breaking and minibatch order")
+
+    def group_key(self) -> ModelConfig:
+        """What models must share to train as one group (musel_ros.model.group): every setting but the seed and
+        the reading of sigma, which only post-processes a prediction."""
+        return dataclasses.replace(self, seed=0, sigma_source="predictive")
 
     def __post_init__(self):
         object.__setattr__(self, "hidden_sizes", tuple(int(h) for h in self.hidden_sizes))

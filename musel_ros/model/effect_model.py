@@ -4,36 +4,22 @@ from __future__ import annotations
 
 import dataclasses
 import io
-import math
 import os
-import time
+import threading
 from dataclasses import dataclass
 
 import numpy as np
 import torch
-from linear_operator.utils.errors import NotPSDError
 
 from musel_ros.model.checkpoints import MAGIC
-from musel_ros.model.config import JITTER_GROWTH, ModelConfig
-from musel_ros.model.elbo import OBJECTIVES
+from musel_ros.model.config import ModelConfig
 from musel_ros.model.gp import DTYPE, EffectGP, build_feature_extractor, build_likelihood
-from musel_ros.model.optim import FlatAdam
+from musel_ros.model.group import ModelGroup, RoundResult  # noqa: F401 (RoundResult: part of this API)
 from musel_ros.task import EFFECT_DIM, ENCODED_DIM, INPUT_DIM, TaskSpace, as_rows
 
+_GLOBAL_TORCH_RNG = threading.Lock()  # held while a model seeds and draws from torch's one global RNG
 INITIAL_CAPACITY = 256                # training-set rows preallocated; doubled when full
 CHECKPOINT_FORMAT = 2  # 2: the file starts with musel_ros.model.checkpoints.MAGIC
-
-
-@dataclass(frozen=True)
-class RoundResult:
-    """One training round. loss: mean negative ELBO per sample over the round's minibatches (effects in metres);
-    samples_trained: how many samples the epoch visited; wall_time [s]; incident: the numerical trouble that was
-    handled ('' if none)."""
-
-    loss: float
-    samples_trained: int
-    wall_time: float
-    incident: str
 
 
 @dataclass(frozen=True)
@@ -90,7 +76,8 @@ class EffectModel:
     Callers pass raw inputs (alpha [rad], pos_x [m], pos_y [m]); the model encodes them with its TaskSpace.
 
     Determinism: the MLP's initial weights come from a private torch RNG scope (torch.random.fork_rng +
-    manual_seed(config.seed), so the global torch RNG is left alone); a numpy Generator(config.seed) draws the inputs
+    manual_seed(config.seed), so the global torch RNG is left alone; a lock keeps two threads, e.g. the runs of a
+    lockstep group, from seeding that one global RNG at once); a numpy Generator(config.seed) draws the inputs
     whose features initialise the inducing points, the tie-breaking among equally trained samples and the minibatch
     order. Training itself draws no random numbers, so the same seed, data and calls give identical predictions, and
     a checkpoint (which holds the Generator's state and Adam's moments) continues exactly as the original would.
@@ -100,7 +87,7 @@ class EffectModel:
         self.task_space = task_space
         self.config = config
         self._rng = np.random.default_rng(config.seed)
-        with torch.random.fork_rng(devices=[]):
+        with _GLOBAL_TORCH_RNG, torch.random.fork_rng(devices=[]):
             torch.manual_seed(config.seed)
             self._features = build_feature_extractor(config.hidden_sizes).to(DTYPE)
         # Inducing points start as the features of inputs spread over the whole input space, so that they cover the
@@ -111,13 +98,14 @@ class EffectModel:
         self._gp = EffectGP(initial_inducing).to(DTYPE)
         self._likelihood = build_likelihood().to(DTYPE)
         self._likelihood.task_noises = torch.full((EFFECT_DIM,), (config.initial_noise_std / config.effect_scale) ** 2)
-        self._objective = OBJECTIVES[config.elbo](self._features, self._gp, self._likelihood)
-        every_parameter = {id(p) for m in (self._features, self._gp, self._likelihood) for p in m.parameters()}
-        assert every_parameter == {id(p) for p in self._objective.parameters}, "objective misses parameters"
-        self._flat = self._objective.flat
-        self._optimizer = FlatAdam(self._flat.values, lr=config.learning_rate)
         self._data = _TrainingSet(task_space, config.effect_scale)
         self._mean_initialised = False
+        self.group: ModelGroup | None = None
+        self._row = 0
+        ModelGroup([self])  # alone: the group of one (joins it)
+        every_parameter = {id(p) for m in self.modules() for p in m.parameters()}
+        assert every_parameter == {id(p) for p in self.group.objective.parameter_lists[self._row]}, \
+            "objective misses parameters"
 
     # ------------------------------------------------------------------------------------------------- data
     @property
@@ -158,36 +146,43 @@ class EffectModel:
         The ELBO's KL term is weighted by the whole training set's size N. A failed Cholesky is retried with more
         jitter and the step skipped if it still fails; a non-finite loss or gradient skips the step; parameters that
         end non-finite are restored to those before the round. None of it raises: `incident` says what happened.
+        A model in a group of several trains with the group's `train_round`.
         """
+        if len(self.group) != 1:
+            raise RuntimeError("this model is in a group of several: train with its ModelGroup.train_round()")
+        return self.group.train_round()[0]
+
+    # The group's side of a round and of a prediction: modules, state and the per-model steps.
+    def modules(self) -> tuple:
+        """(feature extractor, GP, likelihood): the modules whose parameters a group holds."""
+        return self._features, self._gp, self._likelihood
+
+    def join(self, group: ModelGroup, row: int) -> None:
+        """Called by ModelGroup: from now on this model's parameters are row `row` of `group`."""
+        self.group, self._row = group, row
+
+    def optimizer_state(self) -> dict:
+        return self.group.optimizer.state_dict(self._row)
+
+    @property
+    def n_outputs(self) -> int:
+        return EFFECT_DIM
+
+    def plan_round(self) -> tuple[np.ndarray, torch.Tensor, torch.Tensor]:
+        """This model's part of a round before its steps: (chosen sample indices, their model inputs C x 4 and
+        targets T x C in minibatch order)."""
         n = self.n_samples
         if n == 0:
             raise RuntimeError("the model has no training data yet: add() experiences before train_round()")
-        started = time.perf_counter()
         if not self._mean_initialised:
             self._initialise_mean()
         chosen = self._least_trained(min(self.config.m_train, n))
         # The epoch's samples in minibatch order, gathered once; the minibatches are then slices (near-equal sizes).
         order = torch.from_numpy(self._rng.permutation(chosen))
-        inputs, targets = self._data.model_inputs[order], self._data.model_targets[order].mT
-        n_batches = math.ceil(len(chosen) / self.config.batch_size)
-        bounds = np.linspace(0, len(chosen), n_batches + 1).round().astype(int)
-        before = self._snapshot()
-        incidents: list[str] = []
-        loss_sum, loss_count = 0.0, 0
-        for step, (start, stop) in enumerate(zip(bounds[:-1], bounds[1:])):
-            loss = self._guarded_step(inputs[start:stop], targets[:, start:stop], n,
-                                      lambda what: incidents.append(f"step {step + 1}/{n_batches}: {what}"))
-            if loss is not None:
-                loss_sum += loss * (stop - start)
-                loss_count += stop - start
-        if not bool(torch.isfinite(self._flat.values).all()):
-            self._restore(before)
-            incidents.append("parameters became non-finite; restored those from before the round")
+        return chosen, self._data.model_inputs[order], self._data.model_targets[order].mT
+
+    def finish_round(self, chosen: np.ndarray) -> None:
         self._data.counts[chosen] += 1
-        # Per-sample -ELBO in metres: the density of y = scale * y_scaled is lower by log(scale) per output.
-        loss = loss_sum / loss_count + EFFECT_DIM * math.log(self.config.effect_scale) if loss_count else math.nan
-        return RoundResult(loss=loss, samples_trained=len(chosen), wall_time=time.perf_counter() - started,
-                           incident="; ".join(incidents))
 
     def _least_trained(self, count: int) -> np.ndarray:
         """Indices of the `count` samples with the fewest training epochs, ties broken by the model's Generator."""
@@ -201,43 +196,29 @@ class EffectModel:
             self._gp.mean_module.raw_constant.copy_(self._data.model_targets[:self.n_samples].mean(0))
         self._mean_initialised = True
 
-    def _guarded_step(self, inputs, targets, num_data: int, report) -> float | None:
-        """One Adam step on a minibatch; returns its loss, or None (after reporting why) if the step was skipped."""
-        for attempt in range(self.config.jitter_retries + 1):
-            jitter = self.config.cholesky_jitter * JITTER_GROWTH ** attempt
-            try:
-                loss = self._objective.loss_and_gradient(inputs, targets, num_data, jitter)
-                break
-            except NotPSDError:
-                continue
-        else:
-            report(f"K_zz not positive definite even with jitter {jitter:.1e}; step skipped")
-            return None
-        if attempt:
-            report(f"K_zz not positive definite; succeeded with jitter {jitter:.1e}")
-        if not math.isfinite(loss):
-            report(f"loss is {loss}; step skipped")
-            return None
-        if not math.isfinite(self._flat.gradient.sum().item()):  # one reduction; also catches overflowing sums
-            report("gradient not finite; step skipped")
-            return None
-        self._optimizer.step(self._flat.gradient)
-        return loss
-
-    def _snapshot(self) -> tuple[torch.Tensor, dict]:
-        return self._flat.values.clone(), self._optimizer.state_dict()
-
-    def _restore(self, snapshot: tuple[torch.Tensor, dict]) -> None:
-        values, optimizer_state = snapshot
-        self._flat.values.copy_(values)
-        self._optimizer.load_state_dict(optimizer_state)
-
     # ------------------------------------------------------------------------------------------------- prediction
     def predict(self, raw) -> Prediction:
         """Predictive mean and total std (latent variance + likelihood noise) of the effect at raw inputs N x 3;
         sigma as ModelConfig.sigma_source says (predictive: from the total std; latent: from f's std alone)."""
+        mean, variance = self._predict_scaled(self.encoded(raw))
+        return self.prediction(mean, variance)
+
+    def training_errors(self) -> np.ndarray:
+        """e(x') = ||y_hat(x') - y(x')|| [m] for every training sample, insertion order (the LP errors, Sec. 3.3)."""
+        if self.n_samples == 0:
+            return np.zeros(0)
+        return self.errors(self._predict_scaled(self.training_inputs())[0])
+
+    def encoded(self, raw) -> torch.Tensor:
+        """Raw inputs N x 3 (checked) as model inputs."""
         raw = as_rows(raw, INPUT_DIM, "inputs", "(alpha, pos_x, pos_y)")
-        mean, variance = self._predict_scaled(torch.from_numpy(self.task_space.encode(raw)).to(DTYPE))
+        return torch.from_numpy(self.task_space.encode(raw)).to(DTYPE)
+
+    def training_inputs(self) -> torch.Tensor:
+        return self._data.model_inputs[:self.n_samples]
+
+    def prediction(self, mean: torch.Tensor, variance: torch.Tensor) -> Prediction:
+        """A Prediction in metres from the N x 2 scaled predictive mean and variance."""
         scale = self.config.effect_scale
         variance = variance.clamp_min(0.0).numpy().astype(float) * scale ** 2
         if self.config.sigma_source == "latent":
@@ -247,24 +228,15 @@ class EffectModel:
             sigma = np.sqrt(variance.sum(axis=1))
         return Prediction(mean=mean.numpy().astype(float) * scale, std=np.sqrt(variance), sigma=sigma)
 
-    def training_errors(self) -> np.ndarray:
-        """e(x') = ||y_hat(x') - y(x')|| [m] for every training sample, insertion order (the LP errors, Sec. 3.3)."""
-        if self.n_samples == 0:
-            return np.zeros(0)
-        mean, _ = self._predict_scaled(self._data.model_inputs[:self.n_samples])
+    def errors(self, mean: torch.Tensor) -> np.ndarray:
+        """||y_hat - y|| [m] per training sample from the scaled predictive mean at the training inputs."""
         return np.linalg.norm(mean.numpy().astype(float) * self.config.effect_scale - self.effects, axis=1)
 
     def _predict_scaled(self, model_inputs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """N x 2 predictive mean and variance of the scaled effect (noise included), retrying a failed Cholesky."""
         if self.n_samples == 0:
             raise RuntimeError("the model has no training data yet: add() experiences before predicting")
-        for attempt in range(self.config.jitter_retries + 1):
-            jitter = self.config.cholesky_jitter * JITTER_GROWTH ** attempt
-            try:
-                return self._objective.predictive(model_inputs, jitter)
-            except NotPSDError:
-                continue
-        raise NotPSDError(f"K_zz is not positive definite even with jitter {jitter:.1e}")
+        return self.group.predict_scaled([self._row], [model_inputs])[0]
 
     # ------------------------------------------------------------------------------------------------- checkpoints
     def save(self, path: str | os.PathLike) -> None:
@@ -280,7 +252,7 @@ class EffectModel:
             "features": self._features.state_dict(),
             "gp": self._gp.state_dict(),
             "likelihood": self._likelihood.state_dict(),
-            "optimizer": self._optimizer.state_dict(),
+            "optimizer": self.optimizer_state(),
             "raw_inputs": torch.from_numpy(self._data.raw[:n].copy()),
             "effects": torch.from_numpy(self._data.effects[:n].copy()),
             "training_counts": torch.from_numpy(self._data.counts[:n].copy()),
@@ -311,7 +283,7 @@ class EffectModel:
         model._features.load_state_dict(state["features"])  # copies into the views of the flat parameter
         model._gp.load_state_dict(state["gp"])
         model._likelihood.load_state_dict(state["likelihood"])
-        model._optimizer.load_state_dict(state["optimizer"])
+        model.group.optimizer.load_state_dict(state["optimizer"], model._row)
         model._data.append(state["raw_inputs"].numpy(), state["effects"].numpy(), state["training_counts"].numpy())
         model._rng.bit_generator.state = state["rng_state"]
         model._mean_initialised = state["mean_initialised"]

@@ -1,11 +1,13 @@
-"""The SVDKL objective, -ELBO / N of a minibatch with its gradient: `FusedObjective` by hand (no autograd graph),
-`GpytorchObjective` through gpytorch's VariationalELBO and autograd (the reference). Both expose the parameters as
-views into one flat tensor (`FlatParameters`) for FlatAdam. Why by hand: see the musel_ros.model docstring."""
+"""The SVDKL objective, -ELBO / N of a minibatch with its gradient, for R models at once: `FusedObjective` by hand (no
+autograd graph), `GpytorchObjective` through gpytorch's VariationalELBO and autograd (the reference, R = 1). Both
+expose the parameters as rows of one R x P tensor (`FlatParameters`) for FlatAdam. Why by hand: see the
+musel_ros.model docstring; why R models: one computation pays the per-operation overhead once for a lockstep group
+(musel_ros.model.batch), and a single model is the group of one, so both run exactly the same operations."""
 from __future__ import annotations
 
 import functools
 import math
-from typing import NamedTuple
+from typing import NamedTuple, Sequence
 
 import gpytorch
 import torch
@@ -18,17 +20,63 @@ CHOLESKY_DTYPE = torch.float64        # K_zz is factorised and inverted in doubl
 LOG_2PI = math.log(2.0 * math.pi)
 
 
-class _Posterior(NamedTuple):
-    """Whitened-SVGP q(f) at B features for each of the T outputs, with the intermediates of its gradient."""
+class FlatParameters:
+    """The parameters of R models as the rows of one R x P tensor, with an R x P gradient buffer, so that Adam updates
+    one tensor per step instead of one per parameter and per model. Every module parameter of model r becomes a view
+    of row r (its value is copied in first), so gpytorch's state_dict and load_state_dict read and write the rows."""
 
-    points: torch.Tensor            # T x (M+B) x D  [Z; z] / lengthscale
-    kernel: torch.Tensor            # T x M x (M+B)  K(Z, [Z; z]) without jitter
-    inv_chol: torch.Tensor          # T x M x M      L^-1, L L^T = K_zz + jitter I
-    interp: torch.Tensor            # T x M x B      A = L^-1 K_zx
-    coefficients: torch.Tensor      # T x M x (1+M)  [m | L_S]: whitened variational mean and covariance factor
-    projected: torch.Tensor         # T x (1+M) x B  [m | L_S]^T A: row 0 is A^T m, the others L_S^T A
-    mean: torch.Tensor              # T x B          c + A^T m
-    variance: torch.Tensor          # T x B          k(z,z) + jitter - diag(A^T A) + diag(A^T S A)
+    def __init__(self, parameter_lists: Sequence[Sequence[torch.nn.Parameter]]):
+        first = parameter_lists[0]
+        self.shapes = [p.shape for p in first]
+        self.sizes = [p.numel() for p in first]
+        self.offsets = [sum(self.sizes[:i]) for i in range(len(first))]
+        for parameters in parameter_lists:
+            if [p.shape for p in parameters] != self.shapes:
+                raise ValueError("models of one group must have the same parameter shapes (the same sizes)")
+        self.values = torch.stack([torch.cat([p.detach().reshape(-1) for p in ps]) for ps in parameter_lists])
+        self.gradient = torch.zeros_like(self.values)
+        for row, parameters in enumerate(parameter_lists):
+            for p, view in zip(parameters, self.row_views(self.values, row)):
+                p.data = view
+
+    @property
+    def runs(self) -> int:
+        return self.values.shape[0]
+
+    def views(self, tensor: torch.Tensor) -> list[torch.Tensor]:
+        """Every parameter of every row of an R' x P tensor, as R' x shape views."""
+        rows = tensor.shape[0]
+        return [tensor[:, o:o + n].view(rows, *s) for o, n, s in zip(self.offsets, self.sizes, self.shapes)]
+
+    def row_views(self, tensor: torch.Tensor, row: int) -> list[torch.Tensor]:
+        """Every parameter of one row, as views in the modules' shapes."""
+        return [tensor[row, o:o + n].view(s) for o, n, s in zip(self.offsets, self.sizes, self.shapes)]
+
+
+class _Posterior(NamedTuple):
+    """Whitened-SVGP q(f) at B features for each of the T outputs of R models (G = R T), with the intermediates of
+    its gradient."""
+
+    points: torch.Tensor            # G x (M+B) x D  [Z; z] / lengthscale
+    kernel: torch.Tensor            # G x M x (M+B)  K(Z, [Z; z]) without jitter
+    inv_chol: torch.Tensor          # G x M x M      L^-1, L L^T = K_zz + jitter I
+    interp: torch.Tensor            # G x M x B      A = L^-1 K_zx
+    coefficients: torch.Tensor      # G x M x (1+M)  [m | L_S]: whitened variational mean and covariance factor
+    projected: torch.Tensor         # G x (1+M) x B  [m | L_S]^T A: row 0 is A^T m, the others L_S^T A
+    mean: torch.Tensor              # G x B          c + A^T m
+    variance: torch.Tensor          # G x B          k(z,z) + jitter - diag(A^T A) + diag(A^T S A)
+    failed: list[bool]              # R: K_zz + jitter I was not positive definite (that model's numbers are void)
+
+
+class _Parameters(NamedTuple):
+    """R models' parameters as views of an R x P tensor (writing into them writes into it)."""
+
+    layers: list[tuple[torch.Tensor, torch.Tensor, torch.Tensor]]  # (weight, weight^T, bias) per layer, R x ...
+    inducing: torch.Tensor              # R x T x M x D
+    variational_mean: torch.Tensor      # R x T x M
+    variational_chol: torch.Tensor      # R x T x M x M
+    constant: torch.Tensor              # R x T
+    raw_hyper: torch.Tensor             # R x 3T  [raw lengthscale | raw outputscale | raw noise]
 
 
 @functools.cache
@@ -37,154 +85,149 @@ def _identity(size: int) -> torch.Tensor:
     return torch.eye(size, dtype=CHOLESKY_DTYPE)
 
 
-def _posterior(features, inducing, inv_lengthscale, outputscale, constant, variational_mean, variational_chol,
-               jitter: float) -> _Posterior:
-    """q(f(z)) = N(c + A^T m, k(z,z) - A^T A + A^T S A) with A = L^-1 K_zx, S = L_S L_S^T (whitened SVGP, Hensman et
-    al. 2015), as gpytorch's VariationalStrategy computes it, its jitter on k(z,z) included. L is factorised and
-    inverted in double precision (gpytorch also factorises in double); A = L^-1 K_zx is then a matrix product.
+def _jitter_tensors(jitters: Sequence[float], n_outputs: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """Per-model jitters as G x 1 columns, in double (for K_zz) and in DTYPE (for k(z,z))."""
+    double = torch.tensor(jitters, dtype=CHOLESKY_DTYPE).repeat_interleave(n_outputs).unsqueeze(-1)
+    return double, double.to(DTYPE)
 
-    Raises NotPSDError if K_zz + jitter I is not positive definite.
-    """
-    n_outputs, n_inducing, _ = inducing.shape
-    points = torch.cat([inducing, features.expand(n_outputs, -1, -1)], dim=1).mul_(inv_lengthscale.view(-1, 1, 1))
+
+def _posterior(features, params: _Parameters, inv_lengthscale, outputscale, jitters: Sequence[float]) -> _Posterior:
+    """q(f(z)) = N(c + A^T m, k(z,z) - A^T A + A^T S A) with A = L^-1 K_zx, S = L_S L_S^T (whitened SVGP, Hensman et
+    al. 2015), as gpytorch's VariationalStrategy computes it, its jitter on k(z,z) included, for R models at once
+    (features R x B x D; the hyperparameters G). L is factorised and inverted in double precision (gpytorch also
+    factorises in double); A = L^-1 K_zx is then a matrix product. A model whose K_zz + jitter I is not positive
+    definite is flagged in `failed`, not raised, so that the other models of a group go on."""
+    runs, n_outputs, n_inducing, dim = params.inducing.shape
+    batch, n_groups = features.shape[1], runs * n_outputs
+    points = torch.cat([params.inducing, features.unsqueeze(1).expand(-1, n_outputs, -1, -1)], dim=2)
+    points = points.view(n_groups, n_inducing + batch, dim).mul_(inv_lengthscale.view(-1, 1, 1))
     sq_norms = points.square().sum(-1)
     # The RBF kernel's exponent -d^2 / 2 = -|a|^2 / 2 - |b|^2 / 2 + a.b, a: inducing, b: all points. (Not clamped to
     # <= 0 as gpytorch clamps d^2 >= 0: rounding can only lift k a hair above its scale at coinciding points.)
     exponent = torch.baddbmm(sq_norms[:, :n_inducing, None] + sq_norms[:, None, :], points[:, :n_inducing],
                              points.mT, beta=-0.5)
     kernel = exponent.exp_().mul_(outputscale.view(-1, 1, 1))
+    jitter_double, jitter_single = _jitter_tensors(jitters, n_outputs)
     kzz = kernel[:, :, :n_inducing].to(CHOLESKY_DTYPE)
-    kzz.diagonal(dim1=-2, dim2=-1).add_(jitter)
-    try:
-        chol = torch.linalg.cholesky(kzz)
-    except torch.linalg.LinAlgError:
-        raise NotPSDError(f"K_zz + {jitter:.1e} I is not positive definite") from None
+    kzz.diagonal(dim1=-2, dim2=-1).add_(jitter_double)
+    chol, info = torch.linalg.cholesky_ex(kzz)
+    failed = (info.view(runs, n_outputs) != 0).any(-1).tolist()
     inv_chol = torch.linalg.solve_triangular(chol, _identity(n_inducing), upper=False).to(features.dtype)
     interp = torch.bmm(inv_chol, kernel[:, :, n_inducing:])
-    coefficients = torch.cat([variational_mean.unsqueeze(-1), variational_chol.tril()], dim=-1)
+    coefficients = torch.cat([params.variational_mean.unsqueeze(-1), params.variational_chol.tril()], dim=-1)
+    coefficients = coefficients.view(n_groups, n_inducing, n_inducing + 1)
     projected = torch.bmm(coefficients.mT, interp)
-    mean = projected[:, 0] + constant.unsqueeze(-1)
-    variance = (projected[:, 1:].square() - interp.square()).sum(-2).add_((outputscale + jitter).unsqueeze(-1))
-    return _Posterior(points, kernel, inv_chol, interp, coefficients, projected, mean, variance)
-
-
-class FlatParameters:
-    """Parameters turned into views of one flat tensor, with a flat gradient buffer viewed the same way, so that
-    Adam updates one tensor per step instead of one per parameter."""
-
-    def __init__(self, parameters: list[torch.nn.Parameter]):
-        self.values = torch.cat([p.detach().reshape(-1) for p in parameters])
-        self.gradient = torch.zeros_like(self.values)
-        self.gradient_views = []
-        self.offsets = []
-        offset = 0
-        for p in parameters:
-            p.data = self.values[offset:offset + p.numel()].view_as(p)
-            self.gradient_views.append(self.gradient[offset:offset + p.numel()].view_as(p))
-            self.offsets.append(offset)
-            offset += p.numel()
+    mean = projected[:, 0] + params.constant.reshape(-1, 1)
+    variance = (projected[:, 1:].square() - interp.square()).sum(-2).add_(outputscale.unsqueeze(-1) + jitter_single)
+    return _Posterior(points, kernel, inv_chol, interp, coefficients, projected, mean, variance, failed)
 
 
 class FusedObjective:
-    """-ELBO / N of a minibatch and its gradient, by hand, for the SVDKL modules (no autograd graph).
+    """-ELBO / N of a minibatch and its gradient, by hand, for the SVDKL modules of R models (no autograd graph).
 
-    The quantity is gpytorch's VariationalELBO for this model:
+    The quantity, per model, is gpytorch's VariationalELBO for this model:
         -(1/B) sum_b sum_t E_q[log N(y_bt | f_t(z_b), noise_t)] + sum_t KL(q(u_t) || N(0, I)) / N,
     with the closed-form Gaussian expectation E_q[log N(y | f, s2)] = -0.5 (log 2 pi s2 + ((y - mu)^2 + var) / s2)
     and KL = 0.5 (tr S + m^T m - M - log det S). The backward pass goes through the likelihood, the whitened
     predictive, A = L^-1 K_zx, the Cholesky (torch's cholesky_backward formula), the RBF kernel, the softplus
-    constraints and the MLP. The parameters are laid out in one flat tensor (`flat`), the three softplus-constrained
+    constraints and the MLP. Each model's parameters are one row of `flat`, the three softplus-constrained
     hyperparameter vectors (lengthscale, outputscale, noise) last, so that they are transformed as one block.
+    Every operation is batched over the models (a leading R, or G = R T for the per-output GPs): R models cost
+    about the per-operation overhead of one.
     """
 
-    def __init__(self, features: torch.nn.Sequential, gp: EffectGP,
-                 likelihood: gpytorch.likelihoods.MultitaskGaussianLikelihood):
-        linears = [layer for layer in features if isinstance(layer, torch.nn.Linear)]
-        kernel = gp.covar_module
-        constrained = [  # (raw parameter, its constraint): value = softplus(raw) + lower bound
-            (kernel.base_kernel.raw_lengthscale, kernel.base_kernel.raw_lengthscale_constraint),
-            (kernel.raw_outputscale, kernel.raw_outputscale_constraint),
-            (likelihood.raw_task_noises, likelihood.raw_task_noises_constraint)]
-        self.parameters = [p for layer in linears for p in (layer.weight, layer.bias)] + [
-            gp.inducing_points, gp.q_u.variational_mean, gp.q_u.chol_variational_covar, gp.mean_module.raw_constant,
-            *(raw for raw, _ in constrained)]
-        self.flat = FlatParameters(self.parameters)
-        # Detached views of the parameters: they follow every in-place update of `flat`, and computing with them
-        # records no autograd graph.
-        self._layers = [(layer.weight.detach(), layer.weight.detach().mT, layer.bias.detach()) for layer in linears]
-        self._inducing = gp.inducing_points.detach()
-        self._variational_mean = gp.q_u.variational_mean.detach()
-        self._variational_chol = gp.q_u.chol_variational_covar.detach()
-        self._constant = gp.mean_module.raw_constant.detach()
-        self._n_hyper = len(constrained)
-        hyper_start = self.flat.offsets[-self._n_hyper]
-        self._raw_hyper = self.flat.values[hyper_start:]             # [raw lengthscale | raw outputscale | raw noise]
-        self._grad_raw_hyper = self.flat.gradient[hyper_start:]
-        self._hyper_lower_bounds = torch.cat([constraint.lower_bound.expand(raw.numel()).to(DTYPE)
-                                              for raw, constraint in constrained])
+    def __init__(self, modules: Sequence[tuple[torch.nn.Sequential, EffectGP,
+                                               gpytorch.likelihoods.MultitaskGaussianLikelihood]]):
+        self.parameter_lists, bounds = [], None
+        for features, gp, likelihood in modules:
+            linears = [layer for layer in features if isinstance(layer, torch.nn.Linear)]
+            kernel = gp.covar_module
+            constrained = [  # (raw parameter, its constraint): value = softplus(raw) + lower bound
+                (kernel.base_kernel.raw_lengthscale, kernel.base_kernel.raw_lengthscale_constraint),
+                (kernel.raw_outputscale, kernel.raw_outputscale_constraint),
+                (likelihood.raw_task_noises, likelihood.raw_task_noises_constraint)]
+            self.parameter_lists.append([p for layer in linears for p in (layer.weight, layer.bias)] + [
+                gp.inducing_points, gp.q_u.variational_mean, gp.q_u.chol_variational_covar,
+                gp.mean_module.raw_constant, *(raw for raw, _ in constrained)])
+            bounds = torch.cat([constraint.lower_bound.expand(raw.numel()).to(DTYPE) for raw, constraint in constrained])
+        self.flat = FlatParameters(self.parameter_lists)
+        self._n_layers = len(linears)
+        self._n_outputs = len(likelihood.raw_task_noises)
+        self._hyper_lower_bounds = bounds
 
-    def _hyperparameters(self) -> list[torch.Tensor]:
-        """lengthscale (T), outputscale (T), noise variance (T): the softplus constraints applied."""
-        values = torch.nn.functional.softplus(self._raw_hyper).add_(self._hyper_lower_bounds)
-        return values.view(self._n_hyper, -1).unbind()
+    def _parameters(self, values: torch.Tensor) -> _Parameters:
+        """Batched views of an R' x P tensor laid out as `flat` (the values, or a gradient of the same layout)."""
+        views, n = self.flat.views(values), 2 * self._n_layers
+        layers = [(w, w.mT, b) for w, b in zip(views[0:n:2], views[1:n:2])]
+        return _Parameters(layers, *views[n:n + 4], values[:, self.flat.offsets[-3]:])
 
-    def _posterior(self, features: torch.Tensor, inv_lengthscale, outputscale, jitter: float) -> _Posterior:
-        return _posterior(features, self._inducing, inv_lengthscale, outputscale, self._constant,
-                          self._variational_mean, self._variational_chol, jitter)
+    def _hyperparameters(self, raw_hyper: torch.Tensor) -> list[torch.Tensor]:
+        """lengthscale, outputscale, noise variance, each G (R' T): the softplus constraints applied."""
+        values = torch.nn.functional.softplus(raw_hyper).add_(self._hyper_lower_bounds)
+        return [v.reshape(-1) for v in values.view(len(raw_hyper), 3, -1).unbind(1)]
 
-    def _mlp(self, inputs: torch.Tensor) -> list[torch.Tensor]:
-        """The input of every linear layer, then the features."""
+    @staticmethod
+    def _mlp(params: _Parameters, inputs: torch.Tensor) -> list[torch.Tensor]:
+        """The input of every linear layer, then the features (R x B x ...)."""
         activations = [inputs]
-        for i, (_, weight_t, bias) in enumerate(self._layers):
-            out = torch.addmm(bias, activations[-1], weight_t)
-            activations.append(out.clamp_min_(0.0) if i < len(self._layers) - 1 else out)
+        for i, (_, weight_t, bias) in enumerate(params.layers):
+            out = torch.baddbmm(bias.unsqueeze(1), activations[-1], weight_t)
+            activations.append(out.clamp_min_(0.0) if i < len(params.layers) - 1 else out)
         return activations
 
     @torch.inference_mode()
-    def predictive(self, inputs: torch.Tensor, jitter: float) -> tuple[torch.Tensor, torch.Tensor]:
-        """N x T predictive mean and variance of y (latent variance + noise) at N model inputs."""
-        lengthscale, outputscale, noise = self._hyperparameters()
-        post = self._posterior(self._mlp(inputs)[-1], lengthscale.reciprocal(), outputscale, jitter)
-        return post.mean.mT, (post.variance + noise.unsqueeze(-1)).mT
+    def predictive(self, inputs: torch.Tensor, jitters: Sequence[float], rows: Sequence[int] | None = None
+                   ) -> tuple[torch.Tensor, torch.Tensor, list[bool]]:
+        """R' x N x T predictive mean and variance of y (latent variance + noise) at R' x N model inputs, for the
+        models `rows` (default: all), and which of them had a K_zz that was not positive definite."""
+        values = self.flat.values if rows is None else self.flat.values[list(rows)]
+        params = self._parameters(values)
+        lengthscale, outputscale, noise = self._hyperparameters(params.raw_hyper)
+        post = _posterior(self._mlp(params, inputs)[-1], params, lengthscale.reciprocal(), outputscale, jitters)
+        runs, n_outputs = len(values), self._n_outputs
+        mean = post.mean.view(runs, n_outputs, -1).mT
+        variance = (post.variance + noise.unsqueeze(-1)).view(runs, n_outputs, -1).mT
+        return mean, variance, post.failed
 
     @torch.inference_mode()  # no autograd bookkeeping at all: ~10% less overhead per operation
-    def loss_and_gradient(self, inputs, targets, num_data: int, jitter: float) -> float:
-        """-ELBO / N of a minibatch, inputs B x 4 and targets T x B (scaled effects, a row per output); writes its
-        gradient into `flat.gradient`."""
-        grad_layers = self.flat.gradient_views[:2 * len(self._layers)]
-        grad_inducing, grad_variational_mean, grad_chol_s, grad_constant = \
-            self.flat.gradient_views[2 * len(self._layers):2 * len(self._layers) + 4]
-        batch = inputs.shape[0]
-        lengthscale, outputscale, noise = self._hyperparameters()
+    def loss_and_gradient(self, inputs, targets, num_data: int, jitters: Sequence[float]
+                          ) -> tuple[list[float], list[bool]]:
+        """-ELBO / N of a minibatch per model, inputs R x B x 4 and targets R x T x B (scaled effects, a row per
+        output), and which models had a K_zz that was not positive definite (their loss and gradient are void);
+        writes the gradients into `flat.gradient`."""
+        params = self._parameters(self.flat.values)
+        grads = self._parameters(self.flat.gradient)
+        runs, batch = inputs.shape[:2]
+        n_outputs = self._n_outputs
+        lengthscale, outputscale, noise = self._hyperparameters(params.raw_hyper)
         inv_lengthscale = lengthscale.reciprocal()
-        activations = self._mlp(inputs)
-        post = self._posterior(activations[-1], inv_lengthscale, outputscale, jitter)
+        activations = self._mlp(params, inputs)
+        post = _posterior(activations[-1], params, inv_lengthscale, outputscale, jitters)
         coefficients, points, interp, inv_chol = post.coefficients, post.points, post.interp, post.inv_chol
         n_inducing = coefficients.shape[-2]
         chol_s_diag = coefficients[:, :, 1:].diagonal(dim1=-2, dim2=-1)
-        residual = targets - post.mean                                                  # T x B
-        sq_error = (residual.square() + post.variance).sum(-1)                           # T
-        weight = noise.reciprocal().div_(batch)                   # 1 / (B noise): d loss / d var_tb = weight_t / 2
+        residual = targets.reshape(runs * n_outputs, batch) - post.mean                  # G x B
+        sq_error = (residual.square() + post.variance).sum(-1)                           # G
+        weight = noise.reciprocal().div_(batch)                   # 1 / (B noise): d loss / d var_gb = weight_g / 2
         scaled_error = sq_error * weight
-        flat_coefficients = coefficients.view(-1)
-        nll_sum, coefficients_sq, log_det = torch.stack([
-            (scaled_error + noise.log()).sum(), torch.dot(flat_coefficients, flat_coefficients),
-            chol_s_diag.abs().log().sum()]).tolist()
-        n_outputs = len(noise)
-        loss = 0.5 * (nll_sum + n_outputs * LOG_2PI) + (0.5 * (coefficients_sq - n_outputs * n_inducing)
-                                                        - log_det) / num_data
+        nll_sums, coefficients_sq, log_dets = torch.stack([
+            (scaled_error + noise.log()).view(runs, -1).sum(-1), coefficients.reshape(runs, -1).square().sum(-1),
+            chol_s_diag.abs().log().view(runs, -1).sum(-1)]).tolist()
+        losses = [0.5 * (nll + n_outputs * LOG_2PI) + (0.5 * (sq - n_outputs * n_inducing) - log_det) / num_data
+                  for nll, sq, log_det in zip(nll_sums, coefficients_sq, log_dets)]
 
         # Likelihood -> noise, and the predictive mean and variance through P = [m | L_S]^T A.
         weight_column = weight.view(-1, 1, 1)
         neg_weight_column = weight_column.neg()
         grad_projected = post.projected * weight_column                 # the variance holds sum_k (L_S^T A)_kb^2
         torch.mul(residual, neg_weight_column[:, 0], out=grad_projected[:, 0])  # row 0 is the mean: -(y - mu) w
-        torch.sum(grad_projected[:, 0], -1, out=grad_constant)
+        grads.constant.copy_(grad_projected[:, 0].sum(-1).view(runs, n_outputs))
         # Variational parameters [m | L_S]: predictive terms + KL / N.
         grad_coefficients = torch.baddbmm(coefficients, interp, grad_projected.mT, beta=1.0 / num_data)
-        grad_variational_mean.copy_(grad_coefficients[:, :, 0])
-        torch.tril(grad_coefficients[:, :, 1:], out=grad_chol_s)
+        grads.variational_mean.copy_(grad_coefficients[:, :, 0].view(runs, n_outputs, n_inducing))
+        grad_chol_s = grad_coefficients[:, :, 1:].tril()
         grad_chol_s.diagonal(dim1=-2, dim2=-1).sub_(chol_s_diag.reciprocal(), alpha=1.0 / num_data)
+        grads.variational_chol.copy_(grad_chol_s.view(grads.variational_chol.shape))
         # A = L^-1 K_zx (with the -diag(A^T A) of the variance): dK_zx = L^-T dA. Cholesky backward:
         # dK_zz = L^-T Phi(L^T dL) L^-1 with dL = -L^-T dA A^T, so L^T dL = -dA A^T; Phi = lower triangle with the
         # diagonal halved. (torch also symmetrises dK_zz; K_zz is symmetric in Z, so the gradients downstream are
@@ -205,52 +248,65 @@ class FusedObjective:
         # Points = [Z; z] / lengthscale.
         grad_lengthscale = (grad_points * points).sum((-1, -2)).mul_(inv_lengthscale).neg_()
         grad_points.mul_(inv_lengthscale.view(-1, 1, 1))
-        grad_inducing.copy_(grad_points[:, :n_inducing])
-        grad_features = grad_points[:, n_inducing:].sum(0)
+        grads.inducing.copy_(grad_points[:, :n_inducing].view(grads.inducing.shape))
+        grad_features = grad_points[:, n_inducing:].view(runs, n_outputs, batch, -1).sum(1)
         # Softplus constraints: d softplus(r) / dr = sigmoid(r).
         grad_noise = half_inv_noise.mul_(1.0 - scaled_error)
-        torch.mul(torch.cat([grad_lengthscale, grad_outputscale, grad_noise]), torch.sigmoid(self._raw_hyper),
-                  out=self._grad_raw_hyper)
+        grad_hyper = torch.stack([g.view(runs, n_outputs) for g in (grad_lengthscale, grad_outputscale, grad_noise)],
+                                 dim=1).view(runs, -1)
+        grads.raw_hyper.copy_(grad_hyper.mul_(torch.sigmoid(params.raw_hyper)))
         # MLP, last layer first; a hidden layer's input is a ReLU output, so gradient flows where it is positive.
         grad_out = grad_features
-        for i in reversed(range(len(self._layers))):
+        for i in reversed(range(len(params.layers))):
             layer_input = activations[i]
-            torch.mm(grad_out.mT, layer_input, out=grad_layers[2 * i])
-            torch.sum(grad_out, 0, out=grad_layers[2 * i + 1])
+            grad_weight, _, grad_bias = grads.layers[i]
+            grad_weight.copy_(torch.bmm(grad_out.mT, layer_input))
+            grad_bias.copy_(grad_out.sum(1))
             if i > 0:
-                grad_out = torch.ops.aten.threshold_backward(torch.mm(grad_out, self._layers[i][0]), layer_input, 0.0)
-        return loss
+                grad_out = torch.ops.aten.threshold_backward(torch.bmm(grad_out, params.layers[i][0]), layer_input,
+                                                             0.0)
+        return losses, post.failed
 
 
 class GpytorchObjective:
-    """The same -ELBO / N through gpytorch's VariationalELBO and autograd: the reference for FusedObjective."""
+    """The same -ELBO / N through gpytorch's VariationalELBO and autograd, for one model (R = 1): the reference for
+    FusedObjective, with its interface."""
 
-    def __init__(self, features: torch.nn.Sequential, gp: EffectGP,
-                 likelihood: gpytorch.likelihoods.MultitaskGaussianLikelihood):
-        self._features = features
-        self._gp = gp
-        self._likelihood = likelihood
-        self._elbo = gpytorch.mlls.VariationalELBO(likelihood, gp, num_data=1)
-        self.parameters = [*features.parameters(), *gp.parameters(), *likelihood.parameters()]
-        self.flat = FlatParameters(self.parameters)
+    def __init__(self, modules):
+        if len(modules) != 1:
+            raise ValueError("the gpytorch objective trains one model; groups need elbo=fused")
+        (self._features, self._gp, self._likelihood), = modules
+        self._elbo = gpytorch.mlls.VariationalELBO(self._likelihood, self._gp, num_data=1)
+        self.parameter_lists = [[*self._features.parameters(), *self._gp.parameters(),
+                                 *self._likelihood.parameters()]]
+        self.flat = FlatParameters(self.parameter_lists)
 
-    def predictive(self, inputs: torch.Tensor, jitter: float) -> tuple[torch.Tensor, torch.Tensor]:
+    def predictive(self, inputs: torch.Tensor, jitters: Sequence[float], rows: Sequence[int] | None = None
+                   ) -> tuple[torch.Tensor, torch.Tensor, list[bool]]:
         self._gp.eval()  # eval mode caches K_zz's Cholesky; going back to train mode clears that cache
         try:
-            with torch.no_grad(), gpytorch.settings.variational_cholesky_jitter(float_value=jitter,
-                                                                                double_value=jitter):
-                predictive = self._likelihood(self._gp(self._features(inputs)))
+            with torch.no_grad(), gpytorch.settings.variational_cholesky_jitter(float_value=jitters[0],
+                                                                                double_value=jitters[0]):
+                predictive = self._likelihood(self._gp(self._features(inputs[0])))
+                return predictive.mean.unsqueeze(0), predictive.variance.unsqueeze(0), [False]
+        except NotPSDError:
+            void = inputs.new_full((1, len(inputs[0]), self._likelihood.num_tasks), math.nan)
+            return void, void.clone(), [True]
         finally:
             self._gp.train()
-        return predictive.mean, predictive.variance
 
-    def loss_and_gradient(self, inputs, targets, num_data: int, jitter: float) -> float:
+    def loss_and_gradient(self, inputs, targets, num_data: int, jitters: Sequence[float]
+                          ) -> tuple[list[float], list[bool]]:
         self._elbo.num_data = num_data
-        with gpytorch.settings.variational_cholesky_jitter(float_value=jitter, double_value=jitter):
-            loss = -self._elbo(self._gp(self._features(inputs)), targets.mT)
-        for out, grad in zip(self.flat.gradient_views, torch.autograd.grad(loss, self.parameters)):
+        parameters = self.parameter_lists[0]
+        try:
+            with gpytorch.settings.variational_cholesky_jitter(float_value=jitters[0], double_value=jitters[0]):
+                loss = -self._elbo(self._gp(self._features(inputs[0])), targets[0].mT)
+        except NotPSDError:
+            return [math.nan], [True]
+        for out, grad in zip(self.flat.row_views(self.flat.gradient, 0), torch.autograd.grad(loss, parameters)):
             out.copy_(grad)
-        return loss.item()
+        return [loss.item()], [False]
 
 
 OBJECTIVES = {"fused": FusedObjective, "gpytorch": GpytorchObjective}
