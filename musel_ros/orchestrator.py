@@ -62,6 +62,10 @@ def build_parser() -> OneLineParser:
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--torch-threads", type=int, default=1,
                         help="torch CPU threads of the in-process model (the learner node's default is also 1)")
+    parser.add_argument("--group", type=Path, metavar="SPEC",
+                        help="run every run listed in SPEC (YAML, runs: [{run_id: ID, run: {OPTION: VALUE}}]) in "
+                             "this process as one lockstep group, their models trained as one batched computation "
+                             "(in-process; other run options are ignored; docs/STUDIES.md)")
     return parser
 
 
@@ -83,17 +87,41 @@ def parse(argv=None) -> tuple[argparse.Namespace, RunConfig]:
         parser.error(str(exc))
 
 
+def group_spec(args) -> list[tuple[str, RunConfig]]:
+    """(run id, RunConfig) of every run of a --group SPEC file; a bad file exits 2 with one line."""
+    try:
+        runs = yaml.safe_load(args.group.read_text())["runs"]
+        spec = [(str(run["run_id"]), RunConfig(**{k: tuple(v) if isinstance(v, list) else v
+                                                  for k, v in run["run"].items()})) for run in runs]
+    except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as exc:
+        build_parser().error(f"--group {args.group}: not a group spec ({type(exc).__name__}: {exc})")
+    if not spec:
+        build_parser().error(f"--group {args.group}: no runs listed")
+    if len({config.lockstep_key() for _, config in spec}) > 1:
+        build_parser().error(f"--group {args.group}: the runs must share task, arm_mode, n_iter, m_init, k, "
+                             "eval_every, grid and the model settings")
+    return spec
+
+
+def run_record(config: RunConfig, grid, mode: str) -> dict:
+    """The configuration record of a run (config.yaml) before the backend adds its own part."""
+    world = config.world_config()
+    return {"run": to_dict(config), "mode": mode, "world": to_dict(world), "world_hash": world.config_hash(),
+            "test_grid": str(grid.path), "test_points": len(grid.inputs), "numerics": numerics.record(),
+            "command": sys.argv, "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+
+
 def main(argv=None) -> int:
     args, config = parse(argv)
+    spec = group_spec(args) if args.group is not None else None
     from musel_ros.ros.convert import RecordCodec
     from musel_ros.world import test_grid
 
-    world = config.world_config()
-    grid = test_grid.load_or_create(world, config.grid or None, workers=config.grid_workers,
+    if spec is not None:
+        return run_lockstep_group(args, spec, RecordCodec())
+    grid = test_grid.load_or_create(config.world_config(), config.grid or None, workers=config.grid_workers,
                                     progress=not args.no_progress)
-    record = {"run": to_dict(config), "mode": "in-process" if args.in_process else "graph",
-              "world": to_dict(world), "world_hash": world.config_hash(), "test_grid": str(grid.path),
-              "test_points": len(grid.inputs), "numerics": numerics.record(), "command": sys.argv, "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+    record = run_record(config, grid, "in-process" if args.in_process else "graph")
     options = RunOptions(runs_dir=args.runs_dir, run_id=args.run_id, resume=args.resume,
                          max_reconnects=args.max_reconnects, reconnect_timeout=args.reconnect_timeout,
                          progress=not args.no_progress)
@@ -116,6 +144,25 @@ def run_in_process(args, config, grid, record, codec, options) -> int:
         return execute(backend, config, grid, record, codec, options)
     finally:
         backend.close()
+
+
+def run_lockstep_group(args, spec, codec) -> int:
+    import torch
+
+    from musel_ros.run.execute import EXIT_INTERRUPTED
+    from musel_ros.run.lockstep import run_group
+    from musel_ros.world import test_grid
+
+    configs = [config for _, config in spec]
+    torch.set_num_threads(args.torch_threads)
+    grid = test_grid.load_or_create(configs[0].world_config(), configs[0].grid or None,
+                                    workers=configs[0].grid_workers, progress=not args.no_progress)
+    records = [{**run_record(config, grid, "in-process"), "torch_threads": args.torch_threads} for config in configs]
+    options = [RunOptions(runs_dir=args.runs_dir, run_id=run_id, progress=False) for run_id, _ in spec]
+    statuses = run_group(configs, grid, records, codec, options, out=say)
+    if EXIT_INTERRUPTED in statuses:
+        return EXIT_INTERRUPTED
+    return EXIT_FAILED if any(statuses) else 0
 
 
 def run_on_graph(args, config, grid, record, codec, options) -> int:

@@ -122,3 +122,9 @@ class RunConfig:
 
     def world_config(self) -> WorldConfig:
         return WorldConfig(task=self.task, arm_mode=self.arm_mode)
+
+    def lockstep_key(self) -> tuple:
+        """What runs must share to run as one lockstep group (musel_ros.run.lockstep): then they ask for the same
+        model computations in the same order, on models of the same sizes."""
+        return (self.task, self.arm_mode, self.n_iter, self.m_init, self.k, self.eval_every, tuple(self.grid),
+                self.model_config().group_key())

@@ -6,7 +6,7 @@ import dataclasses
 import numpy as np
 
 from musel_ros.model.config import ModelConfig
-from musel_ros.model.effect_model import EffectModel
+from musel_ros.model.effect_model import EffectModel, Prediction, RoundResult
 from musel_ros.records import SelectionRecord, TrainingRecord
 from musel_ros.run.backend import Sink
 from musel_ros.selection import LearningProgressConfig, Selector, learning_progress_record
@@ -58,20 +58,30 @@ class InProcessBackend:
         self.model.add(raw, effects)
 
     def train(self) -> TrainingRecord:
-        result = self.model.train_round()
+        result = self._train_round()
         self.rounds += 1
         return TrainingRecord(self.rounds, self.model.n_samples, result.samples_trained, result.loss,
                               result.wall_time, result.incident)
 
     def select(self, strategy, m_cand, k, seed) -> SelectionRecord:
         pending = self.selector.begin(strategy, m_cand, k, seed, self.rounds, self.model.inputs,
-                                      self.model.training_errors())
+                                      self._training_errors())
         if pending.lp_updated:
             self.sink(learning_progress_record(self.selector))
-        selection, _ = self.selector.finish(pending, self.model.predict(pending.candidates).sigma)
+        selection, _ = self.selector.finish(pending, self._predict(pending.candidates).sigma)
         return SelectionRecord(pending.candidates[selection.picks], selection.pick_sigma,
                                selection.pick_min_distance, selection.pick_learning_progress, selection.pick_utility)
 
     def predict(self, raw):
-        prediction = self.model.predict(raw)
+        prediction = self._predict(raw)
         return prediction.mean, prediction.std, prediction.sigma
+
+    # The model's three computations; a member of a lockstep group (musel_ros.run.lockstep) does them with its group.
+    def _train_round(self) -> RoundResult:
+        return self.model.train_round()
+
+    def _training_errors(self) -> np.ndarray:
+        return self.model.training_errors()
+
+    def _predict(self, raw) -> Prediction:
+        return self.model.predict(raw)

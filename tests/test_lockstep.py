@@ -1,0 +1,164 @@
+"""Lockstep groups (musel_ros.run.lockstep, `musel-run --group`): runs in one process, their models trained as one
+batched computation, give bitwise the runs they give alone, stay resumable alone, and fail alone."""
+import signal
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+import yaml
+
+from conftest import VENV_BIN
+from musel_ros.run.folder import RunFolder
+from musel_ros.run.lockstep import Rendezvous
+
+N_ITER = 40
+COMMON = {"n_iter": N_ITER, "eval_every": 20, "grid": [2, 3, 3]}
+MEMBERS = [("musel-s0", {"strategy": "musel", "seed": 0}),
+           ("md-s1", {"strategy": "md", "seed": 1}),
+           ("random-s2", {"strategy": "random", "seed": 2, "settings": ["sigma_source=latent"]})]
+TIMES = {"train_time", "select_time", "push_time"}
+
+
+def musel_run(*args, **kwargs):
+    return subprocess.run([str(VENV_BIN / "musel-run"), *args], capture_output=True, text=True, timeout=300,
+                          **kwargs)
+
+
+def solo_args(run: dict) -> list[str]:
+    args = ["--in-process", "--no-progress"]
+    for key, value in run.items():
+        flag = "--" + key.replace("_", "-")
+        args += [flag, *map(str, value)] if isinstance(value, list) else [flag, str(value)]
+    return args
+
+
+def write_spec(path, members, common=COMMON):
+    path.write_text(yaml.safe_dump({"runs": [{"run_id": name, "run": {**common, **run}} for name, run in members]}))
+    return path
+
+
+def recorded(run_dir):
+    """Every experience field but the wall times, and every evaluation, of a run folder, as text (exact for
+    floats, and NaN equals NaN)."""
+    folder = RunFolder(run_dir)
+    experiences = [repr({k: v for k, v in e.items() if k not in TIMES}) for e in folder.experiences()]
+    evaluations = [repr((e.iteration, e.rmse, e.nll, e.sigma_error_spearman)) for e in folder.evaluations()]
+    return experiences, evaluations
+
+
+@pytest.fixture(scope="module")
+def alone(tmp_path_factory):
+    runs = tmp_path_factory.mktemp("alone")
+    for name, run in MEMBERS:
+        result = musel_run(*solo_args({**COMMON, **run}), "--runs-dir", str(runs), "--run-id", name)
+        assert result.returncode == 0, result.stderr
+    return runs
+
+
+def test_a_group_gives_bitwise_the_runs_each_gives_alone(alone, tmp_path):
+    result = musel_run("--group", str(write_spec(tmp_path / "spec.yaml", MEMBERS)), "--runs-dir", str(tmp_path))
+    assert result.returncode == 0, result.stderr
+    for name, _ in MEMBERS:
+        experiences, evaluations = recorded(tmp_path / name)
+        assert len(experiences) == N_ITER + 1 and len(evaluations) == 2
+        assert (experiences, evaluations) == recorded(alone / name), name
+        config = RunFolder(tmp_path / name).config()
+        assert config["lockstep_group"] == {"size": 3, "runs": [n for n, _ in MEMBERS]}
+        assert RunFolder(tmp_path / name).summary()["completed"]
+
+
+def test_a_stopped_group_leaves_runs_that_resume_alone_to_the_uninterrupted_runs(tmp_path):
+    """Ctrl-C after the first evaluation of a 120-iteration group: each run's log up to the stop is bitwise that of
+    the run done alone, and each resumes alone to a complete run. (After the resume the pushes come from a fresh
+    world; the world's rare dependence on earlier pushes, docs/SIMULATION.md "Known limit", can then move an effect,
+    so the rest is not compared bitwise.)"""
+    common, members = {"n_iter": 120, "eval_every": 30, "grid": [2, 3, 3]}, MEMBERS[:2]
+    for name, run in members:
+        assert musel_run(*solo_args({**common, **run}), "--runs-dir", str(tmp_path / "alone"),
+                         "--run-id", name).returncode == 0
+    spec = write_spec(tmp_path / "spec.yaml", members, common)
+    proc = subprocess.Popen([str(VENV_BIN / "musel-run"), "--group", str(spec), "--runs-dir", str(tmp_path / "group")],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    metrics = [tmp_path / "group" / name / "metrics.csv" for name, _ in members]
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and not all(m.exists() and len(m.read_text().splitlines()) > 1 for m in metrics):
+        time.sleep(0.1)
+    proc.send_signal(signal.SIGINT)
+    assert proc.wait(timeout=60) == 130, proc.stdout.read()
+    for name, _ in members:
+        stopped = tmp_path / "group" / name
+        assert not RunFolder(stopped).summary()["completed"]
+        assert len(RunFolder(stopped).config()["lockstep_group"]["runs"]) == 2
+        before, _ = recorded(stopped)
+        alone, _ = recorded(tmp_path / "alone" / name)
+        assert 30 < len(before) < len(alone) and before == alone[:len(before)], name
+        result = musel_run("--resume", str(stopped), "--no-progress")
+        assert result.returncode == 0, result.stderr
+        resumed, evaluations = recorded(stopped)
+        assert len(resumed) == len(alone) and resumed[:len(before)] == before and len(evaluations) == 4
+        assert RunFolder(stopped).summary()["completed"]
+
+
+def test_a_group_of_runs_out_of_step_is_refused_with_one_line(tmp_path):
+    spec = write_spec(tmp_path / "spec.yaml", [("a", {"seed": 0}), ("b", {"seed": 1, "eval_every": 10})])
+    result = musel_run("--group", str(spec), "--runs-dir", str(tmp_path))
+    lines = [line for line in result.stderr.splitlines() if line.strip()]
+    assert result.returncode == 2 and len(lines) == 1 and "must share" in lines[0]
+    assert not (tmp_path / "a").exists()
+
+
+# ----------------------------------------------------------------------------------------------------- Rendezvous
+def _members(rendezvous, work):
+    """Run work(member) in one thread per member; {member: result or exception}."""
+    outcomes = {}
+
+    def member(index):
+        try:
+            outcomes[index] = work(index)
+        except BaseException as exc:  # noqa: BLE001
+            outcomes[index] = exc
+        finally:
+            rendezvous.leave(index)
+
+    threads = [threading.Thread(target=member, args=(i,)) for i in range(3)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(10)
+        assert not thread.is_alive()
+    return outcomes
+
+
+def test_the_rendezvous_computes_once_for_all_and_goes_on_without_a_member_that_left():
+    rendezvous, batches = Rendezvous(3), []
+
+    def compute(posted):
+        batches.append(sorted(posted))
+        return {m: 10 * p for m, p in posted.items()}
+
+    def work(member):
+        if member == 2:
+            raise ValueError("this run failed before its first call")
+        return [rendezvous.call(member, "double", step + member, compute) for step in range(3)]
+
+    outcomes = _members(rendezvous, work)
+    assert outcomes[0] == [0, 10, 20] and outcomes[1] == [10, 20, 30]
+    assert isinstance(outcomes[2], ValueError)
+    assert batches == [[0, 1]] * 3
+
+
+def test_a_failed_computation_reaches_every_member_and_stop_interrupts_waiting_ones():
+    rendezvous = Rendezvous(3)
+
+    def failing(posted):
+        raise np.linalg.LinAlgError("boom")
+
+    outcomes = _members(rendezvous, lambda m: rendezvous.call(m, "train", None, failing))
+    assert all(isinstance(o, RuntimeError) and "boom" in str(o) for o in outcomes.values())
+
+    rendezvous = Rendezvous(3)
+    threading.Timer(0.3, rendezvous.stop).start()
+    outcomes = _members(rendezvous, lambda m: rendezvous.call(m, "train", None, dict) if m else time.sleep(1))
+    assert isinstance(outcomes[1], KeyboardInterrupt) and isinstance(outcomes[2], KeyboardInterrupt)
