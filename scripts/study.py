@@ -23,7 +23,7 @@ from musel_ros.study import StudyError
 from musel_ros.study.aggregate import aggregate
 from musel_ros.study.analysis import BOUNDARY_BAND_M
 from musel_ros.study.figures import make_figures
-from musel_ros.study.presets import PRESETS, customize, get_preset
+from musel_ros.study.presets import DEFAULT_GROUP_SIZE, PRESETS, customize, get_preset
 from musel_ros.world.config import TASKS
 
 EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 1, 2, 130
@@ -43,7 +43,13 @@ def build_parser() -> OneLineParser:
         sub = commands.add_parser(name, help="run a study" + (", then aggregate and plot it" if name == "all" else ""))
         sub.add_argument("--preset", required=True, help=f"one of {', '.join(PRESETS)}")
         sub.add_argument("--study-dir", type=Path, help="study folder (default: studies/<preset>)")
-        sub.add_argument("--workers", type=int, default=2, help="runs at a time (one process each)")
+        sub.add_argument("--workers", type=int, default=2,
+                         help="lockstep groups at a time (one process each); with --ray local, the local Ray CPUs")
+        sub.add_argument("--group-size", type=int, default=DEFAULT_GROUP_SIZE,
+                         help="runs per lockstep group (one process, models trained as one batched computation)")
+        sub.add_argument("--ray", metavar="ADDRESS",
+                         help="run each group as a Ray task on the cluster at ADDRESS (e.g. ray://head:10001 or "
+                              "auto), or 'local' for a Ray instance on this machine (docs/STUDIES.md)")
         sub.add_argument("--tasks", nargs="+", metavar="TASK", help=f"only these tasks ({', '.join(TASKS)})")
         sub.add_argument("--strategies", nargs="+", metavar="STRATEGY",
                          help=f"exactly these strategies on every task ({', '.join(STRATEGIES)})")
@@ -72,11 +78,11 @@ def run(args) -> int:
     from musel_ros.study.runner import run_study
 
     preset = customize(get_preset(args.preset), tasks=args.tasks, strategies=args.strategies,
-                             seeds=args.seeds, n_iter=args.n_iter, eval_every=args.eval_every, grid=args.grid,
-                             lp_log_every=args.lp_log_every)
+                       seeds=args.seeds, n_iter=args.n_iter, eval_every=args.eval_every, grid=args.grid,
+                       lp_log_every=args.lp_log_every)
     study_dir = args.study_dir or Path("studies") / preset.name
     result = run_study(study_dir, preset, workers=args.workers, out=say, progress=not args.no_progress,
-                             dry_run=args.dry_run)
+                       dry_run=args.dry_run, group_size=args.group_size, ray_address=args.ray)
     if result.interrupted:
         return EXIT_INTERRUPTED
     return EXIT_FAILED if result.failed else 0

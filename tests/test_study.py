@@ -63,11 +63,12 @@ def tiny_study(tmp_path_factory):
 
 def test_every_planned_run_completes_with_the_study_settings(tiny_study):
     study_dir, output = tiny_study
-    assert "4 runs, 0 completed before, 4 to run with 2 workers" in output
+    assert "4 runs, 0 completed before, 4 to run in 2 lockstep groups of up to 10 with 2 workers" in output
     assert "4 ran, 0 skipped (completed before), 0 failed" in output
     progress = [line for line in output.splitlines() if line.startswith("[")]
     assert [line.split()[0] for line in progress] == ["[1/4]", "[2/4]", "[3/4]", "[4/4]"]
-    assert all("elapsed" in line and "ETA" in line for line in progress)
+    groups = [line for line in output.splitlines() if line.startswith("group ")]
+    assert len(groups) == 2 and all("run-iterations/s" in line and "ETA" in line for line in groups)
     assert sorted(p.name for p in (study_dir / "runs").iterdir()) == sorted(RUN_IDS)
     for name in RUN_IDS:
         run_dir = study_dir / "runs" / name
@@ -75,7 +76,7 @@ def test_every_planned_run_completes_with_the_study_settings(tiny_study):
         run = yaml.safe_load((run_dir / "config.yaml").read_text())["run"]
         assert (run["task"], run["strategy"], run["seed"]) == ("one_sphere", name.split("-")[1], int(name[-1]))
         assert (run["n_iter"], run["eval_every"], run["grid"], run["lp_log_every"]) == (6, 3, [2, 3, 3], 1)
-        assert (study_dir / "logs" / f"{name}.log").exists()
+        assert len(yaml.safe_load((run_dir / "config.yaml").read_text())["lockstep_group"]["runs"]) == 2
         assert list(metrics(run_dir)[0]) == [3, 6]
     assert yaml.safe_load((study_dir / "study.yaml").read_text())["preset"]["n_iter"] == 6
 
@@ -225,20 +226,26 @@ def test_lp_profiles_from_the_lp_snapshots(tiny_study, monkeypatch):
 
 def test_presets_and_overrides():
     quick, paper = presets.get_preset("quick"), presets.get_preset("paper")
-    assert len(paper.runs()) == 2 * 8 * 10 and paper.n_iter == 3000 and paper.grid == ()
+    assert len(paper.runs()) == 8 * 10 + 3 * 10 and paper.n_iter == 3000 and paper.grid == ()
+    assert len(presets.get_preset("paper-full").runs()) == 2 * 8 * 10
     for task in ("one_sphere", "two_sphere"):
         for strategy in ("random", "md", "musel"):
             assert quick.plan[task][strategy] >= 5
     assert set(quick.plan["one_sphere"]) == set(STRATEGIES)
     runs = quick.runs()
     grid_pushes = 9000 + 6900
-    assert estimate.estimate_study_s(runs, 2, grid_pushes) < 3600
+    assert estimate.estimate_study_s(runner.form_groups(runs, 10, 2), 2, grid_pushes) < 3600
+    # Groups cost less per run than runs alone (the cost model measured by scripts/bench_study.py).
+    assert estimate.estimate_study_s(runner.form_groups(paper.runs(), 10, 2), 2) < \
+        estimate.estimate_study_s(runner.form_groups(paper.runs(), 1, 2), 2)
     small = presets.customize(quick, tasks=["two_sphere"], strategies=["md"], seeds=3, n_iter=10, grid=(2, 3, 3))
     assert [presets.run_id(c) for c in small.runs()] == ["two_sphere-md-s0", "two_sphere-md-s1", "two_sphere-md-s2"]
     assert small.runs()[0].grid == (2, 3, 3) and small.runs()[0].n_iter == 10
-    command = runner.musel_run_command(small.runs()[0], REPO / "x")
-    assert command[1:4] == ["-m", "musel_ros.orchestrator", "--in-process"]
-    assert command[command.index("--grid") + 1:command.index("--grid") + 4] == ["2", "3", "3"]
+    spec = yaml.safe_load(runner.group_spec(small.runs()))
+    assert [r["run_id"] for r in spec["runs"]] == ["two_sphere-md-s0", "two_sphere-md-s1", "two_sphere-md-s2"]
+    assert spec["runs"][0]["run"]["grid"] == [2, 3, 3] and spec["runs"][0]["run"]["n_iter"] == 10
+    assert [len(g) for g in runner.form_groups(paper.runs(), 10, workers=2)] == [10] * 8 + [8, 8, 7, 7]
+    assert [len(g) for g in runner.form_groups(small.runs(), 10, workers=1)] == [3]
     with pytest.raises(StudyError, match="unknown preset"):
         presets.get_preset("slow")
     with pytest.raises(StudyError, match="unknown strategy"):
@@ -255,4 +262,4 @@ def test_bad_input_is_one_line_and_nonzero(tmp_path):
     result = subprocess.run([sys.executable, str(REPO / "scripts" / "study.py"), "run", "--preset", "fast"],
                             capture_output=True, text=True, timeout=60)
     assert result.returncode == 2 and result.stdout == ""
-    assert result.stderr.splitlines() == ["study.py: error: unknown preset 'fast'; valid: quick, paper"]
+    assert result.stderr.splitlines() == ["study.py: error: unknown preset 'fast'; valid: quick, paper, paper-full"]

@@ -1,41 +1,71 @@
-"""Wall-time estimate of a study on this 2-core machine, from a cost model of one in-process run."""
+"""Wall-time estimate of a study from the measured cost model of lockstep groups (cost_model.json beside this module,
+written by `scripts/bench_study.py --write-cost-model` on this 2-core machine).
+
+The cost model, all in seconds: per push (by task); per group iteration the training round and the selection of a
+group of R runs at n samples (tables over n and R, interpolated linearly, held constant beyond the last n); per
+evaluation of a group the test-grid prediction per test point; per group the start (process, imports, models);
+and the slow-down of `workers` groups side by side against one alone (contention).
+"""
 from __future__ import annotations
 
+import json
 import math
+from functools import cache
+from pathlib import Path
 from typing import Sequence
 
 import numpy as np
 
 from musel_ros.run.config import RunConfig
 
-# Cost model of one in-process run (seconds), measured on this 2-core machine with one thread per run
-# (docs/STUDIES.md): a 100-iteration run (4.7 s of loop: ~34 ms push, ~6 ms select/log/eval, training
-# 2.4e-5 s per sample up to m_train = 2000 samples, 45 ms beyond), checked against a 1000-iteration run
-# (measured 49.6 s of loop + 3.7 s start, model 51 s + 4 s), and two runs side by side under the usual background
-# load took 1.37x as long as one alone.
-COST_PUSH_S = {"one_sphere": 0.034, "two_sphere": 0.036}
-COST_STEP_S = 0.006
-COST_TRAIN_PER_SAMPLE_S = 2.4e-5
-COST_TRAIN_CAP_SAMPLES = 2000
-COST_START_S = 4.0
-COST_CONTENTION = 1.37
+COST_MODEL_FILE = Path(__file__).with_name("cost_model.json")
 
 
-def estimate_run_s(config: RunConfig) -> float:
-    """Wall time of one run alone on one core (cost model above)."""
-    n = np.arange(config.m_init, config.m_init + config.n_iter * config.k, config.k, dtype=float)
-    train = COST_TRAIN_PER_SAMPLE_S * np.minimum(n, COST_TRAIN_CAP_SAMPLES).sum()
-    per_iteration = COST_PUSH_S.get(config.task, 0.036) * config.k + COST_STEP_S
-    return COST_START_S + config.n_iter * per_iteration + float(train)
+@cache
+def cost_model() -> dict:
+    return json.loads(COST_MODEL_FILE.read_text())
 
 
-def estimate_study_s(configs: Sequence[RunConfig], workers: int, grid_pushes: int = 0) -> float:
-    """Wall time of runs on `workers` processes (longest first onto the least busy worker) plus grid pushes."""
-    contention = COST_CONTENTION if workers > 1 else 1.0
+def _table(table: dict, group_size: int, n: np.ndarray) -> np.ndarray:
+    """A cost table {R: {n: seconds}} at group size R (interpolated between the measured R) and sample counts n."""
+    sizes = sorted(int(r) for r in table)
+    per_size = []
+    for r in sizes:
+        points = sorted((int(k), v) for k, v in table[str(r)].items())
+        per_size.append(np.interp(n, [p for p, _ in points], [v for _, v in points]))
+    if group_size <= sizes[0]:
+        return per_size[0]
+    if group_size >= sizes[-1]:  # beyond the table: the largest group's cost, scaled by the group size
+        return per_size[-1] * group_size / sizes[-1]
+    upper = next(i for i, r in enumerate(sizes) if r >= group_size)
+    lower = upper - 1
+    weight = (group_size - sizes[lower]) / (sizes[upper] - sizes[lower])
+    return per_size[lower] * (1 - weight) + per_size[upper] * weight
+
+
+def estimate_group_s(configs: Sequence[RunConfig], model: dict | None = None) -> float:
+    """Wall time of one lockstep group alone on one core (its runs share n_iter, m_init, k and eval_every)."""
+    model = model or cost_model()
+    first, size = configs[0], len(configs)
+    n = np.arange(first.m_init, first.m_init + first.n_iter * first.k, first.k, dtype=float)
+    per_iteration = (_table(model["train_s"], size, n) + _table(model["select_s"], size, n)
+                     + size * first.k * model["push_s"].get(first.task, max(model["push_s"].values())))
+    n_evaluations = sum(first.evaluates_at(i) for i in range(1, first.n_iter + 1))
+    points = model["test_points"].get(first.task, max(model["test_points"].values())) if not first.grid else \
+        math.prod(first.grid)
+    evaluation = n_evaluations * size * points * model["eval_s_per_point"]
+    return model["start_s"] + float(per_iteration.sum()) + evaluation
+
+
+def estimate_study_s(groups: Sequence[Sequence[RunConfig]], workers: int, grid_pushes: int = 0,
+                     model: dict | None = None) -> float:
+    """Wall time of the groups on `workers` processes (longest first onto the least busy worker) plus grid pushes."""
+    model = model or cost_model()
+    contention = model["contention"] if workers > 1 else 1.0
     busy = [0.0] * max(1, workers)
-    for cost in sorted((estimate_run_s(c) for c in configs), reverse=True):
+    for cost in sorted((estimate_group_s(g, model) for g in groups), reverse=True):
         busy[busy.index(min(busy))] += cost * contention
-    grid_s = grid_pushes * COST_PUSH_S["two_sphere"] * contention / max(1, workers)
+    grid_s = grid_pushes * max(model["push_s"].values()) * contention / max(1, workers)
     return max(busy) + grid_s
 
 

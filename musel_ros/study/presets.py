@@ -12,6 +12,10 @@ from musel_ros.study import StudyError
 from musel_ros.world.config import TASKS
 
 
+DEFAULT_GROUP_SIZE = 10   # runs per lockstep group: results/bench_study.json, the cost per run-iteration at 10 is
+                          # ~0.6 of a run alone (training ~0.3) and hardly falls further
+
+
 @dataclass(frozen=True)
 class Preset:
     """What a study runs: plan[task][strategy] = number of seeds (seeds 0..n-1), shared run settings.
@@ -57,14 +61,24 @@ def run_id(config: RunConfig) -> str:
     return f"{config.task}-{config.label}-s{config.seed}"
 
 
-def preset_paper() -> Preset:
-    """The paper's study (Sec. 4.1): both tasks, all eight strategies, 10 seeds, 3000 iterations, paper grids.
+PAPER_TWO_SPHERE_STRATEGIES = ("random", "md", "musel")   # the paper's Fig. 5: the two-sphere task ran these
 
-    160 runs. Estimate on this 2-core machine with 2 workers (cost model above): ~300 s a run side by side, about
-    6.8 h in all, plus ~3 min per paper test grid that is not cached yet.
+
+def preset_paper() -> Preset:
+    """The paper's protocol (Sec. 4.1) as the paper ran it: 10 seeds, 3000 iterations, paper grids; one sphere with
+    all eight strategies, two spheres with random, md and musel (Figs. 3-5, Table 1).
+
+    110 runs. `study.py run --preset paper --dry-run` prints the estimate from the measured cost model
+    (musel_ros/study/cost_model.json): about 1.1 h in lockstep groups of 10 with 2 workers on this 2-core machine.
     """
-    return Preset("paper", {task: {s: 10 for s in STRATEGIES} for task in TASKS}, n_iter=3000, eval_every=100,
-                  description=_first_line(preset_paper))
+    plan = {"one_sphere": {s: 10 for s in STRATEGIES}, "two_sphere": {s: 10 for s in PAPER_TWO_SPHERE_STRATEGIES}}
+    return Preset("paper", plan, n_iter=3000, eval_every=100, description=_first_line(preset_paper))
+
+
+def preset_paper_full() -> Preset:
+    """The paper's protocol with all eight strategies on both tasks: 160 runs (the 110 of `paper` and 50 more)."""
+    return Preset("paper-full", {task: {s: 10 for s in STRATEGIES} for task in TASKS}, n_iter=3000,
+                  eval_every=100, description=_first_line(preset_paper_full))
 
 
 def preset_quick() -> Preset:
@@ -90,7 +104,8 @@ def preset_quick() -> Preset:
     return Preset("quick", plan, n_iter=1000, eval_every=50, description=_first_line(preset_quick))
 
 
-PRESETS: dict[str, Callable[[], Preset]] = {"quick": preset_quick, "paper": preset_paper}
+PRESETS: dict[str, Callable[[], Preset]] = {"quick": preset_quick, "paper": preset_paper,
+                                            "paper-full": preset_paper_full}
 
 
 def _first_line(fn) -> str:

@@ -1,19 +1,22 @@
-"""Running a study: every run is its own `python -m musel_ros.orchestrator --in-process` process (exactly
-`musel-run --in-process`), `workers` at a time, into ``<study>/runs/<task>-<strategy>-s<seed>/``; its output goes
-to ``<study>/logs/<run id>.log``.
+"""Running a study: its runs go in lockstep groups (musel_ros.run.lockstep) of up to `group_size` runs that
+share task and schedule; each group is one `python -m musel_ros.orchestrator --group SPEC` process (the runs
+inside are exactly `musel-run --in-process` runs, and give bitwise the same results), `workers` groups at a time
+on this machine, or one Ray task per group on a Ray cluster (musel_ros.study.ray_cluster). Run folders go to
+``<study>/runs/<task>-<strategy>-s<seed>/``; a group's output to ``<study>/logs/group-<n>.log``.
 
-Each run process gets one torch/BLAS thread (``OMP_NUM_THREADS=1``): with the default two threads on this 2-core
+Each group process gets one torch/BLAS thread (``OMP_NUM_THREADS=1``): with the default two threads on this 2-core
 machine, busy processes oversubscribe the cores: measured, a training round took ~270 ms instead of 2.5 ms and a
 100-iteration run 48 s instead of 4.8 s. The thread count also changes the last bits of the results (another RMSE
 after 100 iterations), so every run of a study uses the same one. Resumable: a run whose folder holds summary.yaml
 with ``completed: true`` (and the same run settings) is skipped, any other folder of a planned run is removed and
-the run starts again. Every test grid is simulated (or found in the cache) before the first worker starts, so two
-workers never simulate it twice.
+the run starts again. Every test grid is simulated (or found in the cache) before the first group starts, so two
+groups never simulate it twice.
 """
 from __future__ import annotations
 
 import concurrent.futures
 import dataclasses
+import math
 import os
 import shutil
 import signal
@@ -23,8 +26,9 @@ import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Iterable
+from typing import Callable, Iterable, Sequence
 
+import numpy as np
 import yaml
 
 from musel_ros.run.config import RunConfig
@@ -33,7 +37,7 @@ from musel_ros.settings import to_dict
 from musel_ros.study import StudyError
 from musel_ros.study.estimate import estimate_study_s, format_duration
 from musel_ros.study.aggregate import RUNS_DIR
-from musel_ros.study.presets import Preset, run_id
+from musel_ros.study.presets import DEFAULT_GROUP_SIZE, Preset, run_id
 from musel_ros.world import test_grid as test_grids
 
 LOGS_DIR, STUDY_FILE = "logs", "study.yaml"
@@ -65,19 +69,30 @@ def check_finished(run_dir: Path, config: RunConfig) -> None:
         raise StudyError(f"{run_dir} was run with {', '.join(diff)}; use another --study-dir or remove it")
 
 
-def musel_run_command(config: RunConfig, runs_dir: Path, python: str = sys.executable) -> list[str]:
-    """`musel-run --in-process` for one run, with every run setting spelled out."""
-    command = [python, "-m", "musel_ros.orchestrator", "--in-process", "--runs-dir", str(runs_dir),
-               "--run-id", run_id(config), "--no-progress"]
-    for field in dataclasses.fields(RunConfig):
-        value = getattr(config, field.name)
-        flag = "--" + field.name.replace("_", "-")
-        if isinstance(value, tuple):
-            if value:
-                command += [flag, *map(str, value)]
-        else:
-            command += [flag, str(value)]
-    return command
+def group_command(spec: Path, runs_dir: Path, python: str = sys.executable) -> list[str]:
+    """`musel-run --group SPEC` into runs_dir."""
+    return [python, "-m", "musel_ros.orchestrator", "--group", str(spec), "--runs-dir", str(runs_dir), "--no-progress"]
+
+
+def group_spec(configs: Sequence[RunConfig]) -> str:
+    """The --group SPEC file of these runs (YAML): every run setting spelled out."""
+    return yaml.safe_dump({"runs": [{"run_id": run_id(c), "run": to_dict(c)} for c in configs]}, sort_keys=False)
+
+
+def form_groups(configs: Sequence[RunConfig], group_size: int, workers: int) -> list[list[RunConfig]]:
+    """Lockstep groups of at most group_size runs with the same RunConfig.lockstep_key, near-equal in size, and
+    (where there are enough runs) a multiple of `workers` groups per key, so that the workers end together."""
+    by_key: dict[tuple, list[RunConfig]] = {}
+    for config in configs:
+        by_key.setdefault(config.lockstep_key(), []).append(config)
+    groups = []
+    for members in by_key.values():
+        count = math.ceil(len(members) / group_size)
+        if count % workers:
+            count = min(len(members), count + workers - count % workers)
+        bounds = np.linspace(0, len(members), count + 1).round().astype(int)
+        groups += [members[a:b] for a, b in zip(bounds[:-1], bounds[1:])]
+    return sorted(groups, key=len, reverse=True)
 
 
 @dataclass
@@ -135,24 +150,32 @@ def plan_study(study_dir: Path, preset: Preset) -> tuple[list[RunConfig], list[R
 
 
 def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[str], None] = print,
-              python: str = sys.executable, progress: bool = True, dry_run: bool = False) -> StudyResult:
-    """Run every planned run that is not completed yet, `workers` at a time (see the module docstring)."""
+              python: str = sys.executable, progress: bool = True, dry_run: bool = False,
+              group_size: int = DEFAULT_GROUP_SIZE, ray_address: str | None = None) -> StudyResult:
+    """Run every planned run that is not completed yet, in lockstep groups, `workers` groups at a time here, or on
+    the Ray cluster at ray_address ('local': a Ray instance of `workers` CPUs on this machine); see the module
+    docstring."""
     if workers < 1:
         raise StudyError(f"workers must be at least 1, got {workers}")
+    if group_size < 1:
+        raise StudyError(f"group size must be at least 1, got {group_size}")
     study_dir = Path(study_dir)
     configs, done, todo = plan_study(study_dir, preset)
     result = StudyResult([run_id(c) for c in configs], skipped=[run_id(c) for c in done])
-    estimate = estimate_study_s(todo, workers, grid_pushes_needed(todo))
+    groups = form_groups(todo, group_size, workers)
+    estimate = estimate_study_s(groups, workers, grid_pushes_needed(todo))
+    where = f"on Ray ({ray_address})" if ray_address else f"with {workers} workers"
     out(f"study {study_dir} (preset {preset.name}): {len(configs)} runs, {len(done)} completed before, "
-        f"{len(todo)} to run with {workers} workers, estimated {format_duration(estimate)}")
+        f"{len(todo)} to run in {len(groups)} lockstep groups of up to {group_size} {where}, "
+        f"estimated {format_duration(estimate)}")
     if dry_run or not todo:
         return result
     runs_dir, logs_dir = (study_dir / RUNS_DIR).resolve(), (study_dir / LOGS_DIR).resolve()
     runs_dir.mkdir(parents=True, exist_ok=True)
     logs_dir.mkdir(parents=True, exist_ok=True)
     (study_dir / STUDY_FILE).write_text(yaml.safe_dump(
-        {"preset": preset.to_dict(), "workers": workers, "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
-         "runs": result.planned}, sort_keys=False))
+        {"preset": preset.to_dict(), "workers": workers, "group_size": group_size, "ray": ray_address,
+         "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "runs": result.planned}, sort_keys=False))
     for config in todo:  # an unfinished folder: musel-run would otherwise pick a new name beside it
         shutil.rmtree(runs_dir / run_id(config), ignore_errors=True)
     try:
@@ -162,77 +185,119 @@ def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[
         out("study interrupted while simulating a test grid (nothing cached from it); run the same command again")
         return result
 
-    started = time.monotonic()
-    env = {**os.environ, **RUN_ENV}
-    lock, stopping, processes = threading.Lock(), threading.Event(), {}
-    iterations_total = sum(c.n_iter for c in todo)
-    counters = {"finished": len(done), "iterations": 0}
-
-    def execute(config: RunConfig) -> tuple[RunConfig, int, float]:
-        if stopping.is_set():
-            return config, -1, 0.0
-        t0 = time.monotonic()
-        with open(logs_dir / f"{run_id(config)}.log", "w") as log:
-            # A session of its own: Ctrl-C reaches only this process, which passes one SIGINT on to each run.
-            proc = subprocess.Popen(musel_run_command(config, runs_dir, python), stdout=log,
-                                    stderr=subprocess.STDOUT, env=env, start_new_session=True)
-            with lock:
-                processes[run_id(config)] = proc
-            rc = proc.wait()
-            with lock:
-                processes.pop(run_id(config), None)
-        return config, rc, time.monotonic() - t0
-
-    def signal_all(signum):
-        with lock:
-            for proc in processes.values():
-                proc.send_signal(signum)
-
-    pool = concurrent.futures.ThreadPoolExecutor(max_workers=workers)
+    if ray_address:
+        from musel_ros.study.ray_cluster import RayGroups
+        executor = RayGroups(ray_address, workers, runs_dir, logs_dir)
+    else:
+        executor = LocalGroups(runs_dir, logs_dir, python)
+    tracker = Progress(len(configs), len(done), sum(c.n_iter for c in todo), out)
+    pool = concurrent.futures.ThreadPoolExecutor(max_workers=len(groups) if ray_address else workers)
     previous_handlers = _sigterm_as_interrupt()
     try:
-        futures = [pool.submit(execute, config) for config in todo]
+        futures = {pool.submit(executor.run, index, group): group for index, group in enumerate(groups)}
         for future in concurrent.futures.as_completed(futures):
-            config, rc, seconds = future.result()
-            if rc == -1:
-                continue
-            name = run_id(config)
-            counters["finished"] += 1
-            counters["iterations"] += config.n_iter
-            elapsed = time.monotonic() - started
-            remaining = iterations_total - counters["iterations"]
-            eta = elapsed / counters["iterations"] * remaining
-            status = RunFolder(runs_dir / name).status()
-            if rc == 0 and status == COMPLETED:
-                result.ran.append(name)
-                what = f"done in {seconds:.0f} s, final RMSE {1e3 * _final_rmse(runs_dir / name):.2f} mm"
-            else:
-                result.failed.append(name)
-                what = f"FAILED (exit {rc}; log {logs_dir / (name + '.log')}: {_last_line(logs_dir, name)})"
-            out(f"[{counters['finished']}/{len(configs)}] {name} {what} | elapsed {format_duration(elapsed)}, "
-                f"ETA {format_duration(eta)}")
+            group = futures[future]
+            index, rc, seconds = future.result()
+            if rc is None:
+                continue  # cancelled: the study is stopping
+            for config in group:
+                name = run_id(config)
+                ok = rc == 0 and RunFolder(runs_dir / name).status() == COMPLETED
+                (result.ran if ok else result.failed).append(name)
+                what = (f"final RMSE {1e3 * _final_rmse(runs_dir / name):.2f} mm" if ok else
+                        f"FAILED (group exit {rc}; log {executor.log_path(index)}: "
+                        f"{_last_line(executor.log_path(index))})")
+                tracker.run_done(name, config.n_iter, what)
+            tracker.group_done(index, len(group), seconds)
     except KeyboardInterrupt:  # Ctrl-C or SIGTERM
         result.interrupted = True
-        stopping.set()
-        signal_all(signal.SIGINT)  # musel-run stops after the current step and closes its log
-        out("study: stopping the running runs (Ctrl-C again kills them)")
+        out("study: stopping the running groups (Ctrl-C again kills them)")
+        executor.stop()
         while True:
             try:
                 pool.shutdown(wait=True, cancel_futures=True)
                 break
             except KeyboardInterrupt:
-                signal_all(signal.SIGKILL)
+                executor.kill()
         out(f"study interrupted: {len(result.ran)} runs finished this time; run the same command to resume")
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
+        executor.close()
         if previous_handlers is not None:
             signal.signal(signal.SIGTERM, previous_handlers[0])
             signal.signal(signal.SIGINT, previous_handlers[1])
-    result.elapsed_s = time.monotonic() - started
+    result.elapsed_s = tracker.elapsed()
     if not result.interrupted:
         out(f"study {study_dir}: {len(result.ran)} ran, {len(result.skipped)} skipped (completed before), "
             f"{len(result.failed)} failed, in {format_duration(result.elapsed_s)}")
     return result
+
+
+class Progress:
+    """The study's progress lines: one per finished run (runs done, its RMSE) and one per finished group (run
+    iterations per second so far, elapsed, ETA)."""
+
+    def __init__(self, planned: int, done: int, iterations: int, out: Callable[[str], None]):
+        self.planned, self.finished, self.iterations_total, self.iterations = planned, done, iterations, 0
+        self.out, self.started = out, time.monotonic()
+
+    def elapsed(self) -> float:
+        return time.monotonic() - self.started
+
+    def run_done(self, name: str, n_iter: int, what: str) -> None:
+        self.finished += 1
+        self.iterations += n_iter
+        self.out(f"[{self.finished}/{self.planned}] {name} {what}")
+
+    def group_done(self, index: int, size: int, seconds: float) -> None:
+        elapsed = self.elapsed()
+        rate = self.iterations / elapsed
+        eta = (self.iterations_total - self.iterations) / rate
+        self.out(f"group {index} ({size} runs) done in {format_duration(seconds)} | {self.finished}/{self.planned} "
+                 f"runs, {rate:.1f} run-iterations/s, elapsed {format_duration(elapsed)}, ETA {format_duration(eta)}")
+
+
+class LocalGroups:
+    """Each group a `musel-run --group` process on this machine, in a session of its own (Ctrl-C reaches only the
+    study, which passes one SIGINT on to each group)."""
+
+    def __init__(self, runs_dir: Path, logs_dir: Path, python: str):
+        self.runs_dir, self.logs_dir, self.python = runs_dir, logs_dir, python
+        self._lock, self._stopping, self._processes = threading.Lock(), threading.Event(), {}
+
+    def log_path(self, index: int) -> Path:
+        return self.logs_dir / f"group-{index}.log"
+
+    def run(self, index: int, group: Sequence[RunConfig]) -> tuple[int, int | None, float]:
+        if self._stopping.is_set():
+            return index, None, 0.0
+        started = time.monotonic()
+        spec = self.logs_dir / f"group-{index}.yaml"
+        spec.write_text(group_spec(group))
+        with open(self.log_path(index), "w") as log:
+            proc = subprocess.Popen(group_command(spec, self.runs_dir, self.python), stdout=log,
+                                    stderr=subprocess.STDOUT, env={**os.environ, **RUN_ENV}, start_new_session=True)
+            with self._lock:
+                self._processes[index] = proc
+            rc = proc.wait()
+            with self._lock:
+                self._processes.pop(index, None)
+        return index, rc, time.monotonic() - started
+
+    def _signal(self, signum) -> None:
+        with self._lock:
+            for proc in self._processes.values():
+                proc.send_signal(signum)
+
+    def stop(self) -> None:
+        self._stopping.set()
+        self._signal(signal.SIGINT)  # each run stops after its current step and closes its log
+
+    def kill(self) -> None:
+        self._signal(signal.SIGKILL)
+
+    def close(self) -> None:
+        pass
 
 
 def _sigterm_as_interrupt():
@@ -261,9 +326,9 @@ def _final_rmse(run_dir: Path) -> float:
         return float("nan")
 
 
-def _last_line(logs_dir: Path, name: str) -> str:
+def _last_line(log: Path) -> str:
     try:
-        lines = [line for line in (logs_dir / f"{name}.log").read_text().splitlines() if line.strip()]
+        lines = [line for line in log.read_text().splitlines() if line.strip()]
         return lines[-1][:200] if lines else "empty log"
     except OSError:
         return "no log"
