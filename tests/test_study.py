@@ -81,6 +81,24 @@ def test_every_planned_run_completes_with_the_study_settings(tiny_study):
     assert yaml.safe_load((study_dir / "study.yaml").read_text())["preset"]["n_iter"] == 6
 
 
+def test_the_study_on_a_local_ray_instance_gives_the_runs_of_the_local_path(tiny_study, tmp_path):
+    """`--ray local` (a real Ray instance of 2 CPUs, each group a Ray task whose run folders come back as an
+    archive): the same runs, bitwise, as the local process pool."""
+    study_dir, _ = tiny_study
+    status, output = cli("run", *TINY, "--study-dir", tmp_path, "--ray", "local")
+    assert status == 0, output
+    assert "on Ray (local)" in output and "4 ran, 0 skipped (completed before), 0 failed" in output
+    assert sorted(p.name for p in (tmp_path / "runs").iterdir()) == sorted(RUN_IDS)
+    times = {"train_time", "select_time", "push_time"}
+    for name in RUN_IDS:
+        ours, local = RunFolder(tmp_path / "runs" / name), RunFolder(study_dir / "runs" / name)
+        assert ours.status() == "completed"
+        assert [repr({k: v for k, v in e.items() if k not in times}) for e in ours.experiences()] == \
+            [repr({k: v for k, v in e.items() if k not in times}) for e in local.experiences()]
+        assert metrics(tmp_path / "runs" / name)[1].tolist() == metrics(study_dir / "runs" / name)[1].tolist()
+    assert len(list((tmp_path / "logs").glob("group-*.log"))) == 2
+
+
 def test_aggregate_equals_the_numbers_computed_from_metrics_csv(tiny_study):
     study_dir, _ = tiny_study
     status, _ = cli("aggregate", "--study-dir", study_dir)

@@ -187,7 +187,7 @@ def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[
 
     if ray_address:
         from musel_ros.study.ray_cluster import RayGroups
-        executor = RayGroups(ray_address, workers, runs_dir, logs_dir)
+        executor = RayGroups(ray_address, workers, runs_dir, logs_dir, RUN_ENV)
     else:
         executor = LocalGroups(runs_dir, logs_dir, python)
     tracker = Progress(len(configs), len(done), sum(c.n_iter for c in todo), out)

@@ -1,0 +1,122 @@
+"""A study's lockstep groups as Ray tasks (`study.py run --ray ADDRESS`): one task of one CPU per group, anywhere on
+a Ray cluster, or on a local Ray instance (`--ray local`, `workers` CPUs).
+
+A task runs the group exactly as the local path does (`musel-run --group SPEC`, one torch thread) in a temporary
+folder on its node, then returns the run folders as one gzipped tar with the group's output; the driver unpacks
+them into the study's runs folder. So the cluster needs no shared filesystem, only the project installed the same
+way on every node (the same venv, or a runtime_env that builds it). Each node simulates a test grid it has not
+cached yet once (minutes; the grids are deterministic, so every node gets the same). docs/STUDIES.md says how to
+start a cluster.
+"""
+from __future__ import annotations
+
+import io
+import os
+import shutil
+import subprocess
+import tarfile
+import tempfile
+import threading
+import time
+from pathlib import Path
+from typing import Sequence
+
+import ray
+
+from musel_ros.run.config import RunConfig
+from musel_ros.study import StudyError
+from musel_ros.study.presets import run_id
+
+LOCAL = "local"
+RUNS = "runs"
+FORWARDED_ENV = ("MUSEL_CACHE_DIR",)  # to the tasks of a local instance: the driver's test-grid cache
+
+
+@ray.remote(num_cpus=1, max_retries=0)
+def run_group_task(spec: str, env: dict) -> tuple[int, bytes, str]:
+    """On a Ray worker: run the group in a temporary folder; (exit status, runs/ as .tar.gz, the group's output)."""
+    from musel_ros.study.runner import group_command
+
+    with tempfile.TemporaryDirectory(prefix="musel-group-") as tmp:
+        spec_path, runs = Path(tmp, "spec.yaml"), Path(tmp, RUNS)
+        spec_path.write_text(spec)
+        proc = subprocess.run(group_command(spec_path, runs), capture_output=True, text=True,
+                              env={**os.environ, **env})
+        archive = io.BytesIO()
+        with tarfile.open(fileobj=archive, mode="w:gz") as tar:
+            if runs.exists():
+                tar.add(runs, arcname=RUNS)
+        return proc.returncode, archive.getvalue(), proc.stdout + proc.stderr
+
+
+class RayGroups:
+    """The study runner's group executor on Ray (the same interface as runner.LocalGroups)."""
+
+    def __init__(self, address: str, workers: int, runs_dir: Path, logs_dir: Path, env: dict):
+        self.runs_dir, self.logs_dir, self.env = runs_dir, logs_dir, dict(env)
+        self._lock, self._stopping, self._refs = threading.Lock(), threading.Event(), {}
+        self._started_here = not ray.is_initialized()
+        try:
+            if address == LOCAL:
+                self.env.update({k: os.environ[k] for k in FORWARDED_ENV if k in os.environ})
+                if self._started_here:
+                    ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False)
+            elif self._started_here:
+                ray.init(address=address, log_to_driver=False)
+        except (ConnectionError, RuntimeError, ValueError) as exc:
+            raise StudyError(f"cannot reach the Ray cluster at {address!r}: {exc}") from None
+
+    def log_path(self, index: int) -> Path:
+        return self.logs_dir / f"group-{index}.log"
+
+    def run(self, index: int, group: Sequence[RunConfig]) -> tuple[int, int | None, float]:
+        from musel_ros.study.runner import group_spec
+
+        if self._stopping.is_set():
+            return index, None, 0.0
+        started = time.monotonic()
+        ref = run_group_task.options(name=f"musel-group-{index}").remote(group_spec(group), self.env)
+        with self._lock:
+            self._refs[index] = ref
+        try:
+            rc, archive, output = ray.get(ref)
+        except ray.exceptions.TaskCancelledError:
+            return index, None, 0.0
+        except ray.exceptions.RayError as exc:  # the task or its node died: the group failed, the study goes on
+            rc, archive, output = 1, b"", f"Ray task failed: {type(exc).__name__}: {exc}"
+        finally:
+            with self._lock:
+                self._refs.pop(index, None)
+        self.log_path(index).write_text(output)
+        if archive:
+            self._unpack(archive, [run_id(c) for c in group])
+        return index, rc, time.monotonic() - started
+
+    def _unpack(self, archive: bytes, names: Sequence[str]) -> None:
+        """The group's run folders (and nothing else) from the task's archive into the study's runs folder."""
+        with tempfile.TemporaryDirectory(dir=self.runs_dir, prefix=".unpack-") as tmp:
+            with tarfile.open(fileobj=io.BytesIO(archive), mode="r:gz") as tar:
+                tar.extractall(tmp, filter="data")
+            for name in names:
+                source = Path(tmp, RUNS, name)
+                if source.is_dir():
+                    shutil.rmtree(self.runs_dir / name, ignore_errors=True)
+                    shutil.move(str(source), self.runs_dir / name)
+
+    def stop(self) -> None:
+        """Cancel every group (running ones are interrupted; the study reruns them next time)."""
+        self._stopping.set()
+        with self._lock:
+            refs = list(self._refs.values())
+        for ref in refs:
+            ray.cancel(ref)
+
+    def kill(self) -> None:
+        with self._lock:
+            refs = list(self._refs.values())
+        for ref in refs:
+            ray.cancel(ref, force=True)
+
+    def close(self) -> None:
+        if self._started_here and ray.is_initialized():
+            ray.shutdown()
