@@ -109,6 +109,32 @@ def push_costs() -> dict:
     return out
 
 
+def push_physical_limit() -> dict:
+    """Simulation steps per push and the mean cost of one stepSimulation within the push (timed around the bare
+    call): their product is what a push costs with nothing but physics (the rest: IK, motor commands, the rest
+    test, Python)."""
+    group = LockstepGroup([RunConfig()], out=lambda line: None)
+    world = group.backends[0].world
+    step, spent = world.scene.step, []
+
+    def timed_step():
+        started = time.perf_counter()
+        step()
+        spent.append(time.perf_counter() - started)
+
+    world.scene.step = timed_step
+    raw = world.task_space.sample(PUSHES, np.random.default_rng(3))
+    started = time.perf_counter()
+    for row in raw:
+        world.push(*row)
+    per_push = (time.perf_counter() - started) / PUSHES
+    group.close()
+    steps = len(spent) / PUSHES
+    physics = sum(spent) / PUSHES
+    return {"steps_per_push": steps, "step_us": 1e6 * physics / steps, "physics_ms": 1e3 * physics,
+            "push_mean_ms": 1e3 * per_push, "physics_share": physics / per_push}
+
+
 def command_for(configs, runs_dir: Path) -> list[str]:
     """The `musel-run --group` command of these runs (its spec written into runs_dir)."""
     spec = runs_dir / f"spec-{len(list(runs_dir.glob('spec-*')))}.yaml"
@@ -166,6 +192,9 @@ def main() -> int:
     start_s = time.perf_counter() - started + 3.0  # + the interpreter and imports of a group process (~3 s here)
     pushes = push_costs()
     print(f"push (median of {PUSHES}): " + ", ".join(f"{t} {1e3 * s:.1f} ms" for t, s in pushes.items()), flush=True)
+    limit = push_physical_limit()
+    print(f"push physics: {limit['steps_per_push']:.0f} steps x {limit['step_us']:.1f} us = "
+          f"{limit['physics_ms']:.1f} ms of a {limit['push_mean_ms']:.1f} ms push (mean)", flush=True)
     costs = phase_costs(grids)
     side_by_side = contention()
     print(f"contention: one group of {CONTENTION_GROUP} alone {side_by_side['alone_s']:.1f} s, two side by side "
@@ -196,7 +225,7 @@ def main() -> int:
         "training_cost_ratio_group_to_solo": {str(r): per_run_iteration[r]["train_ms"] / solo_train
                                               for r in GROUP_SIZES},
         "phase_costs_per_group_call_s": {str(r): {str(n): c for n, c in by_n.items()} for r, by_n in costs.items()},
-        "push_median_s": pushes, "contention": side_by_side,
+        "push_median_s": pushes, "push_physical_limit": limit, "contention": side_by_side,
         "paper_protocol": {"runs": len(runs), "workers": 2,
                            "estimate_h_by_group_size": {str(r): s / 3600 for r, s in estimates.items()}},
         "paper_preset_160_runs_estimate_h_groups_of_10": estimate.estimate_study_s(
