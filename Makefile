@@ -24,6 +24,7 @@ bench: setup
 	$(PY) scripts/bench_learner.py
 	$(PY) scripts/bench_services.py
 	bash scripts/start_nodes.sh --domain-id auto -- $(PY) scripts/bench_loop.py
+	$(PY) scripts/bench_study.py
 
 scene: setup
 	$(PY) scripts/render_scene.py --task one_sphere --out results/scene_one_sphere.png

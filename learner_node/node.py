@@ -3,7 +3,9 @@
 Services add experiences, train rounds, predict with sigma, report training-set errors (for learning progress),
 reset with a new seed, and save/load checkpoints; every round is published on ~/training_status. The model lives in
 musel_ros.model; the input space comes from the sim node, so inputs are encoded exactly as the sim defines them.
-A refused request answers success=false with the reason and the node keeps serving.
+The learner also holds the graph's lease (musel_ros.lease, ~/acquire_graph and ~/release_graph): while a run holds
+it, every state-changing call (add, train, reset, checkpoints, and the training errors of a selection) from anyone
+else is refused. A refused request answers success=false with the reason and the node keeps serving.
 """
 from __future__ import annotations
 
@@ -15,8 +17,9 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 
 from musel_msgs.msg import TrainingStatus
-from musel_msgs.srv import AddExperiences, Checkpoint, Predict, Reset, Train, TrainingErrors
+from musel_msgs.srv import AddExperiences, Checkpoint, Lease, Predict, Reset, Train, TrainingErrors
 from musel_ros import names
+from musel_ros.lease import DEFAULT_TIMEOUT_S, GraphLease
 from musel_ros.model import checkpoints
 from musel_ros.model.config import ModelConfig
 from musel_ros.model.effect_model import EffectModel
@@ -46,7 +49,12 @@ class LearnerNode(Node):
         self.max_rows = declare_limit(self, "max_rows", MAX_ROWS, "most rows one add or predict call may carry")
         self.max_rounds = declare_limit(self, "max_rounds", MAX_ROUNDS,
                                         "most training rounds one Train call may ask for")
+        lease_timeout = self.declare_parameter("lease_timeout", (overrides or {}).get(
+            "lease_timeout", DEFAULT_TIMEOUT_S), ParameterDescriptor(
+            description="seconds after the holding run's last call until its lease of the graph lapses (a run "
+                        "that died blocks a new one this long)", read_only=True)).value
         refuse_undeclared_parameters(self)
+        self.lease = GraphLease(float(lease_timeout))
         torch.set_num_threads(threads)
         self.model: EffectModel | None = None
         self.rounds = 0
@@ -64,18 +72,38 @@ class LearnerNode(Node):
             (Reset, names.RESET, self.on_reset),
             (Checkpoint, names.SAVE_CHECKPOINT, self.on_save),
             (Checkpoint, names.LOAD_CHECKPOINT, self.on_load),
+            (Lease, names.ACQUIRE_GRAPH, self.on_acquire),
+            (Lease, names.RELEASE_GRAPH, self.on_release),
         ]:
             serve(self, srv, f"~/{name}", callback)
         self.get_logger().info(f"task {description.task} (config {description.config_hash}): model ready, "
                                f"seed {self.config.seed}")
 
+    def on_acquire(self, request, response):
+        holder = self.lease.acquire(request.run_id, request.holder or f"run {request.run_id}")
+        self._describe_lease(response)
+        response.message = f"the graph is held by {holder.description}"
+
+    def on_release(self, request, response):
+        released = self.lease.release(request.run_id)
+        self._describe_lease(response)
+        response.message = "released" if released else f"run {request.run_id} did not hold the graph"
+
+    def _describe_lease(self, response):
+        holder = self.lease.holder()
+        if holder is not None:
+            response.holder_run_id, response.since = holder.run_id, holder.since
+            response.expires_in = self.lease.timeout
+
     def on_add_experiences(self, request, response):
+        self.lease.admit(request.run_id)
         check_limit(request.rows, self.max_rows, "rows", "max_rows")
         self.model.add(rows(request.inputs, request.rows, INPUT_DIM, "inputs"),
                        rows(request.effects, request.rows, EFFECT_DIM, "effects"))
         response.n_samples = self.model.n_samples
 
     def on_train(self, request, response):
+        self.lease.admit(request.run_id)
         check_limit(request.rounds, self.max_rounds, "rounds", "max_rounds")
         for _ in range(max(1, request.rounds)):
             result = self.model.train_round()
@@ -96,11 +124,14 @@ class LearnerNode(Node):
             flat(prediction.sigma)
 
     def on_training_errors(self, request, response):
+        if request.run_id:  # a selection (it changes the selector's LP state); empty: a read-only query
+            self.lease.admit(request.run_id)
         response.errors = flat(self.model.training_errors())
         response.inputs = flat(self.model.inputs)
         response.rows, response.round = self.model.n_samples, self.rounds
 
     def on_reset(self, request, response):
+        self.lease.admit(request.run_id)
         if request.seed < 0:
             raise ValueError(f"seed must be >= 0, got {request.seed}")
         self.config = dataclasses.replace(self.config, seed=request.seed)
@@ -108,11 +139,13 @@ class LearnerNode(Node):
         response.message = f"empty model with seed {request.seed}"
 
     def on_save(self, request, response):
+        self.lease.admit(request.run_id)
         path = checkpoints.for_saving(self.checkpoint_dir, request.path)
         self.model.save(path)
         response.message = f"saved {self.model.n_samples} samples to {path}"
 
     def on_load(self, request, response):
+        self.lease.admit(request.run_id)
         path = checkpoints.for_loading(self.checkpoint_dir, request.path)
         model = EffectModel.load(path)
         if model.task_space != self.model.task_space:

@@ -20,6 +20,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "srv/Reset.srv"
   "srv/Checkpoint.srv"
   "srv/Select.srv"
+  "srv/Lease.srv"
 )
 
 ament_export_dependencies(rosidl_default_runtime)

@@ -85,6 +85,7 @@ def main(argv=None):
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         backends["graph"] = GraphBackend(node, executor)
+        backends["graph"].acquire("bench-loop", "scripts/bench_loop.py")
     report = {"iterations": iterations, "cpus": os.cpu_count(), "strategy": STRATEGY, "m_cand": M_CAND,
               "arm_mode": world.arm_mode, "sizes": {}}
     with tempfile.TemporaryDirectory() as tmp:

@@ -92,7 +92,8 @@ def main(argv=None):
                     timed(Train, names.TRAIN_SERVICE, Train.Request(rounds=1), train_times)
                 timed(Predict, names.PREDICT_SERVICE, predict_request, predict_times)
                 start = time.perf_counter()
-                future = select_client.call_async(Select.Request(strategy="musel", m_cand=M_CAND, k=1, seed=i))
+                future = select_client.call_async(Select.Request(strategy="musel", m_cand=M_CAND, k=1, seed=i,
+                                                                 run_id="bench"))
                 wait_for_future(executor, future)
                 elapsed = time.perf_counter() - start
                 response = future.result()

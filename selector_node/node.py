@@ -4,7 +4,8 @@ Paper Sec. 3.4-3.5 and Algorithm 1, lines 6-8; the formulas live in musel_ros.se
 learner: every select first fetches the learner's training inputs and per-sample errors (TrainingErrors); when the
 learner's round has advanced since the last select, those errors become one LP update (E^t per region), and the
 inputs are the set MD is measured to. So the selector never disagrees with the learner about the data, and the
-orchestrator sends it nothing but the select request. Learner calls are awaited asynchronously (clients in their
+orchestrator sends it nothing but the select request, with its run id, which the learner checks against the graph's
+lease (musel_ros.lease) before the LP state changes. Learner calls are awaited asynchronously (clients in their
 own callback group, no nested spinning) and time out after `learner_timeout`.
 """
 from __future__ import annotations
@@ -96,6 +97,9 @@ class SelectorNode(Node):
 
     async def on_select(self, request, response):
         # Refuse a bad request before asking the learner anything (begin checks it again, cheaply).
+        if not request.run_id:
+            raise ValueError("select needs the calling run's run_id (a select updates the LP state; the learner "
+                             "refuses it while another run holds the graph)")
         check_request(request.strategy, request.m_cand, request.k, request.seed)
         check_limit(request.m_cand, self.max_candidates, "m_cand", "max_candidates")
         await self._select(request, response)
@@ -109,7 +113,9 @@ class SelectorNode(Node):
             now = time.perf_counter()
             timings[name], clock = now - clock, now
 
-        errors = await self._call(self.errors_client, TrainingErrors.Request())
+        # The run id goes with the learner call: the learner refuses it unless that run holds the graph (or it is
+        # free), so a select from another run never reaches the LP state.
+        errors = await self._call(self.errors_client, TrainingErrors.Request(run_id=request.run_id))
         lap("learner_errors")
         pending = selector.begin(request.strategy, request.m_cand, request.k, request.seed, errors.round,
                                  np.reshape(errors.inputs, (-1, INPUT_DIM)), np.asarray(errors.errors))

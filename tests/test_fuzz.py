@@ -51,7 +51,7 @@ def still_serves(graph):
     assert graph.call(Push, "/musel/sim/push", Push.Request(alpha=0.0, pos_x=0.5, pos_y=0.0)).success
     assert graph.call(Predict, "/musel/learner/predict", Predict.Request(rows=1, inputs=[0.0, 0.5, 0.0])).success
     assert graph.call(Select, "/musel/selector/select",
-                      Select.Request(strategy="musel", m_cand=20, k=1, seed=0)).success
+                      Select.Request(strategy="musel", m_cand=20, k=1, seed=0, run_id="test")).success
 
 
 def answered(response, valid: bool):
@@ -123,7 +123,7 @@ def test_train_fuzz(graph, rounds):
        seed=st.integers(-2 ** 63, 2 ** 63 - 1), candidates=st.booleans())
 def test_select_fuzz(graph, strategy, m_cand, k, seed, candidates):
     response = graph.call(Select, "/musel/selector/select", Select.Request(
-        strategy=strategy, m_cand=m_cand, k=k, seed=seed, return_candidates=candidates))
+        strategy=strategy, m_cand=m_cand, k=k, seed=seed, return_candidates=candidates, run_id="fuzz"))
     valid = strategy in STRATEGIES and 1 <= k <= m_cand <= 100_000 and seed >= 0
     answered(response, valid=valid)
     if response.success:
@@ -157,7 +157,7 @@ class Unexpected(Exception):
     (0, "world", lambda g: g.call(Push, "/musel/sim/push", Push.Request(alpha=0.0, pos_x=0.5, pos_y=0.0))),
     (1, "model", lambda g: g.call(Predict, "/musel/learner/predict", Predict.Request(rows=1, inputs=[0.0, 0.5, 0.0]))),
     (2, "selector", lambda g: g.call(Select, "/musel/selector/select",
-                                     Select.Request(strategy="musel", m_cand=20, k=1, seed=0))),
+                                     Select.Request(strategy="musel", m_cand=20, k=1, seed=0, run_id="test"))),
 ])
 def test_an_unexpected_exception_in_a_callback_is_answered_and_the_node_keeps_serving(graph, node, attribute, call):
     """The one guard of musel_ros.ros.node_support.serve: every node turns any exception into success=false."""

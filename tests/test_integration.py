@@ -58,6 +58,7 @@ def graph_run(tmp_path_factory, small_grid):
     writer = RunWriter(RunFolder(run_dir), {"run": "graph"}, RecordCodec())
     try:
         backend = GraphBackend(nodes[-1], executor)
+        backend.acquire("integration-test", "tests/test_integration.py")  # as musel_ros.run.execute does first
         backend.attach(writer)
         count = run_loop(backend, CONFIG, small_grid, writer, progress=False)
     finally:

@@ -37,7 +37,7 @@ def graph(ros_context):
 
 def select(graph, strategy="musel", m_cand=M_CAND, k=1, seed=1, candidates=False):
     return graph.call(Select, SELECT, Select.Request(strategy=strategy, m_cand=m_cand, k=k, seed=seed,
-                                                     return_candidates=candidates))
+                                                     return_candidates=candidates, run_id="test"))
 
 
 @pytest.mark.parametrize("strategy", STRATEGIES)

@@ -15,7 +15,7 @@ from rcl_interfaces.srv import GetParameters, ListParameters
 from rclpy.parameter import parameter_value_to_python
 
 from musel_msgs.msg import Evaluation, Experience, LearningProgressSnapshot
-from musel_msgs.srv import AddExperiences, DescribeTask, Predict, PushBatch, Reset, Select, Train
+from musel_msgs.srv import AddExperiences, DescribeTask, Lease, Predict, PushBatch, Reset, Select, Train
 from musel_ros import names
 from musel_ros.records import SelectionRecord, TrainingRecord
 from musel_ros.ros.convert import from_snapshot_message, from_training_status
@@ -32,6 +32,8 @@ SERVICES = {
     "predict": (Predict, names.PREDICT_SERVICE),
     "reset": (Reset, names.RESET_SERVICE),
     "select": (Select, names.SELECT_SERVICE),
+    "acquire_graph": (Lease, names.ACQUIRE_GRAPH_SERVICE),
+    "release_graph": (Lease, names.RELEASE_GRAPH_SERVICE),
 }
 PUBLISHED = {names.EXPERIENCE_TOPIC: Experience, names.EVALUATION_TOPIC: Evaluation}  # the orchestrator's own topics
 QUEUE = 100
@@ -53,6 +55,7 @@ class GraphBackend:
         self.world_hash = description.config_hash
         self._parameters = None
         self._expected = None  # the learner's sample count and round as this run's calls made them (after a reset)
+        self.run_id, self._holder = "", ""  # set by acquire; every state-changing call carries run_id
         self.publishers = {topic: node.create_publisher(msg_type, topic, QUEUE) for topic, msg_type in PUBLISHED.items()}
 
     def configuration(self) -> dict:
@@ -124,8 +127,24 @@ class GraphBackend:
                                unavailable=response.message.startswith(names.UNAVAILABLE))
         return response
 
+    def acquire(self, run_id: str, holder: str) -> None:
+        """Take the graph's lease for this run (musel_ros.lease); ServiceError naming the holder if another run
+        has it. Every reset takes it again, so a rebuild after a node restart (which forgets the lease) holds it."""
+        self.run_id, self._holder = run_id, holder
+        self._call("acquire_graph", Lease.Request(run_id=run_id, holder=holder))
+
+    def release(self) -> None:
+        """Give the lease back (best effort: a graph that is gone has nothing to release)."""
+        if self.run_id and self.clients["release_graph"].service_is_ready():
+            try:
+                self._call("release_graph", Lease.Request(run_id=self.run_id, holder=self._holder))
+            except ServiceError:
+                pass
+
     def reset(self, seed: int) -> None:
-        self._call("reset", Reset.Request(seed=seed))
+        if self.run_id:
+            self.acquire(self.run_id, self._holder)
+        self._call("reset", Reset.Request(seed=seed, run_id=self.run_id))
         self._expected = {"samples": 0, "round": 0}
 
     def _check(self, what: str, found: int, expected: int) -> None:
@@ -142,13 +161,13 @@ class GraphBackend:
 
     def add(self, raw, effects):
         response = self._call("add_experiences", AddExperiences.Request(rows=len(raw), inputs=flat(raw),
-                                                                         effects=flat(effects)))
+                                                                         effects=flat(effects), run_id=self.run_id))
         if self._expected is not None:
             self._expected["samples"] += len(raw)
             self._check("n_samples", response.n_samples, self._expected["samples"])
 
     def train(self) -> TrainingRecord:
-        record = from_training_status(self._call("train", Train.Request(rounds=1)).status)
+        record = from_training_status(self._call("train", Train.Request(rounds=1, run_id=self.run_id)).status)
         if self._expected is not None:
             self._expected["round"] += 1
             self._check("training round", record.round, self._expected["round"])
@@ -156,7 +175,8 @@ class GraphBackend:
         return record
 
     def select(self, strategy, m_cand, k, seed) -> SelectionRecord:
-        r = self._call("select", Select.Request(strategy=strategy, m_cand=m_cand, k=k, seed=seed))
+        r = self._call("select", Select.Request(strategy=strategy, m_cand=m_cand, k=k, seed=seed,
+                                                  run_id=self.run_id))
         return SelectionRecord(np.reshape(r.selected, (-1, INPUT_DIM)), np.asarray(r.sigma),
                                np.asarray(r.min_distance), np.asarray(r.learning_progress), np.asarray(r.utility))
 

@@ -46,4 +46,6 @@ class Backend(Protocol):
     def settings(self) -> dict: ...          # the effective learner and selector settings, by name
     def attach(self, writer) -> None: ...     # route LP snapshots to writer (and live topics, where there are any)
     def wait_until_ready(self, timeout: float) -> None: ...  # raise ServiceError(unavailable) if not in time
+    def acquire(self, run_id: str, holder: str) -> None: ...  # take the graph for one run, or ServiceError (lease)
+    def release(self) -> None: ...            # give it back at the end
     def close(self) -> None: ...

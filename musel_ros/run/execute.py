@@ -6,7 +6,10 @@ Exit statuses: 0 done, 1 failed (one line on stderr says why), 130 stopped by Ct
 from __future__ import annotations
 
 import math
+import os
+import socket
 import sys
+import uuid
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -53,11 +56,23 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
         say(f"error: the graph's nodes run {mismatch}; start them with these settings (-p NAME:=VALUE) or "
             "run without the overrides")
         return EXIT_FAILED
+    # The graph's lease first (musel_ros.lease), so that a run refused because another run holds the graph touches
+    # nothing: no folder, no call that changes state. A resumed run takes its own lease back with its run_uuid.
+    resumed = RunFolder(options.resume) if options.resume is not None else None
+    run_uuid = (resumed.config().get("run_uuid") if resumed is not None else None) or uuid.uuid4().hex
+    name = resumed.name if resumed is not None else (options.run_id or default_run_id(config.task, config.strategy,
+                                                                                        config.seed))
+    try:
+        backend.acquire(run_uuid, f"musel-run {name} (pid {os.getpid()} on {socket.gethostname()})")
+    except ServiceError as exc:
+        say(f"error: {exc}")
+        return EXIT_FAILED
+    record["run_uuid"] = run_uuid
     status, folder, writer = EXIT_DONE, None, None
     try:
         resumption = None
-        if options.resume is not None:
-            folder = RunFolder(options.resume)
+        if resumed is not None:
+            folder = resumed
             logged = logged_iterations(folder.experiences(), config.m_init, config.k)
             if not logged:
                 say(f"error: {folder.path} holds no complete experience to resume from")
@@ -67,8 +82,7 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
             record["resumed"] = record.pop("started")
             folder.write_resumed_config(record, resumption.iteration)
         else:
-            folder = RunFolder.create(options.runs_dir,
-                                      options.run_id or default_run_id(config.task, config.strategy, config.seed))
+            folder = RunFolder.create(options.runs_dir, name)
             folder.write_config(record)
         writer = RunWriter(folder, record, codec, config.lp_log_every, resumed=resumption is not None)
         if resumption is not None:
@@ -85,6 +99,7 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
     finally:
         if writer is not None:
             writer.close()
+        backend.release()
     if folder is not None:
         _summarize(folder, writer, status)
     return status

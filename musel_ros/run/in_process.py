@@ -45,6 +45,12 @@ class InProcessBackend:
     def wait_until_ready(self, timeout: float) -> None:
         """Everything is in this process: always ready."""
 
+    def acquire(self, run_id: str, holder: str) -> None:
+        """Nothing here is shared with another run: nothing to acquire."""
+
+    def release(self) -> None:
+        """Nothing to give back."""
+
     def reset(self, seed: int) -> None:
         self.model = EffectModel(self.task_space, dataclasses.replace(self.model_config, seed=seed))
         self.selector = Selector(self.task_space, self.progress_config)
