@@ -189,6 +189,19 @@ def test_boundary_distance_of_known_points():
     assert analysis.boundary_checkpoints(1200) == [500, 1000, 1200] and analysis.boundary_checkpoints(6) == [6]
 
 
+def test_boundary_counts_are_compared_paired_by_seed():
+    """Table 1's comparison: musel - md per seed at each checkpoint, against scipy's paired t-test directly."""
+    from scipy import stats
+    musel = {0: [10, 20], 1: [12, 25], 2: [9, 18], 3: [11, 21]}
+    md = {0: [12, 22], 1: [15, 26], 2: [11, 22], 4: [30, 60]}  # seed 4 has no partner: left out
+    rows = analysis.boundary_paired({("t", "musel"): ([500, 1000], musel), ("t", "md"): ([500, 1000], md)},
+                                    pairs=[("musel", "md")])
+    assert [(r["iteration"], r["n_seeds"]) for r in rows] == [(500, 3), (1000, 3)]
+    assert rows[0]["mean_diff"] == pytest.approx(-7 / 3)
+    assert rows[0]["ttest_p"] == pytest.approx(stats.ttest_rel([10, 12, 9], [12, 15, 11]).pvalue)
+    assert rows[1]["ttest_p"] == pytest.approx(stats.ttest_rel([20, 25, 18], [22, 26, 22]).pvalue)
+
+
 def test_rerun_skips_completed_runs_and_reruns_an_interrupted_one(tiny_study):
     study_dir, _ = tiny_study
     runs = study_dir / "runs"

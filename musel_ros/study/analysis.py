@@ -24,6 +24,7 @@ import numpy as np
 from musel_ros.names import LEARNING_PROGRESS_TOPIC
 from musel_ros.run.folder import RunFolder
 from musel_ros.study.aggregate import RunInfo, _groups, mean_sem
+from musel_ros.study.paired import compare
 
 BOUNDARY_STRATEGIES = ("random", "md", "musel")                      # Table 1 (random as the reference)
 HISTOGRAM_BINS = 50
@@ -76,28 +77,64 @@ BOUNDARY_COLUMNS = ("task", "strategy", "iteration", "n_seeds", "count_mean", "c
                     "band_m")
 
 
-def boundary_counts(runs: Sequence[RunInfo], strategies: Sequence[str] = BOUNDARY_STRATEGIES,
-                    band: float = BOUNDARY_BAND_M, step: int = BOUNDARY_STEP) -> list[dict]:
-    """Rows (BOUNDARY_COLUMNS): selected samples in the boundary band up to each checkpoint, per task x strategy."""
-    rows = []
-    fractions: dict[str, float] = {}
+def boundary_counts_per_seed(runs: Sequence[RunInfo], strategies: Sequence[str] = BOUNDARY_STRATEGIES,
+                             band: float = BOUNDARY_BAND_M, step: int = BOUNDARY_STEP) -> dict:
+    """{(task, strategy): (checkpoints, {seed: boundary count at each checkpoint})} for the strategies given."""
+    result = {}
     for (task, strategy), group in _groups(runs).items():
         if strategy not in strategies:
             continue
         space = group[0].world_config().task_space()
-        if task not in fractions:
-            fractions[task] = band_fraction(space, band)
-        n_iter = min(r.n_iter for r in group)
-        per_seed = []
+        checkpoints = boundary_checkpoints(min(r.n_iter for r in group), step)
+        per_seed = {}
         for run in group:
             iterations, xy = selected_positions(run)
             inside = in_boundary_band(space, xy, band)
-            per_seed.append([int(np.sum(inside & (iterations <= c))) for c in boundary_checkpoints(n_iter, step)])
-        for j, c in enumerate(boundary_checkpoints(n_iter, step)):
-            mean, sem, _ = mean_sem([counts[j] for counts in per_seed])
-            rows.append({"task": task, "strategy": strategy, "iteration": c, "n_seeds": len(group),
+            per_seed[run.seed] = [int(np.sum(inside & (iterations <= c))) for c in checkpoints]
+        result[(task, strategy)] = (checkpoints, per_seed)
+    return result
+
+
+def boundary_counts(runs: Sequence[RunInfo], strategies: Sequence[str] = BOUNDARY_STRATEGIES,
+                    band: float = BOUNDARY_BAND_M, step: int = BOUNDARY_STEP, per_seed: dict | None = None
+                    ) -> list[dict]:
+    """Rows (BOUNDARY_COLUMNS): selected samples in the boundary band up to each checkpoint, per task x strategy."""
+    per_seed = boundary_counts_per_seed(runs, strategies, band, step) if per_seed is None else per_seed
+    rows, fractions = [], {}
+    k = {(r.task, r.strategy): r.k for r in runs}
+    for (task, strategy), (checkpoints, counts) in per_seed.items():
+        if task not in fractions:
+            space = next(r for r in runs if r.task == task).world_config().task_space()
+            fractions[task] = band_fraction(space, band)
+        for j, c in enumerate(checkpoints):
+            mean, sem, _ = mean_sem([seed_counts[j] for seed_counts in counts.values()])
+            rows.append({"task": task, "strategy": strategy, "iteration": c, "n_seeds": len(counts),
                          "count_mean": mean, "count_sem": sem,
-                         "uniform_expected": c * group[0].k * fractions[task], "band_m": band})
+                         "uniform_expected": c * k[(task, strategy)] * fractions[task], "band_m": band})
+    return rows
+
+
+BOUNDARY_PAIRED_COLUMNS = ("task", "a", "b", "iteration", "n_seeds", "mean_diff", "ci_low", "ci_high",
+                           "wilcoxon_p", "ttest_p")
+BOUNDARY_PAIRS = (("musel", "md"), ("musel", "random"), ("md", "random"))   # Table 1: MUSEL against MD
+
+
+def boundary_paired(per_seed: dict, pairs: Sequence[tuple[str, str]] = BOUNDARY_PAIRS) -> list[dict]:
+    """Rows (BOUNDARY_PAIRED_COLUMNS): boundary count differences A - B paired by seed at each checkpoint, with
+    musel_ros.study.paired.compare (bootstrap CI, Wilcoxon and paired t)."""
+    rows = []
+    for task in sorted({task for task, _ in per_seed}):
+        for a, b in pairs:
+            if (task, a) not in per_seed or (task, b) not in per_seed:
+                continue
+            (checkpoints_a, counts_a), (checkpoints_b, counts_b) = per_seed[(task, a)], per_seed[(task, b)]
+            seeds = sorted(set(counts_a) & set(counts_b))
+            for j, c in enumerate(checkpoints_a):
+                if c not in checkpoints_b or not seeds:
+                    continue
+                jb = checkpoints_b.index(c)
+                differences = [counts_a[s][j] - counts_b[s][jb] for s in seeds]
+                rows.append({"task": task, "a": a, "b": b, "iteration": c, **compare(differences)})
     return rows
 
 

@@ -11,8 +11,9 @@ import numpy as np
 from musel_ros.run.config import parse_label
 from musel_ros.study import StudyError
 from musel_ros.study.aggregate import RunInfo, completed_runs, require_study, summarize, write_csv
-from musel_ros.study.analysis import (BOUNDARY_BAND_M, BOUNDARY_COLUMNS, BOUNDARY_STRATEGIES, HISTOGRAM_BINS,
-                                      LP_BINS_PER_AXIS, LP_PROFILE_COLUMNS, LP_PROFILE_REGIONS, boundary_counts,
+from musel_ros.study.analysis import (BOUNDARY_BAND_M, BOUNDARY_COLUMNS, BOUNDARY_PAIRED_COLUMNS,
+                                      BOUNDARY_STRATEGIES, HISTOGRAM_BINS, LP_BINS_PER_AXIS, LP_PROFILE_COLUMNS,
+                                      LP_PROFILE_REGIONS, boundary_counts, boundary_counts_per_seed, boundary_paired,
                                       lp_profiles, lp_region_bounds, sampling_histogram)
 from musel_ros.world.config import TASKS
 
@@ -123,7 +124,8 @@ def _histogram_figure(study_dir: Path, runs: Sequence[RunInfo], out) -> Path | N
 
 def _boundary_figure(study_dir: Path, runs: Sequence[RunInfo], out, band: float = BOUNDARY_BAND_M) -> Path | None:
     stem = "boundary_counts"
-    rows = boundary_counts(runs, band=band)
+    per_seed = boundary_counts_per_seed(runs, band=band)
+    rows = boundary_counts(runs, band=band, per_seed=per_seed)
     if not rows:
         out(f"figures: {stem} skipped: no runs of {', '.join(BOUNDARY_STRATEGIES)}")
         return None
@@ -156,6 +158,7 @@ def _boundary_figure(study_dir: Path, runs: Sequence[RunInfo], out, band: float 
     fig.savefig(path, dpi=130)
     plt.close(fig)
     write_csv(path.with_suffix(".csv"), rows, BOUNDARY_COLUMNS)
+    write_csv(path.with_name("boundary_paired.csv"), boundary_paired(per_seed), BOUNDARY_PAIRED_COLUMNS)
     return path
 
 
