@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Start sim_node, learner_node and selector_node as separate processes (ros2-run style), wait until they serve,
-# and stop exactly the processes started here (by PID) on exit, Ctrl-C or TERM.
+# and stop exactly the processes started here (by PID) on exit, Ctrl-C or TERM. Each executable comes from
+# `ros2 run musel_ros` (a ros2 CLI and a sourced colcon install), else the ament index, else this venv
+# (musel_ros.ros.executables decides and the start line says which).
 #
 #   scripts/start_nodes.sh [options] [-- COMMAND ...]
 #
@@ -77,7 +79,10 @@ launch() {  # name, extra args: start the node, print its PID
   [ -n "$params" ] && args+=(--params-file "$params")
   # shellcheck disable=SC2206
   [ -n "$extra" ] && args+=($extra)
-  "$BIN/$name" "${args[@]}" >>"$log_dir/$name.log" 2>&1 &
+  local command
+  mapfile -t command < <("$BIN/python" -m musel_ros.ros.executables "$name" 2>>"$log_dir/$name.log")
+  [ ${#command[@]} -gt 0 ] || die "cannot resolve the executable $name (log: $log_dir/$name.log)"
+  "${command[@]}" "${args[@]}" >>"$log_dir/$name.log" 2>&1 &
   echo $!
 }
 start() {  # executable, extra args, graph node name (musel_ros.names)
@@ -85,7 +90,7 @@ start() {  # executable, extra args, graph node name (musel_ros.names)
   pid=$(launch "$1" "$2")
   pids+=("$pid") names+=("$1") extras+=("$2") nodes+=("$3")
   echo "$pid" >"$log_dir/$1.pid"
-  echo "start_nodes: $1 pid $pid (log $log_dir/$1.log, pid file $log_dir/$1.pid)" >&2
+  echo "start_nodes: $1 pid $pid, $(grep -m1 "^$1: from " "$log_dir/$1.log" | sed "s/^$1: //") (log $log_dir/$1.log, pid file $log_dir/$1.pid)" >&2
 }
 supervise_nodes() {  # restart nodes that exit, up to $supervise times each; the pid files follow
   local current=("${pids[@]}") restarts=()

@@ -90,6 +90,11 @@ def test_a_colcon_workspace_builds_both_packages_and_ros2_run_finds_the_sim_node
                              "get_packages_with_prefixes as p; print('musel_ros' in p(), get_package_prefix('musel_ros'))"],
                             env=run_env, capture_output=True, text=True, check=True)
     assert lookup.stdout.split() == ["True", str(install / "musel_ros")]
+    # scripts/start_nodes.sh takes its executables from that install now (no ros2 CLI here: the ament index path).
+    resolved = subprocess.run([sys.executable, "-m", "musel_ros.ros.executables", "learner_node"], env=run_env,
+                              capture_output=True, text=True, check=True)
+    assert resolved.stdout.split() == [str(install / "musel_ros" / "lib" / "musel_ros" / "learner_node")]
+    assert "from the ament index" in resolved.stderr
     domain = str(1 + (os.getpid() + 83) % 100)
     node_env = {**run_env, "ROS_DOMAIN_ID": domain, "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}
     node = subprocess.Popen([str(install / "musel_ros" / "lib" / "musel_ros" / "sim_node")], env=node_env,
