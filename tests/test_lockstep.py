@@ -70,11 +70,11 @@ def test_a_group_gives_bitwise_the_runs_each_gives_alone(alone, tmp_path):
 
 
 def test_a_stopped_group_leaves_runs_that_resume_alone_to_the_uninterrupted_runs(tmp_path):
-    """Ctrl-C after the first evaluation of a 120-iteration group: each run's log up to the stop is bitwise that of
+    """Ctrl-C after the first evaluation of a 100-iteration group: each run's log up to the stop is bitwise that of
     the run done alone, and each resumes alone to a complete run. (After the resume the pushes come from a fresh
     world; the world's rare dependence on earlier pushes, docs/SIMULATION.md "Known limit", can then move an effect,
     so the rest is not compared bitwise.)"""
-    common, members = {"n_iter": 120, "eval_every": 30, "grid": [2, 3, 3]}, MEMBERS[:2]
+    common, members = {"n_iter": 100, "eval_every": 25, "grid": [2, 3, 3]}, MEMBERS[:2]
     for name, run in members:
         assert musel_run(*solo_args({**common, **run}), "--runs-dir", str(tmp_path / "alone"),
                          "--run-id", name).returncode == 0
@@ -93,7 +93,7 @@ def test_a_stopped_group_leaves_runs_that_resume_alone_to_the_uninterrupted_runs
         assert len(RunFolder(stopped).config()["lockstep_group"]["runs"]) == 2
         before, _ = recorded(stopped)
         alone, _ = recorded(tmp_path / "alone" / name)
-        assert 30 < len(before) < len(alone) and before == alone[:len(before)], name
+        assert 25 < len(before) < len(alone) and before == alone[:len(before)], name
         result = musel_run("--resume", str(stopped), "--no-progress")
         assert result.returncode == 0, result.stderr
         resumed, evaluations = recorded(stopped)

@@ -64,17 +64,18 @@ def refusal(result) -> str:
 
 
 def test_a_second_run_is_refused_in_one_line_and_the_first_is_as_if_alone(graph, tmp_path):
-    # 250 iterations: still going while the second run starts up (a few seconds of imports and discovery).
-    first = musel_run(graph, *RUN, "--n-iter", "250", "--seed", "0", "--runs-dir", str(tmp_path), "--run-id", "first",
-                      wait=False)
+    first = musel_run(graph, *RUN, "--seed", "0", "--runs-dir", str(tmp_path), "--run-id", "first", wait=False)
     wait_for_experiences(tmp_path / "first", 5)
-    second = musel_run(graph, *RUN, "--seed", "1", "--runs-dir", str(tmp_path), "--run-id", "second")
+    first.send_signal(signal.SIGSTOP)  # hold it mid-run while the second starts (a few seconds of start-up)
+    try:
+        second = musel_run(graph, *RUN, "--seed", "1", "--runs-dir", str(tmp_path), "--run-id", "second")
+    finally:
+        first.send_signal(signal.SIGCONT)  # it goes on holding the graph (its next call renews or retakes the lease)
     line = refusal(second)
     assert line.startswith("musel-run: error:") and "in use by musel-run first (pid" in line and " since " in line
     assert not (tmp_path / "second").exists()  # it touched nothing
     assert first.wait(timeout=300) == 0, first.stderr.read()
-    alone = musel_run(graph, "--in-process", *RUN, "--n-iter", "250", "--seed", "0", "--runs-dir", str(tmp_path),
-                      "--run-id", "alone")
+    alone = musel_run(graph, "--in-process", *RUN, "--seed", "0", "--runs-dir", str(tmp_path), "--run-id", "alone")
     assert alone.returncode == 0, alone.stderr
     assert experiences(tmp_path / "first") == experiences(tmp_path / "alone")
     # The first run gave the graph back when it ended: a new run starts at once.
