@@ -6,6 +6,7 @@ import io
 import math
 import subprocess
 import sys
+import threading
 
 import numpy as np
 import pytest
@@ -187,6 +188,22 @@ def test_boundary_distance_of_known_points():
     assert 0.5 < analysis.band_fraction(space, 0.06, samples=20_000) < 0.8
     assert analysis.boundary_checkpoints(3000) == [500, 1000, 1500, 2000, 2500, 3000]
     assert analysis.boundary_checkpoints(1200) == [500, 1000, 1200] and analysis.boundary_checkpoints(6) == [6]
+
+
+def test_the_study_reports_the_running_groups_from_their_own_progress_lines(tmp_path):
+    log = tmp_path / "group-0.log"
+    log.write_text("musel-run: lockstep group of 2: iteration 100/300, 5.0 it/s (10.0 run-it/s), ETA 40 s\n"
+                   "musel-run: lockstep group of 2: iteration 200/300, 5.0 it/s (10.0 run-it/s), ETA 20 s\n")
+    assert runner.last_progress(log) == (200, 300) and runner.last_progress(tmp_path / "none.log") is None
+    lines, finished = [], threading.Event()
+    progress = runner.Progress(planned=4, done=1, iterations=900, out=lines.append)
+    threading.Timer(0.35, finished.set).start()
+    progress.report_every(0.1, finished, lambda: {0: (200, 300, 2), 1: (50, 300, 1)})
+    assert lines and all(line.startswith("study: 1/4 runs done; group 0 at 200/300, group 1 at 50/300; ")
+                         for line in lines)
+    # The rate counts each running group's iterations times its runs: 2 x 200 + 1 x 50 = 450 run-iterations.
+    rate = float(lines[-1].split("; ")[2].split()[0])
+    assert 450 / rate == pytest.approx(progress.elapsed(), abs=0.2)
 
 
 def test_boundary_counts_are_compared_paired_by_seed():

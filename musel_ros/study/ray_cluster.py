@@ -69,6 +69,11 @@ class RayGroups:
     def log_path(self, index: int) -> Path:
         return self.logs_dir / f"group-{index}.log"
 
+    def running(self) -> dict:
+        """A task's output comes back only when it ends: no progress of running groups (the study's lines then
+        count finished runs only)."""
+        return {}
+
     def run(self, index: int, group: Sequence[RunConfig]) -> tuple[int, int | None, float]:
         from musel_ros.study.runner import group_spec
 

@@ -18,6 +18,7 @@ import concurrent.futures
 import dataclasses
 import math
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -41,6 +42,7 @@ from musel_ros.study.presets import DEFAULT_GROUP_SIZE, Preset, run_id
 from musel_ros.world import test_grid as test_grids
 
 LOGS_DIR, STUDY_FILE = "logs", "study.yaml"
+PROGRESS_INTERVAL_S = 60.0   # a study-wide progress line this often, from the running groups' own lines
 RUN_ENV = {"OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}
 
 
@@ -193,6 +195,10 @@ def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[
     tracker = Progress(len(configs), len(done), sum(c.n_iter for c in todo), out)
     pool = concurrent.futures.ThreadPoolExecutor(max_workers=len(groups) if ray_address else workers)
     previous_handlers = _sigterm_as_interrupt()
+    finished = threading.Event()
+    monitor = threading.Thread(target=tracker.report_every, args=(PROGRESS_INTERVAL_S, finished, executor.running),
+                               daemon=True)
+    monitor.start()
     try:
         futures = {pool.submit(executor.run, index, group): group for index, group in enumerate(groups)}
         for future in concurrent.futures.as_completed(futures):
@@ -221,6 +227,7 @@ def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[
                 executor.kill()
         out(f"study interrupted: {len(result.ran)} runs finished this time; run the same command to resume")
     finally:
+        finished.set()
         pool.shutdown(wait=True, cancel_futures=True)
         executor.close()
         if previous_handlers is not None:
@@ -249,12 +256,28 @@ class Progress:
         self.iterations += n_iter
         self.out(f"[{self.finished}/{self.planned}] {name} {what}")
 
+    def _rate_and_eta(self, running_iterations: int = 0) -> tuple[float, float]:
+        """Run-iterations per second so far (finished runs and the running groups' iterations) and the ETA."""
+        done = self.iterations + running_iterations
+        rate = done / max(self.elapsed(), 1e-9)
+        return rate, (self.iterations_total - done) / rate if rate > 0 else math.inf
+
     def group_done(self, index: int, size: int, seconds: float) -> None:
-        elapsed = self.elapsed()
-        rate = self.iterations / elapsed
-        eta = (self.iterations_total - self.iterations) / rate
+        rate, eta = self._rate_and_eta()
         self.out(f"group {index} ({size} runs) done in {format_duration(seconds)} | {self.finished}/{self.planned} "
-                 f"runs, {rate:.1f} run-iterations/s, elapsed {format_duration(elapsed)}, ETA {format_duration(eta)}")
+                 f"runs, {rate:.1f} run-iterations/s, elapsed {format_duration(self.elapsed())}, "
+                 f"ETA {format_duration(eta)}")
+
+    def report_every(self, interval: float, finished: threading.Event, running: Callable[[], dict]) -> None:
+        """Every `interval` seconds until finished: runs done, the running groups' iterations, rate and ETA."""
+        while not finished.wait(interval):
+            groups = running()  # {group: (iteration, n_iter, runs)}
+            if not groups:
+                continue
+            rate, eta = self._rate_and_eta(sum(i * size for i, _, size in groups.values()))
+            where = ", ".join(f"group {g} at {i}/{n}" for g, (i, n, _) in sorted(groups.items()))
+            self.out(f"study: {self.finished}/{self.planned} runs done; {where}; {rate:.1f} run-iterations/s, "
+                     f"elapsed {format_duration(self.elapsed())}, ETA {format_duration(eta)}")
 
 
 class LocalGroups:
@@ -263,15 +286,24 @@ class LocalGroups:
 
     def __init__(self, runs_dir: Path, logs_dir: Path, python: str):
         self.runs_dir, self.logs_dir, self.python = runs_dir, logs_dir, python
-        self._lock, self._stopping, self._processes = threading.Lock(), threading.Event(), {}
+        self._lock, self._stopping, self._processes, self._sizes = threading.Lock(), threading.Event(), {}, {}
 
     def log_path(self, index: int) -> Path:
         return self.logs_dir / f"group-{index}.log"
+
+    def running(self) -> dict[int, tuple[int, int, int]]:
+        """{group: (iteration, n_iter, runs)} of the running groups, from the progress lines in their logs."""
+        with self._lock:
+            sizes = dict(self._sizes)
+        return {index: (*progress, size) for index, size in sizes.items()
+                if (progress := last_progress(self.log_path(index))) is not None}
 
     def run(self, index: int, group: Sequence[RunConfig]) -> tuple[int, int | None, float]:
         if self._stopping.is_set():
             return index, None, 0.0
         started = time.monotonic()
+        with self._lock:
+            self._sizes[index] = len(group)
         spec = self.logs_dir / f"group-{index}.yaml"
         spec.write_text(group_spec(group))
         with open(self.log_path(index), "w") as log:
@@ -282,6 +314,7 @@ class LocalGroups:
             rc = proc.wait()
             with self._lock:
                 self._processes.pop(index, None)
+                self._sizes.pop(index, None)
         return index, rc, time.monotonic() - started
 
     def _signal(self, signum) -> None:
@@ -316,6 +349,21 @@ def _sigterm_as_interrupt():
     if previous_int == signal.SIG_IGN:
         signal.signal(signal.SIGINT, signal.default_int_handler)
     return signal.signal(signal.SIGTERM, interrupt), previous_int
+
+
+PROGRESS_LINE = re.compile(r"lockstep group of \d+: iteration (\d+)/(\d+)")
+
+
+def last_progress(log: Path) -> tuple[int, int] | None:
+    """(iteration, n_iter) of the last progress line a group wrote (musel_ros.run.lockstep), if any yet."""
+    try:
+        with open(log, "rb") as f:
+            f.seek(max(0, f.seek(0, os.SEEK_END) - 4096))
+            tail = f.read().decode(errors="replace")
+    except OSError:
+        return None
+    found = PROGRESS_LINE.findall(tail)
+    return (int(found[-1][0]), int(found[-1][1])) if found else None
 
 
 def _final_rmse(run_dir: Path) -> float:
