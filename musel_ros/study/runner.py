@@ -214,7 +214,7 @@ def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[
                         f"FAILED (group exit {rc}; log {executor.log_path(index)}: "
                         f"{_last_line(executor.log_path(index))})")
                 tracker.run_done(name, config.n_iter, what)
-            tracker.group_done(index, len(group), seconds)
+            tracker.group_done(index, len(group), seconds, executor.running())
     except KeyboardInterrupt:  # Ctrl-C or SIGTERM
         result.interrupted = True
         out("study: stopping the running groups (Ctrl-C again kills them)")
@@ -262,8 +262,9 @@ class Progress:
         rate = done / max(self.elapsed(), 1e-9)
         return rate, (self.iterations_total - done) / rate if rate > 0 else math.inf
 
-    def group_done(self, index: int, size: int, seconds: float) -> None:
-        rate, eta = self._rate_and_eta()
+    def group_done(self, index: int, size: int, seconds: float, running: dict | None = None) -> None:
+        """running: {group: (iteration, n_iter, runs)} of the groups still going (their iterations count too)."""
+        rate, eta = self._rate_and_eta(sum(i * n for i, _, n in (running or {}).values()))
         self.out(f"group {index} ({size} runs) done in {format_duration(seconds)} | {self.finished}/{self.planned} "
                  f"runs, {rate:.1f} run-iterations/s, elapsed {format_duration(self.elapsed())}, "
                  f"ETA {format_duration(eta)}")
