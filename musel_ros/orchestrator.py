@@ -21,7 +21,7 @@ import yaml
 from musel_ros import numerics
 from musel_ros.names import NAMESPACE, ORCHESTRATOR_NODE
 from musel_ros.run.config import RunConfig
-from musel_ros.run.execute import EXIT_FAILED, RunOptions, execute, say
+from musel_ros.run.execute import EXIT_FAILED, EXIT_INTERRUPTED, RunOptions, execute, say
 from musel_ros.run.folder import RunFolder
 from musel_ros.settings import describe, to_dict
 
@@ -149,7 +149,6 @@ def run_in_process(args, config, grid, record, codec, options) -> int:
 def run_lockstep_group(args, spec, codec) -> int:
     import torch
 
-    from musel_ros.run.execute import EXIT_INTERRUPTED
     from musel_ros.run.lockstep import run_group
     from musel_ros.world import test_grid
 

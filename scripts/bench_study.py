@@ -204,8 +204,8 @@ def main() -> int:
     per_run_iteration = {}
     n_all = np.arange(1, 3001, dtype=float)
     for size in GROUP_SIZES:
-        train = estimate._table(model["train_s"], size, n_all).mean() / size
-        select = estimate._table(model["select_s"], size, n_all).mean() / size
+        train = estimate.table_cost(model["train_s"], size, n_all).mean() / size
+        select = estimate.table_cost(model["select_s"], size, n_all).mean() / size
         per_run_iteration[size] = {"train_ms": 1e3 * train, "select_ms": 1e3 * select,
                                    "push_ms": 1e3 * pushes["one_sphere"],
                                    "eval_ms": 1e3 * model["eval_s_per_point"] * len(grids["one_sphere"].inputs) / 100,

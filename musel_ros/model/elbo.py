@@ -154,6 +154,9 @@ class FusedObjective:
         self._n_layers = len(linears)
         self._n_outputs = len(likelihood.raw_task_noises)
         self._hyper_lower_bounds = bounds
+        # Views of the values and the gradient, built once: both tensors are only ever updated in place.
+        self._values = self._parameters(self.flat.values)
+        self._gradients = self._parameters(self.flat.gradient)
 
     def _parameters(self, values: torch.Tensor) -> _Parameters:
         """Batched views of an R' x P tensor laid out as `flat` (the values, or a gradient of the same layout)."""
@@ -181,7 +184,7 @@ class FusedObjective:
         """R' x N x T predictive mean and variance of y (latent variance + noise) at R' x N model inputs, for the
         models `rows` (default: all), and which of them had a K_zz that was not positive definite."""
         values = self.flat.values if rows is None else self.flat.values[list(rows)]
-        params = self._parameters(values)
+        params = self._values if rows is None else self._parameters(values)
         lengthscale, outputscale, noise = self._hyperparameters(params.raw_hyper)
         post = _posterior(self._mlp(params, inputs)[-1], params, lengthscale.reciprocal(), outputscale, jitters)
         runs, n_outputs = len(values), self._n_outputs
@@ -195,8 +198,7 @@ class FusedObjective:
         """-ELBO / N of a minibatch per model, inputs R x B x 4 and targets R x T x B (scaled effects, a row per
         output), and which models had a K_zz that was not positive definite (their loss and gradient are void);
         writes the gradients into `flat.gradient`."""
-        params = self._parameters(self.flat.values)
-        grads = self._parameters(self.flat.gradient)
+        params, grads = self._values, self._gradients
         runs, batch = inputs.shape[:2]
         n_outputs = self._n_outputs
         lengthscale, outputscale, noise = self._hyperparameters(params.raw_hyper)

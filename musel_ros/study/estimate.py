@@ -26,7 +26,7 @@ def cost_model() -> dict:
     return json.loads(COST_MODEL_FILE.read_text())
 
 
-def _table(table: dict, group_size: int, n: np.ndarray) -> np.ndarray:
+def table_cost(table: dict, group_size: int, n: np.ndarray) -> np.ndarray:
     """A cost table {R: {n: seconds}} at group size R (interpolated between the measured R) and sample counts n."""
     sizes = sorted(int(r) for r in table)
     per_size = []
@@ -48,7 +48,7 @@ def estimate_group_s(configs: Sequence[RunConfig], model: dict | None = None) ->
     model = model or cost_model()
     first, size = configs[0], len(configs)
     n = np.arange(first.m_init, first.m_init + first.n_iter * first.k, first.k, dtype=float)
-    per_iteration = (_table(model["train_s"], size, n) + _table(model["select_s"], size, n)
+    per_iteration = (table_cost(model["train_s"], size, n) + table_cost(model["select_s"], size, n)
                      + size * first.k * model["push_s"].get(first.task, max(model["push_s"].values())))
     n_evaluations = sum(first.evaluates_at(i) for i in range(1, first.n_iter + 1))
     points = model["test_points"].get(first.task, max(model["test_points"].values())) if not first.grid else \
