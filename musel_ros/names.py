@@ -43,6 +43,31 @@ ACQUIRE_GRAPH_SERVICE = _under(LEARNER_NODE, ACQUIRE_GRAPH)   # the graph's leas
 RELEASE_GRAPH_SERVICE = _under(LEARNER_NODE, RELEASE_GRAPH)
 SELECT_SERVICE = _under(SELECTOR_NODE, SELECT)
 
+
+
+def sim_node(index: int) -> str:
+    """Graph name of the index-th of several sim nodes (the k pushes of an iteration are spread over them):
+    sim, sim_1, sim_2, ... so that one sim is the plain /musel/sim."""
+    if index < 0:
+        raise ValueError(f"a sim node index is >= 0, got {index}")
+    return SIM_NODE if index == 0 else f"{SIM_NODE}_{index}"
+
+
+def sim_services(index: int) -> tuple[str, str, str]:
+    """push, push_batch and describe_task of the index-th sim node."""
+    return tuple(_under(sim_node(index), name) for name in (PUSH, PUSH_BATCH, DESCRIBE_TASK))
+
+
+def services_of_node(node: str) -> tuple[str, ...]:
+    """Every service a graph node serves: sim, sim_<i>, learner or selector; ValueError for another name."""
+    if node in SERVICES_OF_NODE:
+        return SERVICES_OF_NODE[node]
+    prefix, _, index = node.partition("_")
+    if prefix == SIM_NODE and index.isdigit() and int(index) > 0:
+        return sim_services(int(index))
+    raise ValueError(f"no graph node {node!r}: sim, sim_<i> (i >= 1), learner or selector")
+
+
 SERVICES_OF_NODE = {
     SIM_NODE: (PUSH_SERVICE, PUSH_BATCH_SERVICE, DESCRIBE_TASK_SERVICE),
     LEARNER_NODE: (ADD_EXPERIENCES_SERVICE, TRAIN_SERVICE, PREDICT_SERVICE, TRAINING_ERRORS_SERVICE, RESET_SERVICE,
@@ -56,6 +81,9 @@ TRAINING_STATUS_TOPIC = _under(LEARNER_NODE, TRAINING_STATUS)      # one message
 LEARNING_PROGRESS_TOPIC = _under(SELECTOR_NODE, LEARNING_PROGRESS)  # LP of every region after an LP update
 EXPERIENCE_TOPIC = f"/{NAMESPACE}/experience"                      # the orchestrator: every experience
 EVALUATION_TOPIC = f"/{NAMESPACE}/evaluation"                      # the orchestrator: every test-RMSE evaluation
+SCENE_TOPIC = f"/{NAMESPACE}/scene"              # the orchestrator: table, walls, allowed region (MarkerArray, latched)
+MARKERS_TOPIC = f"/{NAMESPACE}/markers"          # the orchestrator: every iteration's candidates and pushes (MarkerArray)
+LP_MARKERS_TOPIC = f"/{NAMESPACE}/lp_markers"    # the orchestrator: the LP regions at each logged snapshot (MarkerArray)
 
 # Logs written before the logged names were made the live ones spelled two topics differently.
 LEGACY_TOPICS = {"/musel/training_status": TRAINING_STATUS_TOPIC,

@@ -55,6 +55,9 @@ def build_parser() -> OneLineParser:
     parser.add_argument("--run-id", help="name of the run folder (default: time-task-strategy-seed)")
     parser.add_argument("--wait-timeout", type=float, default=30.0, help="seconds to wait for the graph's services")
     parser.add_argument("--call-timeout", type=float, default=60.0, help="seconds per service call")
+    parser.add_argument("--sims", type=int, default=1,
+                        help="sim nodes that push (/musel/sim, /musel/sim_1, ...: scripts/start_nodes.sh --sims N); "
+                             "an iteration's k pushes are spread over them and run at once")
     parser.add_argument("--max-reconnects", type=int, default=3,
                         help="times a run waits for a node that went away, rebuilds the state and goes on")
     parser.add_argument("--reconnect-timeout", type=float, default=120.0,
@@ -73,6 +76,8 @@ def parse(argv=None) -> tuple[argparse.Namespace, RunConfig]:
     """Options and the run configuration (the recorded one for --resume); usage errors exit 2 with one line."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.sims < 1:
+        parser.error(f"--sims must be at least 1, got {args.sims}")
     fields = {f.name for f in dataclasses.fields(RunConfig)}
     values = {k: v for k, v in vars(args).items() if k in fields and v is not None}
     if args.resume is not None:
@@ -178,7 +183,7 @@ def run_on_graph(args, config, grid, record, codec, options) -> int:
         executor = rclpy.executors.SingleThreadedExecutor()
         executor.add_node(node)
         try:
-            backend = GraphBackend(node, executor, args.call_timeout, args.wait_timeout)
+            backend = GraphBackend(node, executor, args.call_timeout, args.wait_timeout, args.sims)
         except ServiceError as exc:
             say(f"error: {exc}")
             return EXIT_FAILED

@@ -3,7 +3,7 @@ that backends return, and that the MCAP log and the live topics carry as musel_m
 converts). No ROS, no torch."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -37,13 +37,57 @@ class TrainingRecord:
 
 @dataclass(frozen=True)
 class SelectionRecord:
-    """What a backend's select returns: k picks with the factors they were chosen with."""
+    """What a backend's select returns: k picks with the factors they were chosen with, and the first `shown` of
+    the candidates with their utility (C x 3 and C; C = 0 unless asked for) for the run's viewer markers."""
 
     inputs: np.ndarray           # k x 3 raw
     sigma: np.ndarray
     min_distance: np.ndarray
     learning_progress: np.ndarray
     utility: np.ndarray
+    candidates: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    candidate_utility: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+
+@dataclass(frozen=True)
+class PushRecord:
+    """What a backend's push returns for k inputs: the pushed sphere's and the second sphere's displacement
+    (k x 2 each [m]; the second is zero without a second sphere) and whether each push came to rest."""
+
+    effects: np.ndarray
+    second_effects: np.ndarray
+    settled: np.ndarray
+
+
+@dataclass(frozen=True)
+class SceneRecord:
+    """The static world of a run as a viewer draws it (musel_ros.world.config.WorldConfig.scene_record).
+
+    boxes: (name, centre xyz, half extents xyz, yaw) of the table and the walls [m, rad].  region_polygon: V x 2
+    allowed sphere positions [m]; excluded_disks: D x 3 (cx, cy, radius) removed from it.  second_sphere_xy: the
+    second sphere's start, or None."""
+
+    task: str
+    boxes: tuple
+    region_polygon: np.ndarray
+    excluded_disks: np.ndarray
+    alpha_range: tuple[float, float]
+    sphere_radius: float
+    push_distance: float
+    second_sphere_xy: tuple[float, float] | None
+
+
+@dataclass(frozen=True)
+class IterationRecord:
+    """One iteration of Algorithm 1 as a viewer draws it: some candidates with the strategy's utility, the k
+    chosen inputs (raw, k x 3) and what their pushes did (PushRecord). Iteration 0 has no candidates."""
+
+    iteration: int
+    strategy: str
+    candidates: np.ndarray
+    candidate_utility: np.ndarray
+    inputs: np.ndarray
+    pushes: PushRecord
 
 
 @dataclass(frozen=True)

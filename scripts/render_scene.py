@@ -52,7 +52,7 @@ def camera_image(world: PushWorld) -> np.ndarray:
 
 def top_view(ax, world: PushWorld, push: tuple[float, float, float]):
     c, space = world.config, world.task_space
-    for centre, half, yaw in world.scene._wall_boxes():
+    for centre, half, yaw in world.config.wall_boxes():
         corners = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]]) * half
         rot = np.array([[math.cos(yaw), -math.sin(yaw)], [math.sin(yaw), math.cos(yaw)]])
         ax.add_patch(Polygon(corners @ rot.T + centre, color="saddlebrown"))

@@ -10,7 +10,9 @@
 # without one, the graph runs until Ctrl-C.
 #   --domain-id N|auto     ROS_DOMAIN_ID for the graph and COMMAND (auto: a free-looking id from this PID)
 #   --params-file FILE     ROS parameters file passed to every node (--ros-args --params-file FILE)
-#   --sim-args "ARGS"      extra --ros-args for sim_node      (e.g. "-p task:=two_sphere")
+#   --sims N               start N sim nodes: /musel/sim, /musel/sim_1, ... (musel-run --sims N spreads each
+#                          iteration's k pushes over them)
+#   --sim-args "ARGS"      extra --ros-args for every sim_node (e.g. "-p task:=two_sphere")
 #   --learner-args "ARGS"  extra --ros-args for learner_node
 #   --selector-args "ARGS" extra --ros-args for selector_node
 #   --only NAMES           start only these nodes (comma-separated: sim,learner,selector), e.g. for two hosts
@@ -22,12 +24,13 @@ set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BIN=${MUSEL_VENV:-$ROOT/.venv}/bin
 domain="" params="" sim_args="" learner_args="" selector_args="" only="sim,learner,selector" wait_timeout=60
-log_dir="" supervise=0
+log_dir="" supervise=0 sims=1
 die() { echo "start_nodes: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --domain-id) domain=${2:?}; shift 2 ;;
     --params-file) params=${2:?}; [ -f "$params" ] || die "no parameters file at $params"; shift 2 ;;
+    --sims) sims=${2:?}; [[ "$sims" =~ ^[1-9][0-9]*$ ]] || die "--sims takes a count >= 1"; shift 2 ;;
     --sim-args) sim_args=${2:?}; shift 2 ;;
     --learner-args) learner_args=${2:?}; shift 2 ;;
     --selector-args) selector_args=${2:?}; shift 2 ;;
@@ -36,7 +39,7 @@ while [ $# -gt 0 ]; do
     --log-dir) log_dir=${2:?}; shift 2 ;;
     --supervise) supervise=${2:?}; [[ "$supervise" =~ ^[0-9]+$ ]] || die "--supervise takes a count"; shift 2 ;;
     --) shift; break ;;
-    -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) die "unknown option $1 (see --help)" ;;
   esac
 done
@@ -73,24 +76,25 @@ stop() {
 trap 'stop; exit 130' INT TERM
 trap stop EXIT
 
-nodes=() names=() extras=()
-launch() {  # name, extra args: start the node, print its PID
-  local name=$1 extra=$2 args=(--ros-args)
-  [ -n "$params" ] && args+=(--params-file "$params")
+nodes=() names=() executables=() extras=()
+declare -A params_of=()  # key -> its own parameters file (the extra sims: the file's /musel/sim section renamed)
+launch() {  # key (log and pid file name), executable, extra args: start the node, print its PID
+  local key=$1 executable=$2 extra=$3 args=(--ros-args) file=${params_of[$1]:-$params}
+  [ -n "$file" ] && args+=(--params-file "$file")
   # shellcheck disable=SC2206
   [ -n "$extra" ] && args+=($extra)
   local command
-  mapfile -t command < <("$BIN/python" -m musel_ros.ros.executables "$name" 2>>"$log_dir/$name.log")
-  [ ${#command[@]} -gt 0 ] || die "cannot resolve the executable $name (log: $log_dir/$name.log)"
-  "${command[@]}" "${args[@]}" >>"$log_dir/$name.log" 2>&1 &
+  mapfile -t command < <("$BIN/python" -m musel_ros.ros.executables "$executable" 2>>"$log_dir/$key.log")
+  [ ${#command[@]} -gt 0 ] || die "cannot resolve the executable $executable (log: $log_dir/$key.log)"
+  "${command[@]}" "${args[@]}" >>"$log_dir/$key.log" 2>&1 &
   echo $!
 }
-start() {  # executable, extra args, graph node name (musel_ros.names)
+start() {  # key, executable, extra args, graph node name (musel_ros.names)
   local pid
-  pid=$(launch "$1" "$2")
-  pids+=("$pid") names+=("$1") extras+=("$2") nodes+=("$3")
+  pid=$(launch "$1" "$2" "$3")
+  pids+=("$pid") names+=("$1") executables+=("$2") extras+=("$3") nodes+=("$4")
   echo "$pid" >"$log_dir/$1.pid"
-  echo "start_nodes: $1 pid $pid, $(grep -m1 "^$1: from " "$log_dir/$1.log" | sed "s/^$1: //") (log $log_dir/$1.log, pid file $log_dir/$1.pid)" >&2
+  echo "start_nodes: $1 pid $pid, $(grep -m1 "^$2: from " "$log_dir/$1.log" | sed "s/^$2: //") (log $log_dir/$1.log, pid file $log_dir/$1.pid)" >&2
 }
 supervise_nodes() {  # restart nodes that exit, up to $supervise times each; the pid files follow
   local current=("${pids[@]}") restarts=()
@@ -100,15 +104,25 @@ supervise_nodes() {  # restart nodes that exit, up to $supervise times each; the
       kill -0 "${current[i]}" 2>/dev/null && continue
       if [ "${restarts[i]}" -ge "$supervise" ]; then continue; fi
       restarts[i]=$(( restarts[i] + 1 ))
-      current[i]=$(launch "${names[i]}" "${extras[i]}")
+      current[i]=$(launch "${names[i]}" "${executables[i]}" "${extras[i]}")
       echo "${current[i]}" >"$log_dir/${names[i]}.pid"
       echo "start_nodes: ${names[i]} exited; restarted as pid ${current[i]} (${restarts[i]} of $supervise)" >&2
     done
   done
 }
-[[ ",$only," == *",sim,"* ]] && start sim_node "$sim_args" sim
-[[ ",$only," == *",learner,"* ]] && start learner_node "$learner_args" learner
-[[ ",$only," == *",selector,"* ]] && start selector_node "$selector_args" selector
+if [[ ",$only," == *",sim,"* ]]; then
+  start sim_node sim_node "$sim_args" sim
+  for (( i = 1; i < sims; i++ )); do  # the same executable under the node name sim_<i> (musel_ros.names.sim_node)
+    if [ -n "$params" ]; then
+      params_of[sim_node_$i]=$log_dir/sim_$i.params.yaml
+      "$BIN/python" -m musel_ros.ros.params_file "$params" --from /musel/sim --to "/musel/sim_$i" \
+        >"${params_of[sim_node_$i]}" || die "cannot read $params"
+    fi
+    start "sim_node_$i" sim_node "$sim_args -r __node:=sim_$i" "sim_$i"
+  done
+fi
+[[ ",$only," == *",learner,"* ]] && start learner_node learner_node "$learner_args" learner
+[[ ",$only," == *",selector,"* ]] && start selector_node selector_node "$selector_args" selector
 [ ${#pids[@]} -gt 0 ] || die "--only names none of sim, learner, selector"
 
 # Ready = every started node's services are visible (the learner and selector serve only once they have the task).

@@ -24,8 +24,11 @@ MAX_BATCH_ROWS = 1000
 
 
 class SimNode(Node):
-    def __init__(self, overrides: dict | None = None, **node_kwargs):
-        super().__init__(names.SIM_NODE, namespace=names.NAMESPACE, **node_kwargs)
+    """node_name: sim, or sim_<i> for one of several sims (musel_ros.names.sim_node; from a shell, the same
+    executable with `--ros-args -r __node:=sim_1`)."""
+
+    def __init__(self, overrides: dict | None = None, node_name: str = names.SIM_NODE, **node_kwargs):
+        super().__init__(node_name, namespace=names.NAMESPACE, **node_kwargs)
         self.config = declare_settings(self, WorldConfig, overrides)
         gui = self.declare_parameter("gui", False, ParameterDescriptor(
             description="open pybullet's window (needs a display)", read_only=True)).value
@@ -33,6 +36,7 @@ class SimNode(Node):
                                             "most pushes one PushBatch call may ask for (each takes ~30 ms)")
         refuse_undeclared_parameters(self)
         self.world = PushWorld(self.config, gui=gui)
+        self.pushes_served = 0  # pushes executed for callers (logged at shutdown: how a batch was spread over sims)
         serve(self, Push, f"~/{names.PUSH}", self.on_push)
         serve(self, PushBatch, f"~/{names.PUSH_BATCH}", self.on_push_batch)
         serve(self, DescribeTask, f"~/{names.DESCRIBE_TASK}", self.on_describe_task)
@@ -40,11 +44,13 @@ class SimNode(Node):
                                f"config hash {self.config.config_hash()}")
 
     def destroy_node(self):
+        self.get_logger().info(f"served {self.pushes_served} pushes")
         self.world.close()
         super().destroy_node()
 
     def on_push(self, request, response):
         outcome = self.world.push(request.alpha, request.pos_x, request.pos_y)
+        self.pushes_served += 1
         response.result = PushResult(
             alpha=request.alpha, pos_x=request.pos_x, pos_y=request.pos_y,
             effect_dx=float(outcome.effect[0]), effect_dy=float(outcome.effect[1]),
@@ -55,6 +61,7 @@ class SimNode(Node):
     def on_push_batch(self, request, response):
         check_limit(request.rows, self.max_batch_rows, "rows", "max_batch_rows")
         outcomes = self.world.push_batch(rows(request.inputs, request.rows, INPUT_DIM, "inputs"))
+        self.pushes_served += len(outcomes)
         response.effects = flat([o.effect for o in outcomes])
         response.second_effects = flat([o.second_effect for o in outcomes])
         response.settled = [o.settled for o in outcomes]

@@ -1,15 +1,13 @@
 """Node faults mid-run: with start_nodes.sh --supervise, killed nodes come back, musel-run reconnects, rebuilds the
 learner's and selector's state from the log, and the run ends with the dataset of an uninterrupted run."""
 import os
-import signal
 import subprocess
 import threading
-import time
 
 import numpy as np
 
 from conftest import REPO, VENV_BIN
-from musel_ros.log.reader import read_log
+from rosutil import kill_when
 from musel_ros.run.folder import RunFolder
 
 N_ITER = 120
@@ -19,17 +17,6 @@ COLUMNS = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effect_dy")
 
 def dataset(run_dir):
     return np.array([[row[c] for c in COLUMNS] for row in RunFolder(run_dir).experiences()])
-
-
-def kill_when(log, count, pid_file, done: list):
-    """SIGKILL the node in pid_file once the run's log holds `count` experiences."""
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline:
-        if log.exists() and len(read_log(log).on("/musel/experience")) >= count:
-            os.kill(int(pid_file.read_text()), signal.SIGKILL)
-            done.append(count)
-            return
-        time.sleep(0.05)
 
 
 def test_killed_learner_and_sim_are_restarted_and_the_run_loses_nothing(tmp_path):

@@ -2,7 +2,6 @@
 import os
 import signal
 import subprocess
-import sys
 import time
 
 import numpy as np
@@ -47,10 +46,17 @@ def graph_run(tmp_path_factory, small_grid):
     from selector_node.node import SelectorNode
     from sim_node.node import SimNode
 
+    from visualization_msgs.msg import MarkerArray
+
+    from musel_ros.names import MARKERS_TOPIC
+
     context = rclpy.context.Context()
     rclpy.init(context=context)
     nodes = [SimNode(context=context), LearnerNode(context=context), SelectorNode(context=context),
+             rclpy.create_node("viewer", context=context),
              rclpy.create_node("orchestrator", namespace="musel", context=context)]
+    live_markers = []
+    nodes[3].create_subscription(MarkerArray, MARKERS_TOPIC, live_markers.append, 100)
     executor = MultiThreadedExecutor(context=context)
     for node in nodes:
         executor.add_node(node)
@@ -60,11 +66,16 @@ def graph_run(tmp_path_factory, small_grid):
         backend = GraphBackend(nodes[-1], executor)
         backend.acquire("integration-test", "tests/test_integration.py")  # as musel_ros.run.execute does first
         backend.attach(writer)
+        writer(CONFIG.world_config().scene_record())  # as execute does: the scene the markers are drawn in
         count = run_loop(backend, CONFIG, small_grid, writer, progress=False)
+        deadline = time.monotonic() + 10
+        while len(live_markers) < CONFIG.n_iter + 1 and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.1)
     finally:
         writer.close()
     learner = nodes[1].model
-    yield {"dir": run_dir, "count": count, "inputs": learner.inputs, "effects": learner.effects}
+    yield {"dir": run_dir, "count": count, "inputs": learner.inputs, "effects": learner.effects,
+           "live_markers": live_markers}
     executor.shutdown()
     for node in nodes:
         node.destroy_node()
@@ -83,6 +94,17 @@ def test_logged_experiences_equal_the_learners_data_and_the_sims_effects(graph_r
     assert contents.complete
     assert len(contents.on("/musel/evaluation")) == CONFIG.n_iter // CONFIG.eval_every
     assert len(contents.on("/musel/learner/training_status")) == CONFIG.n_iter
+
+
+def test_the_viewer_markers_are_published_live_as_they_are_logged(graph_run):
+    contents = read_log(graph_run["dir"] / "experiences.mcap")
+    logged = contents.on("/musel/markers")
+    assert len(graph_run["live_markers"]) == len(logged) == CONFIG.n_iter + 1
+    def arrows(arrays):
+        return [[(p.x, p.y) for m in array.markers if m.ns == "push" for p in m.points] for array in arrays]
+
+    assert arrows(graph_run["live_markers"]) == arrows(logged)
+    assert len(arrows(logged)[-1]) == 2 * CONFIG.k  # start and end of each of the k pushes
 
 
 def test_in_process_path_gives_the_same_experiences(graph_run, small_grid, tmp_path):

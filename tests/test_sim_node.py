@@ -2,7 +2,6 @@
 import os
 import signal
 import subprocess
-import time
 
 import numpy as np
 import pytest

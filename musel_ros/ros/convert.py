@@ -1,12 +1,15 @@
-"""Run records (musel_ros.records) <-> musel_msgs messages, for the MCAP log and the live topics."""
+"""Run records (musel_ros.records) <-> musel_msgs messages and viewer markers, for the MCAP log and the live topics."""
 from __future__ import annotations
 
 import numpy as np
 from rclpy.serialization import serialize_message
 
 from musel_msgs.msg import Evaluation, Experience, LearningProgressSnapshot, TrainingStatus
-from musel_ros.names import EVALUATION_TOPIC, EXPERIENCE_TOPIC, LEARNING_PROGRESS_TOPIC, TRAINING_STATUS_TOPIC
-from musel_ros.records import EvaluationRecord, ExperienceRecord, LearningProgressRecord, TrainingRecord
+from musel_ros.names import (EVALUATION_TOPIC, EXPERIENCE_TOPIC, LEARNING_PROGRESS_TOPIC, LP_MARKERS_TOPIC,
+                             MARKERS_TOPIC, SCENE_TOPIC, TRAINING_STATUS_TOPIC)
+from musel_ros.records import (EvaluationRecord, ExperienceRecord, IterationRecord, LearningProgressRecord,
+                               SceneRecord, TrainingRecord)
+from musel_ros.ros import markers
 from musel_ros.ros.node_support import flat
 from musel_ros.run.writer import Encoded
 
@@ -47,8 +50,22 @@ def from_snapshot_message(msg: LearningProgressSnapshot) -> LearningProgressReco
                                   np.asarray(msg.mean_error), np.asarray(msg.history_length))
 
 
+def to_messages(record, scene: SceneRecord | None, stamp_ns: int) -> list[Encoded]:
+    """Every (topic, message) of a run record: its musel_msgs message and/or its viewer markers
+    (musel_ros.ros.markers), stamped stamp_ns. Markers need the run's scene; without one there are none."""
+    header = markers.header_at(stamp_ns)
+    if isinstance(record, SceneRecord):
+        return [Encoded(SCENE_TOPIC, markers.scene_markers(record, header))]
+    if isinstance(record, IterationRecord):
+        return [Encoded(MARKERS_TOPIC, markers.iteration_markers(record, scene, header))] if scene else []
+    encoded = [to_message(record)]
+    if isinstance(record, LearningProgressRecord) and scene is not None:
+        encoded.append(Encoded(LP_MARKERS_TOPIC, markers.learning_progress_markers(record, scene, header)))
+    return encoded
+
+
 class RecordCodec:
     """The run writer's codec (musel_ros.run.writer.Codec): records to messages, messages to CDR."""
 
-    encode = staticmethod(to_message)
+    encode = staticmethod(to_messages)
     serialize = staticmethod(serialize_message)

@@ -3,30 +3,36 @@
 The orchestrator's own node holds the clients; calls are made from the main thread and the node is spun only
 while a call is pending (never from inside a callback). Every call has a timeout, and a refused call raises
 ServiceError with the node's message, so the CLI can report it in one line.
+
+With several sim nodes (/musel/sim, /musel/sim_1, ...: `sims`), the k pushes of an iteration are spread over them
+round-robin and run concurrently; the effects come back in the order of the inputs. A sim that goes away or does
+not answer in time has its rows pushed again on the others (nothing lost, nothing twice) and leaves the rotation;
+when none is left, the push raises ServiceError(unavailable), and the rebuild that follows takes back every sim
+that is there again.
 """
 from __future__ import annotations
 
 import time
 
 import numpy as np
-from rclpy.node import Node
-
 from rcl_interfaces.srv import GetParameters, ListParameters
+from rclpy.node import Node
 from rclpy.parameter import parameter_value_to_python
+from rclpy.qos import DurabilityPolicy, QoSProfile
+from visualization_msgs.msg import MarkerArray
 
 from musel_msgs.msg import Evaluation, Experience, LearningProgressSnapshot
 from musel_msgs.srv import AddExperiences, DescribeTask, Lease, Predict, PushBatch, Reset, Select, Train
 from musel_ros import names
-from musel_ros.records import SelectionRecord, TrainingRecord
+from musel_ros.records import PushRecord, SelectionRecord, TrainingRecord
 from musel_ros.ros.convert import from_snapshot_message, from_training_status
 from musel_ros.ros.node_support import flat, wait_for_future
 from musel_ros.ros.task_client import task_space_from_description
 from musel_ros.run.backend import ServiceError
+from musel_ros.run.writer import LATCHED
 from musel_ros.task import EFFECT_DIM, INPUT_DIM
 
 SERVICES = {
-    "push_batch": (PushBatch, names.PUSH_BATCH_SERVICE),
-    "describe_task": (DescribeTask, names.DESCRIBE_TASK_SERVICE),
     "add_experiences": (AddExperiences, names.ADD_EXPERIENCES_SERVICE),
     "train": (Train, names.TRAIN_SERVICE),
     "predict": (Predict, names.PREDICT_SERVICE),
@@ -35,8 +41,10 @@ SERVICES = {
     "acquire_graph": (Lease, names.ACQUIRE_GRAPH_SERVICE),
     "release_graph": (Lease, names.RELEASE_GRAPH_SERVICE),
 }
-PUBLISHED = {names.EXPERIENCE_TOPIC: Experience, names.EVALUATION_TOPIC: Evaluation}  # the orchestrator's own topics
+PUBLISHED = {names.EXPERIENCE_TOPIC: Experience, names.EVALUATION_TOPIC: Evaluation,  # the orchestrator's own topics
+             names.SCENE_TOPIC: MarkerArray, names.MARKERS_TOPIC: MarkerArray, names.LP_MARKERS_TOPIC: MarkerArray}
 QUEUE = 100
+LATCHED_QOS = QoSProfile(depth=LATCHED[names.SCENE_TOPIC]["depth"], durability=DurabilityPolicy.TRANSIENT_LOCAL)
 WAIT_STEP = 0.1  # [s] spin granularity while waiting for services
 CALL_POLL = 1.0  # [s] how often a pending call checks that its server is still there
 
@@ -44,25 +52,40 @@ CALL_POLL = 1.0  # [s] how often a pending call checks that its server is still 
 class GraphBackend:
     """Args:
         node: the orchestrator's node.  executor: spins it (and, in one-process tests, the other nodes).
-        call_timeout: seconds per call.  wait_timeout: seconds to wait for every service to appear."""
+        call_timeout: seconds per call.  wait_timeout: seconds to wait for every service to appear.
+        sims: how many sim nodes push (names.sim_node(0 .. sims-1)); every one must run the same world."""
 
-    def __init__(self, node: Node, executor, call_timeout: float = 60.0, wait_timeout: float = 30.0):
+    def __init__(self, node: Node, executor, call_timeout: float = 60.0, wait_timeout: float = 30.0,
+                 sims: int = 1):
+        if sims < 1:
+            raise ServiceError(f"a run needs at least one sim node, got sims={sims}", unavailable=False)
         self.node, self.executor, self.call_timeout = node, executor, call_timeout
         self.clients = {key: node.create_client(srv, name) for key, (srv, name) in SERVICES.items()}
-        self.wait_until_ready(wait_timeout)
-        description = self._call("describe_task", DescribeTask.Request())
-        self.task_space = task_space_from_description(description)
-        self.world_hash = description.config_hash
+        self.sim_names = [names.sim_node(i) for i in range(sims)]
+        self.sim_clients = [node.create_client(PushBatch, names.sim_services(i)[1]) for i in range(sims)]
+        describe = [node.create_client(DescribeTask, names.sim_services(i)[2]) for i in range(sims)]
+        self.clients.update({f"describe_{name}": client for name, client in zip(self.sim_names, describe)})
+        self.rotation = list(range(sims))  # the sims that take pushes; a failed one leaves until the next rebuild
+        self.wait_until_ready(wait_timeout, every_sim=True)
+        descriptions = [self._call(f"describe_{name}", DescribeTask.Request()) for name in self.sim_names]
+        for name, other in zip(self.sim_names[1:], descriptions[1:]):
+            if other.config_hash != descriptions[0].config_hash:
+                raise ServiceError(f"{names.node_path(name)} runs world {other.config_hash}, "
+                                   f"{names.node_path(self.sim_names[0])} runs {descriptions[0].config_hash}: "
+                                   "start every sim node with the same settings", unavailable=False)
+        self.task_space = task_space_from_description(descriptions[0])
+        self.world_hash = descriptions[0].config_hash
         self._parameters = None
         self._expected = None  # the learner's sample count and round as this run's calls made them (after a reset)
         self.run_id, self._holder = "", ""  # set by acquire; every state-changing call carries run_id
-        self.publishers = {topic: node.create_publisher(msg_type, topic, QUEUE) for topic, msg_type in PUBLISHED.items()}
+        self.publishers = {topic: node.create_publisher(msg_type, topic, LATCHED_QOS if topic in LATCHED else QUEUE)
+                           for topic, msg_type in PUBLISHED.items()}
 
     def configuration(self) -> dict:
         """Every parameter of the graph's nodes, read through their parameter services (the record of a run)."""
         if self._parameters is None:
             self._parameters = self._fetch_parameters()
-        return {"nodes": self._parameters}
+        return {"nodes": self._parameters, "sim_nodes": [names.node_path(name) for name in self.sim_names]}
 
     def settings(self) -> dict:
         """The learner's and the selector's parameters by name (the settings a run may override)."""
@@ -72,7 +95,7 @@ class GraphBackend:
 
     def _fetch_parameters(self) -> dict:
         result = {}
-        for name in map(names.node_path, names.NODES):
+        for name in map(names.node_path, (*names.NODES, *self.sim_names[1:])):
             values = {}
             listing = self.node.create_client(ListParameters, f"{name}/list_parameters")
             getter = self.node.create_client(GetParameters, f"{name}/get_parameters")
@@ -97,33 +120,45 @@ class GraphBackend:
     def close(self) -> None:
         """Nothing to release: the node and its clients belong to the caller."""
 
-    def wait_until_ready(self, timeout: float):
-        """Block until every service of the graph is available (again), or raise ServiceError naming the missing."""
+    def wait_until_ready(self, timeout: float, every_sim: bool = False):
+        """Block until the learner's and the selector's services and the sims are available (again), or raise
+        ServiceError naming the missing. A run starts with every sim (every_sim); a rebuild goes on with the sims
+        that are there once one is (the others rejoin at the next rebuild)."""
         deadline = time.monotonic() + timeout
-        missing = list(self.clients)
-        while missing and time.monotonic() < deadline:
+        clients = {**{SERVICES[key][1]: client for key, client in self.clients.items() if key in SERVICES},
+                   **{names.sim_services(i)[1]: client for i, client in enumerate(self.sim_clients)}}
+        sims = {names.sim_services(i)[1] for i in range(len(self.sim_clients))}
+        while True:
             self.executor.spin_once(timeout_sec=WAIT_STEP)
-            missing = [key for key in missing if not self.clients[key].service_is_ready()]
-        if missing:
-            names = ", ".join(SERVICES[key][1] for key in missing)
-            raise ServiceError(f"not available after {timeout:g} s: {names} (are sim_node, learner_node and "
-                               f"selector_node running in this ROS_DOMAIN_ID?)")
+            missing = [name for name, client in clients.items() if not client.service_is_ready()]
+            enough = not missing or (not every_sim and set(missing) < sims)
+            if enough or time.monotonic() > deadline:
+                break
+        if not enough:
+            raise ServiceError(f"not available after {timeout:g} s: {', '.join(missing)} (are sim_node, "
+                               f"learner_node and selector_node running in this ROS_DOMAIN_ID?)")
+        self.rotation = [i for i, client in enumerate(self.sim_clients) if client.service_is_ready()]
 
     def _call(self, key: str, request):
         """One call; a node that vanishes while the call is pending fails it at once, not after the timeout."""
-        client, name = self.clients[key], SERVICES[key][1]
+        return self._answer(self.clients[key], self._send(self.clients[key], request))
+
+    def _send(self, client, request):
         if not client.service_is_ready():
-            raise ServiceError(f"{name} is not available")
-        future = client.call_async(request)
-        deadline = time.monotonic() + self.call_timeout
+            raise ServiceError(f"{client.srv_name} is not available")
+        return client.call_async(request)
+
+    def _answer(self, client, future, deadline: float | None = None):
+        """The response of a pending call, or ServiceError: refused (the node's message), gone or too slow."""
+        deadline = time.monotonic() + self.call_timeout if deadline is None else deadline
         while not wait_for_future(self.executor, future, CALL_POLL):
             if not client.service_is_ready() or time.monotonic() > deadline:
                 client.remove_pending_request(future)
                 why = "went away" if not client.service_is_ready() else f"did not answer within {self.call_timeout:g} s"
-                raise ServiceError(f"{name} {why}")
+                raise ServiceError(f"{client.srv_name} {why}")
         response = future.result()
         if not response.success:
-            raise ServiceError(f"{name} refused: {response.message}",
+            raise ServiceError(f"{client.srv_name} refused: {response.message}",
                                unavailable=response.message.startswith(names.UNAVAILABLE))
         return response
 
@@ -155,9 +190,48 @@ class GraphBackend:
             raise ServiceError(f"the learner reports {what} {found}, this run expects {expected}: a request from "
                                "before an outage arrived late")
 
-    def push(self, raw):
-        response = self._call("push_batch", PushBatch.Request(rows=len(raw), inputs=flat(raw)))
-        return np.reshape(response.effects, (-1, EFFECT_DIM)), np.array(response.settled, dtype=bool)
+    def push(self, raw) -> PushRecord:
+        """The rows of raw spread round-robin over the sims in the rotation, pushed concurrently; a sim that fails
+        leaves the rotation and its rows go to the others."""
+        raw = np.asarray(raw, dtype=float)
+        effects, second, settled = np.empty((len(raw), EFFECT_DIM)), np.empty((len(raw), EFFECT_DIM)), np.empty(
+            len(raw), dtype=bool)
+        pending = np.arange(len(raw))
+        while len(pending):
+            if not self.rotation:
+                raise ServiceError(f"no sim node is left to push ({', '.join(map(names.node_path, self.sim_names))} "
+                                   "went away or did not answer)")
+            share = {sim: pending[j::len(self.rotation)] for j, sim in enumerate(self.rotation)}
+            calls = {}
+            for sim, rows in share.items():
+                if len(rows):
+                    client = self.sim_clients[sim]
+                    try:
+                        calls[sim] = self._send(client, PushBatch.Request(rows=len(rows), inputs=flat(raw[rows])))
+                    except ServiceError:
+                        calls[sim] = None
+            deadline, failed = time.monotonic() + self.call_timeout, []
+            for sim, future in calls.items():
+                try:
+                    if future is None:
+                        raise ServiceError(f"{self.sim_clients[sim].srv_name} is not available")
+                    response = self._answer(self.sim_clients[sim], future, deadline)
+                except ServiceError as exc:
+                    if not exc.unavailable:
+                        raise  # refused: every sim would refuse these rows
+                    failed.append(sim)
+                    continue
+                rows = share[sim]
+                effects[rows] = np.reshape(response.effects, (-1, EFFECT_DIM))
+                second[rows] = np.reshape(response.second_effects, (-1, EFFECT_DIM))
+                settled[rows] = response.settled
+            for sim in failed:
+                self.node.get_logger().warning(
+                    f"{names.node_path(self.sim_names[sim])} failed mid-batch; its {len(share[sim])} push(es) go to "
+                    "the other sims, and it leaves the rotation until the graph is rebuilt")
+            self.rotation = [sim for sim in self.rotation if sim not in failed]
+            pending = np.sort(np.concatenate([share[sim] for sim in failed])) if failed else pending[:0]
+        return PushRecord(effects, second, settled)
 
     def add(self, raw, effects):
         response = self._call("add_experiences", AddExperiences.Request(rows=len(raw), inputs=flat(raw),
@@ -174,11 +248,13 @@ class GraphBackend:
             self._check("n_samples", record.n_samples, self._expected["samples"])
         return record
 
-    def select(self, strategy, m_cand, k, seed) -> SelectionRecord:
+    def select(self, strategy, m_cand, k, seed, shown=0) -> SelectionRecord:
         r = self._call("select", Select.Request(strategy=strategy, m_cand=m_cand, k=k, seed=seed,
-                                                  run_id=self.run_id))
+                                                  return_candidates=shown > 0, run_id=self.run_id))
         return SelectionRecord(np.reshape(r.selected, (-1, INPUT_DIM)), np.asarray(r.sigma),
-                               np.asarray(r.min_distance), np.asarray(r.learning_progress), np.asarray(r.utility))
+                               np.asarray(r.min_distance), np.asarray(r.learning_progress), np.asarray(r.utility),
+                               np.reshape(r.candidates, (-1, INPUT_DIM))[:shown],
+                               np.asarray(r.candidate_utility)[:shown])
 
     def predict(self, raw):
         response = self._call("predict", Predict.Request(rows=len(raw), inputs=flat(raw)))

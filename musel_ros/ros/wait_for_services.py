@@ -1,7 +1,7 @@
 """Wait until the named ROS services are available; exit 1 with one line naming those that are not.
 
 Usage: python -m musel_ros.ros.wait_for_services [--timeout S] [--nodes NODE ...] [SERVICE ...]
---nodes names graph nodes (sim, learner, selector): each stands for every service that node serves
+--nodes names graph nodes (sim, sim_1, ..., learner, selector): each stands for every service that node serves
 (musel_ros.names), so scripts/start_nodes.sh spells no service name.
 """
 from __future__ import annotations
@@ -18,10 +18,13 @@ WAIT_STEP = 0.1
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--timeout", type=float, default=60.0)
-    parser.add_argument("--nodes", nargs="+", default=[], choices=sorted(names.SERVICES_OF_NODE))
+    parser.add_argument("--nodes", nargs="+", default=[], metavar="NODE")
     parser.add_argument("services", nargs="*")
     args = parser.parse_args(argv)
-    wanted = list(args.services) + [s for node in args.nodes for s in names.SERVICES_OF_NODE[node]]
+    try:
+        wanted = list(args.services) + [s for node in args.nodes for s in names.services_of_node(node)]
+    except ValueError as exc:
+        parser.error(str(exc))
     if not wanted:
         parser.error("name at least one service or node")
     import rclpy

@@ -6,7 +6,7 @@ from typing import Callable, Protocol
 
 import numpy as np
 
-from musel_ros.records import SelectionRecord, TrainingRecord
+from musel_ros.records import PushRecord, SelectionRecord, TrainingRecord
 from musel_ros.task import TaskSpace
 
 INIT_STREAM, SELECT_STREAM = 0, 1  # SeedSequence streams of a run seed
@@ -37,10 +37,11 @@ class Backend(Protocol):
     world_hash: str     # config hash of the world that pushes (musel_ros.world.config.WorldConfig.config_hash)
 
     def reset(self, seed: int) -> None: ...
-    def push(self, raw: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...          # effects k x 2, settled k
+    def push(self, raw: np.ndarray) -> PushRecord: ...   # k pushes, in the order of raw's rows
     def add(self, raw: np.ndarray, effects: np.ndarray) -> None: ...
     def train(self) -> TrainingRecord: ...
-    def select(self, strategy: str, m_cand: int, k: int, seed: int) -> SelectionRecord: ...
+    def select(self, strategy: str, m_cand: int, k: int, seed: int, shown: int = 0) -> SelectionRecord: ...
+    # shown: also return the first `shown` candidates and their utility (for the viewer markers)
     def predict(self, raw: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]: ...  # mean, std N x 2; sigma N
     def configuration(self) -> dict: ...     # what the run record says about where the run ran
     def settings(self) -> dict: ...          # the effective learner and selector settings, by name

@@ -84,6 +84,8 @@ class RunConfig:
     grid_workers: int = setting(2, "worker processes that simulate a missing test grid")
     arm_mode: str = setting("full", f"arm mode of the world: {', '.join(ARM_MODES)}")
     lp_log_every: int = setting(10, "log the LP of every region every this many training rounds (7^3 values)")
+    marker_candidates: int = setting(50, "candidates per iteration drawn in the viewer markers (the first ones "
+                                         "sampled: a uniform subsample; ~80 bytes each in the log; 0: none)")
     settings: tuple[str, ...] = setting((), "NAME=VALUE overrides of the learner's and selector's settings (e.g. "
                                             "lp_normalization=window_mean); on the graph the nodes must run with them")
 
@@ -92,7 +94,8 @@ class RunConfig:
         check_request(self.strategy, self.m_cand, self.k)
         if self.seed < 0:
             raise ValueError(f"seed must be >= 0, got {self.seed}")
-        minimums = {"n_iter": 0, "m_init": 1, "eval_every": 1, "grid_workers": 1, "lp_log_every": 1}
+        minimums = {"n_iter": 0, "m_init": 1, "eval_every": 1, "grid_workers": 1, "lp_log_every": 1,
+                    "marker_candidates": 0}
         for name, minimum in minimums.items():
             if getattr(self, name) < minimum:
                 raise ValueError(f"{name} must be at least {minimum}, got {getattr(self, name)}")

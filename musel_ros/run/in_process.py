@@ -7,7 +7,7 @@ import numpy as np
 
 from musel_ros.model.config import ModelConfig
 from musel_ros.model.effect_model import EffectModel, Prediction, RoundResult
-from musel_ros.records import SelectionRecord, TrainingRecord
+from musel_ros.records import PushRecord, SelectionRecord, TrainingRecord
 from musel_ros.run.backend import Sink
 from musel_ros.selection import LearningProgressConfig, Selector, learning_progress_record
 from musel_ros.settings import to_dict
@@ -58,7 +58,8 @@ class InProcessBackend:
 
     def push(self, raw):
         outcomes = self.world.push_batch(raw)
-        return np.array([o.effect for o in outcomes]), np.array([o.settled for o in outcomes])
+        return PushRecord(np.array([o.effect for o in outcomes]), np.array([o.second_effect for o in outcomes]),
+                          np.array([o.settled for o in outcomes]))
 
     def add(self, raw, effects):
         self.model.add(raw, effects)
@@ -69,14 +70,15 @@ class InProcessBackend:
         return TrainingRecord(self.rounds, self.model.n_samples, result.samples_trained, result.loss,
                               result.wall_time, result.incident)
 
-    def select(self, strategy, m_cand, k, seed) -> SelectionRecord:
+    def select(self, strategy, m_cand, k, seed, shown=0) -> SelectionRecord:
         pending = self.selector.begin(strategy, m_cand, k, seed, self.rounds, self.model.inputs,
                                       self._training_errors())
         if pending.lp_updated:
             self.sink(learning_progress_record(self.selector))
         selection, _ = self.selector.finish(pending, self._predict(pending.candidates).sigma)
         return SelectionRecord(pending.candidates[selection.picks], selection.pick_sigma,
-                               selection.pick_min_distance, selection.pick_learning_progress, selection.pick_utility)
+                               selection.pick_min_distance, selection.pick_learning_progress, selection.pick_utility,
+                               pending.candidates[:shown], selection.candidate_utility[:shown])
 
     def predict(self, raw):
         prediction = self._predict(raw)

@@ -2,7 +2,9 @@
 
 `run_loop` drives a Backend (musel_ros.run.backend): m_init random experiences, then n_iter iterations of
 train -> select -> push -> add, evaluating the test RMSE every eval_every iterations. Every record goes to a sink
-(the run writer: MCAP log, metrics, live topics) as soon as it exists.
+(the run writer: MCAP log, metrics, live topics) as soon as it exists: per iteration the training round, the k
+experiences, an IterationRecord for viewers (config.marker_candidates candidates, the pushes) and, when due, the
+evaluation.
 """
 from __future__ import annotations
 
@@ -11,7 +13,7 @@ import time
 import numpy as np
 from tqdm import tqdm
 
-from musel_ros.records import ExperienceRecord
+from musel_ros.records import ExperienceRecord, IterationRecord
 from musel_ros.run.backend import INIT_STREAM, SELECT_STREAM, Backend, Sink, stream_seed
 from musel_ros.run.config import RunConfig
 from musel_ros.run.evaluation import evaluate
@@ -42,18 +44,20 @@ def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, pr
         status = backend.train()
         t1 = time.perf_counter()
         chosen = backend.select(config.strategy, config.m_cand, config.k,
-                                stream_seed(config.seed, SELECT_STREAM, iteration))
+                                stream_seed(config.seed, SELECT_STREAM, iteration), shown=config.marker_candidates)
         t2 = time.perf_counter()
-        effects, settled = backend.push(chosen.inputs)
+        pushes = backend.push(chosen.inputs)
         t3 = time.perf_counter()
-        backend.add(chosen.inputs, effects)
+        backend.add(chosen.inputs, pushes.effects)
         sink(status)
-        for j, (raw, effect) in enumerate(zip(chosen.inputs, effects)):
+        for j, (raw, effect) in enumerate(zip(chosen.inputs, pushes.effects)):
             sink(ExperienceRecord(iteration, config.strategy, raw, space.encode(raw)[0], effect,
                                   float(chosen.sigma[j]), float(chosen.min_distance[j]),
-                                  float(chosen.learning_progress[j]), float(chosen.utility[j]), bool(settled[j]),
-                                  t1 - t0, t2 - t1, (t3 - t2) / len(effects)))
+                                  float(chosen.learning_progress[j]), float(chosen.utility[j]),
+                                  bool(pushes.settled[j]), t1 - t0, t2 - t1, (t3 - t2) / len(chosen.inputs)))
             n_experiences += 1
+        sink(IterationRecord(iteration, config.strategy, chosen.candidates, chosen.candidate_utility,
+                             chosen.inputs, pushes))
         if status.incident:
             bar.write(f"iteration {iteration}: {status.incident}")
         if config.evaluates_at(iteration):
@@ -74,10 +78,11 @@ def initial_experiences(backend: Backend, config: RunConfig, sink: Sink) -> int:
     backend.reset(config.seed)
     init_inputs = space.sample(config.m_init, np.random.default_rng(stream_seed(config.seed, INIT_STREAM)))
     started = time.perf_counter()
-    effects, settled = backend.push(init_inputs)
+    pushes = backend.push(init_inputs)
     push_time = (time.perf_counter() - started) / len(init_inputs)
-    backend.add(init_inputs, effects)
-    for raw, effect, ok in zip(init_inputs, effects, settled):
+    backend.add(init_inputs, pushes.effects)
+    for raw, effect, ok in zip(init_inputs, pushes.effects, pushes.settled):
         sink(ExperienceRecord(0, INIT_STRATEGY, raw, space.encode(raw)[0], effect, np.nan, np.nan, np.nan, np.nan,
                               bool(ok), 0.0, 0.0, push_time))
+    sink(IterationRecord(0, INIT_STRATEGY, np.zeros((0, init_inputs.shape[1])), np.zeros(0), init_inputs, pushes))
     return len(init_inputs)

@@ -1,16 +1,18 @@
-"""RunWriter: the loop's sink. Every record goes into the run's MCAP log (and onto its live topic, where the
-backend has live topics), every evaluation into metrics.csv; closing draws rmse.png.
+"""RunWriter: the loop's sink. Every record goes into the run's MCAP log (and onto its live topics, where the
+backend has live topics) as its messages and viewer markers, every evaluation into metrics.csv; closing draws
+rmse.png.
 
 Records become ROS messages through a codec the caller passes (musel_ros.ros.convert.RecordCodec), so this module
-needs no ROS."""
+needs no ROS. The first SceneRecord the writer receives (musel_ros.run.execute sends one first) is the scene
+that every later record's markers are drawn in."""
 from __future__ import annotations
 
 import time
 from typing import Any, Callable, NamedTuple, Protocol
 
 from musel_ros.log.writer import McapWriter
-from musel_ros.names import EXPERIENCE_TOPIC
-from musel_ros.records import EvaluationRecord, LearningProgressRecord
+from musel_ros.names import EXPERIENCE_TOPIC, SCENE_TOPIC
+from musel_ros.records import EvaluationRecord, LearningProgressRecord, SceneRecord
 from musel_ros.run.folder import RunFolder
 
 
@@ -20,8 +22,11 @@ class Encoded(NamedTuple):
 
 
 class Codec(Protocol):
-    def encode(self, record) -> Encoded: ...        # a run record as (topic, ROS message)
+    def encode(self, record, scene: SceneRecord | None, stamp_ns: int) -> list[Encoded]: ...  # a record's messages
     def serialize(self, message) -> bytes: ...     # CDR bytes of a ROS message
+
+
+LATCHED = {SCENE_TOPIC: {"durability": "transient_local", "depth": 1}}  # offered QoS of topics sent once
 
 
 class RunWriter:
@@ -32,7 +37,7 @@ class RunWriter:
 
     def __init__(self, folder: RunFolder, record: dict, codec: Codec, lp_log_every: int = 1, resumed: bool = False):
         self.folder, self.codec, self.started = folder, codec, time.monotonic()
-        self.log = McapWriter(folder.next_log_segment(), record, serialize=codec.serialize)
+        self.log = McapWriter(folder.next_log_segment(), record, serialize=codec.serialize, qos=LATCHED)
         if resumed:
             self.evaluations: list[EvaluationRecord] = folder.evaluations()
         else:
@@ -41,16 +46,20 @@ class RunWriter:
         self.publish: Callable[[str, Any], None] | None = None  # set by a backend with live topics
         self.experiences = 0
         self.lp_log_every = lp_log_every
+        self.scene: SceneRecord | None = None
 
     def __call__(self, record):
         if isinstance(record, LearningProgressRecord) and record.round % self.lp_log_every:
             return
-        topic, message = self.codec.encode(record)
-        self.log.write(topic, message)
-        if topic == EXPERIENCE_TOPIC:
-            self.experiences += 1
-        if self.publish is not None:
-            self.publish(topic, message)
+        if isinstance(record, SceneRecord) and self.scene is None:
+            self.scene = record
+        stamp = time.time_ns()
+        for topic, message in self.codec.encode(record, self.scene, stamp):
+            self.log.write(topic, message, stamp)
+            if topic == EXPERIENCE_TOPIC:
+                self.experiences += 1
+            if self.publish is not None:
+                self.publish(topic, message)
         if isinstance(record, EvaluationRecord):
             self.evaluations.append(record)
             self.folder.append_metrics(record, time.monotonic() - self.started)

@@ -13,9 +13,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from musel_ros.records import SceneRecord
 from musel_ros.settings import setting, settings_hash
 from musel_ros.task import TaskSpace
 
+TABLE_HALF_Z = 0.02   # half thickness of the table box [m]; its top is z = 0
 SIM_VERSION = 1  # bump when a code change alters effects: it is part of the config hash that keys cached grids
 TASKS = ("one_sphere", "two_sphere")
 ARM_MODES = ("full", "fast")
@@ -94,6 +96,36 @@ class WorldConfig:
         if self.has_second_sphere:
             disks = np.array([[*self.second_sphere_xy, d + self.sphere_radius]])
         return TaskSpace(alpha_range=self.alpha_range, polygon=polygon, excluded_disks=disks)
+
+    def wall_boxes(self) -> list[tuple[tuple[float, float], tuple[float, float], float]]:
+        """(centre xy, half extents xy, yaw) of the four walls and the diagonal wall [m, rad]; z from wall_height."""
+        (x0, x1), (y0, y1), t = self.arena_x, self.arena_y, self.wall_thickness
+        cx, cy, hx, hy = (x0 + x1) / 2, (y0 + y1) / 2, (x1 - x0) / 2 + t, (y1 - y0) / 2 + t
+        boxes = [((cx, y0 - t / 2), (hx, t / 2), 0.0), ((cx, y1 + t / 2), (hx, t / 2), 0.0),
+                 ((x0 - t / 2, cy), (t / 2, hy), 0.0), ((x1 + t / 2, cy), (t / 2, hy), 0.0)]
+        leg = self.diagonal_leg
+        # The face on x + y = x1 + y1 - leg; the box sits behind it, towards the corner.
+        normal = np.array([1.0, 1.0]) / math.sqrt(2)
+        mid = np.array([x1 - leg / 2, y1 - leg / 2]) + normal * t / 2
+        boxes.append((tuple(mid), (leg / math.sqrt(2), t / 2), -math.pi / 4))
+        return boxes
+
+    def table_box(self) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+        """(centre xyz, half extents xyz) of the table: a finite box under the arena whose top is z = 0 [m]."""
+        margin = 2 * self.wall_thickness
+        half = ((self.arena_x[1] - self.arena_x[0]) / 2 + margin, (self.arena_y[1] - self.arena_y[0]) / 2 + margin,
+                TABLE_HALF_Z)
+        return (float(np.mean(self.arena_x)), float(np.mean(self.arena_y)), -TABLE_HALF_Z), half
+
+    def scene_record(self) -> SceneRecord:
+        """The table, the walls, the allowed region and the spheres, for the run's viewer markers."""
+        space = self.task_space()
+        h = self.wall_height / 2
+        boxes = [("table", *self.table_box(), 0.0)] + [
+            (f"wall_{i}", (x, y, h), (hx, hy, h), yaw) for i, ((x, y), (hx, hy), yaw) in enumerate(self.wall_boxes())]
+        return SceneRecord(self.task, tuple(boxes), space.polygon, space.excluded_disks, space.alpha_range,
+                           self.sphere_radius, self.push_distance,
+                           tuple(self.second_sphere_xy) if self.has_second_sphere else None)
 
     def config_hash(self) -> str:
         """Short content hash: equal configurations give equal effects, so they share cached grids."""

@@ -15,7 +15,6 @@ from musel_ros.world.config import WorldConfig
 ARM_URDF = "kuka_iiwa/model.urdf"
 ARM_FLANGE_LINK = "lbr_iiwa_link_7"
 ARM_HOME = (0.0, 0.5, 0.0, -1.6, 0.0, 1.0, 0.0)  # joint angles [rad]: tool above the table, clear of it
-TABLE_HALF_Z = 0.02   # half thickness of the table box [m]; its top is z = 0
 PARKING_DISTANCE = 50.0  # [m]: far beyond every other body's bounding box
 
 
@@ -67,7 +66,7 @@ class Scene:
         self._call(pybullet.setPhysicsEngineParameter, fixedTimeStep=c.time_step,
                    numSolverIterations=c.solver_iterations, deterministicOverlappingPairs=1)
         self.table = self._add_table()
-        self.walls = [self._add_wall(*w) for w in self._wall_boxes()]
+        self.walls = [self._add_wall(*w) for w in c.wall_boxes()]
         self.sphere = self._add_sphere((0.9, 0.25, 0.1, 1))
         self.second = self._add_sphere((0.2, 0.4, 0.9, 1)) if c.has_second_sphere else None
         self.arm = None
@@ -95,26 +94,10 @@ class Scene:
                        activationState=pybullet.ACTIVATION_STATE_DISABLE_SLEEPING)
         self.park_spheres()
 
-    def _wall_boxes(self):
-        """(centre xy, half extents xy, yaw) of the four walls and the diagonal wall."""
-        c = self.config
-        (x0, x1), (y0, y1), t = c.arena_x, c.arena_y, c.wall_thickness
-        cx, cy, hx, hy = (x0 + x1) / 2, (y0 + y1) / 2, (x1 - x0) / 2 + t, (y1 - y0) / 2 + t
-        boxes = [((cx, y0 - t / 2), (hx, t / 2), 0.0), ((cx, y1 + t / 2), (hx, t / 2), 0.0),
-                 ((x0 - t / 2, cy), (t / 2, hy), 0.0), ((x1 + t / 2, cy), (t / 2, hy), 0.0)]
-        leg = c.diagonal_leg
-        # The face on x + y = x1 + y1 - leg; the box sits behind it, towards the corner.
-        normal = np.array([1.0, 1.0]) / math.sqrt(2)
-        mid = np.array([x1 - leg / 2, y1 - leg / 2]) + normal * t / 2
-        boxes.append((tuple(mid), (leg / math.sqrt(2), t / 2), -math.pi / 4))
-        return boxes
-
     def _add_table(self):
         """A finite box (not an infinite plane), so that parking the bodies far away drops every contact pair."""
         c = self.config
-        margin = 2 * c.wall_thickness
-        half = [(c.arena_x[1] - c.arena_x[0]) / 2 + margin, (c.arena_y[1] - c.arena_y[0]) / 2 + margin, TABLE_HALF_Z]
-        centre = [np.mean(c.arena_x), np.mean(c.arena_y), -TABLE_HALF_Z]
+        centre, half = c.table_box()
         shape = self._call(pybullet.createCollisionShape, pybullet.GEOM_BOX, halfExtents=half)
         visual = self._call(pybullet.createVisualShape, pybullet.GEOM_BOX, halfExtents=half,
                             rgbaColor=(0.85, 0.85, 0.8, 1))

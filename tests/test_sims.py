@@ -1,0 +1,129 @@
+"""k pushes across N sim nodes: the same experiences as one sim, and nothing lost when one of them dies mid-run."""
+import os
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+from rclpy.executors import MultiThreadedExecutor
+
+from conftest import REPO, VENV_BIN
+from rosutil import kill_when
+from musel_ros import names
+from musel_ros.ros.params_file import renamed_sections
+from musel_ros.run.config import RunConfig
+from musel_ros.run.folder import RunFolder
+from musel_ros.run.in_process import InProcessBackend
+from musel_ros.run.loop import run_loop
+from musel_ros.world import test_grid as test_grids
+
+COLUMNS = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effect_dy", "sigma", "utility")
+
+
+def dataset(rows):
+    return np.array([[row[c] for c in COLUMNS] for row in rows], dtype=float)
+
+
+def test_sim_names_and_their_services():
+    assert [names.sim_node(i) for i in range(3)] == ["sim", "sim_1", "sim_2"]
+    assert names.services_of_node("sim_2") == ("/musel/sim_2/push", "/musel/sim_2/push_batch",
+                                                "/musel/sim_2/describe_task")
+    assert names.services_of_node("sim") == names.SERVICES_OF_NODE["sim"]
+    for wrong in ("sim_0", "sim_x", "simulator", "planner"):
+        with pytest.raises(ValueError, match="no graph node"):
+            names.services_of_node(wrong)
+
+
+def test_an_extra_sim_gets_the_sim_section_of_a_parameters_file():
+    document = {"/musel/sim": {"ros__parameters": {"task": "two_sphere"}},
+                "/musel/learner": {"ros__parameters": {"n_inducing": 20}},
+                "/**": {"ros__parameters": {"use_sim_time": False}}}
+    assert renamed_sections(document, "/musel/sim", "/musel/sim_1") == {
+        "/**": {"ros__parameters": {"use_sim_time": False}},
+        "/musel/sim_1": {"ros__parameters": {"task": "two_sphere"}}}
+
+
+class Sink(list):
+    def __call__(self, record):
+        self.append(record)
+
+
+def test_two_sims_in_one_process_push_what_one_world_pushes(ros_context, tmp_path):
+    """N=2, k=2 on the graph gives bitwise the experiences of the in-process run (one world, as N=1), and each sim
+    served half of the pushes."""
+    import rclpy
+
+    from learner_node.node import LearnerNode
+    from musel_ros.ros.graph_backend import GraphBackend
+    from selector_node.node import SelectorNode
+    from sim_node.node import SimNode
+
+    config = RunConfig(task="two_sphere", n_iter=6, k=2, eval_every=6, grid=(2, 3, 3), seed=4)
+    grid = test_grids.load_or_create(config.world_config(), config.grid, workers=1, progress=False)
+    world = {"task": "two_sphere"}
+    sims = [SimNode(world, context=ros_context), SimNode(world, node_name="sim_1", context=ros_context)]
+    nodes = [*sims, LearnerNode(context=ros_context), SelectorNode(context=ros_context),
+             rclpy.create_node("orchestrator", namespace="musel", context=ros_context)]
+    executor = MultiThreadedExecutor(context=ros_context)
+    for node in nodes:
+        executor.add_node(node)
+    graph_records = Sink()
+    try:
+        backend = GraphBackend(nodes[-1], executor, sims=2)
+        assert backend.configuration()["sim_nodes"] == ["/musel/sim", "/musel/sim_1"]
+        backend.acquire("test-sims", "tests/test_sims.py")
+        run_loop(backend, config, grid, graph_records, progress=False)
+    finally:
+        executor.shutdown()
+        for node in nodes:
+            node.destroy_node()
+    assert [s.pushes_served for s in sims] == [1 + config.n_iter, config.n_iter]  # m_init = 1 went to the first
+
+    alone_records = Sink()
+    alone = InProcessBackend(config.world_config(), config.model_config(), config.progress_config(),
+                             sink=alone_records)
+    try:
+        run_loop(alone, config, grid, alone_records, progress=False)
+    finally:
+        alone.close()
+
+    def experiences(records):
+        return np.array([[r.iteration, *r.input_raw, *r.effect, r.sigma, r.utility] for r in records
+                         if type(r).__name__ == "ExperienceRecord"])
+
+    def second_sphere(records):
+        return np.concatenate([r.pushes.second_effects for r in records if type(r).__name__ == "IterationRecord"])
+
+    assert len(experiences(graph_records)) == 1 + config.n_iter * config.k
+    assert np.array_equal(experiences(graph_records), experiences(alone_records), equal_nan=True)
+    assert np.array_equal(second_sphere(graph_records), second_sphere(alone_records))
+
+
+def test_a_sim_killed_mid_run_has_its_pushes_redone_on_the_other(tmp_path):
+    """start_nodes.sh --sims 2 (no supervision): SIGKILL sim_1 mid-run; the run ends on the remaining sim with every
+    experience once, equal to the in-process run of the same seed."""
+    n_iter, k = 40, 2
+    run = ["--n-iter", str(n_iter), "--k", str(k), "--grid", "2", "3", "3", "--eval-every", "20", "--seed", "6",
+           "--no-progress"]
+    logs, runs = tmp_path / "nodes", tmp_path / "runs"
+    domain = str(1 + (os.getpid() + 53) % 100)
+    process = subprocess.Popen(
+        ["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", domain, "--sims", "2", "--log-dir",
+         str(logs), "--", str(VENV_BIN / "musel-run"), "--sims", "2", *run, "--runs-dir", str(runs), "--run-id",
+         "two-sims", "--call-timeout", "5"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    killed = []
+    injector = threading.Thread(target=kill_when, args=(runs / "two-sims" / "experiences.mcap", 25,
+                                                        logs / "sim_node_1.pid", killed))
+    injector.start()
+    out, err = process.communicate(timeout=600)
+    injector.join()
+    assert process.returncode == 0, err
+    assert killed == [25], "the sim was killed while the run was going"
+    assert "/musel/sim_1 failed mid-batch" in err, err
+
+    reference = subprocess.run([str(VENV_BIN / "musel-run"), "--in-process", *run, "--runs-dir", str(runs),
+                                "--run-id", "reference"], capture_output=True, text=True, timeout=300)
+    assert reference.returncode == 0, reference.stderr
+    got = dataset(RunFolder(runs / "two-sims").experiences())
+    assert got.shape[0] == 1 + n_iter * k, "no experience lost or duplicated"
+    assert np.array_equal(got, dataset(RunFolder(runs / "reference").experiences()), equal_nan=True)
