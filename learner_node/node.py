@@ -26,7 +26,6 @@ from musel_ros.model.effect_model import EffectModel
 from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, flat,
                                         refuse_undeclared_parameters, rows, run_node, serve)
 from musel_ros.ros.task_client import TaskDescriptionClient
-from musel_ros.task import EFFECT_DIM, INPUT_DIM
 from musel_ros.world.test_grid import default_cache_dir
 
 STATUS_QUEUE = 10
@@ -39,7 +38,7 @@ class LearnerNode(Node):
         super().__init__(names.LEARNER_NODE, namespace=names.NAMESPACE, **node_kwargs)
         self.config = declare_settings(self, ModelConfig, overrides)
         task_service = self.declare_parameter("task_service", names.DESCRIBE_TASK_SERVICE, ParameterDescriptor(
-            description="DescribeTask service of the sim node (defines the input encoding)", read_only=True)).value
+            description="DescribeTask service of the task's node (defines the input encoding)", read_only=True)).value
         threads = self.declare_parameter("torch_threads", 1, ParameterDescriptor(
             description="torch CPU threads (the model is small and shares the CPU with the graph)",
             read_only=True)).value
@@ -63,6 +62,7 @@ class LearnerNode(Node):
 
     def _on_task(self, space, description):
         """Services appear only now: a client that sees them can rely on the model being ready."""
+        self.space = space  # the task's, for the sizes of requests
         self.model = EffectModel(space, self.config)
         for srv, name, callback in [
             (AddExperiences, names.ADD_EXPERIENCES, self.on_add_experiences),
@@ -98,8 +98,8 @@ class LearnerNode(Node):
     def on_add_experiences(self, request, response):
         self.lease.admit(request.run_id)
         check_limit(request.rows, self.max_rows, "rows", "max_rows")
-        self.model.add(rows(request.inputs, request.rows, INPUT_DIM, "inputs"),
-                       rows(request.effects, request.rows, EFFECT_DIM, "effects"))
+        self.model.add(rows(request.inputs, request.rows, self.space.input_dim, "inputs"),
+                       rows(request.effects, request.rows, self.space.effect_dim, "effects"))
         response.n_samples = self.model.n_samples
 
     def on_train(self, request, response):
@@ -119,7 +119,7 @@ class LearnerNode(Node):
 
     def on_predict(self, request, response):
         check_limit(request.rows, self.max_rows, "rows", "max_rows")
-        prediction = self.model.predict(rows(request.inputs, request.rows, INPUT_DIM, "inputs"))
+        prediction = self.model.predict(rows(request.inputs, request.rows, self.space.input_dim, "inputs"))
         response.mean, response.std, response.sigma = flat(prediction.mean), flat(prediction.std), \
             flat(prediction.sigma)
 
@@ -135,7 +135,7 @@ class LearnerNode(Node):
         if request.seed < 0:
             raise ValueError(f"seed must be >= 0, got {request.seed}")
         self.config = dataclasses.replace(self.config, seed=request.seed)
-        self.model, self.rounds = EffectModel(self.model.task_space, self.config), 0
+        self.model, self.rounds = EffectModel(self.space, self.config), 0
         response.message = f"empty model with seed {request.seed}"
 
     def on_save(self, request, response):
@@ -148,7 +148,7 @@ class LearnerNode(Node):
         self.lease.admit(request.run_id)
         path = checkpoints.for_loading(self.checkpoint_dir, request.path)
         model = EffectModel.load(path)
-        if model.task_space != self.model.task_space:
+        if model.task_space != self.space:
             raise ValueError(f"{path} was trained on a different task space than the sim node serves")
         self.model, self.config = model, model.config
         response.message = f"loaded {model.n_samples} samples from {path}"

@@ -22,7 +22,7 @@ def _under(node: str, name: str) -> str:
 
 
 # Services (relative names: what the node creates as ~/<name>).
-PUSH, PUSH_BATCH, DESCRIBE_TASK = "push", "push_batch", "describe_task"
+PUSH, PUSH_BATCH, DESCRIBE_TASK, EXECUTE = "push", "push_batch", "describe_task", "execute"
 ADD_EXPERIENCES, TRAIN, PREDICT, TRAINING_ERRORS, RESET = (
     "add_experiences", "train", "predict", "training_errors", "reset")
 SAVE_CHECKPOINT, LOAD_CHECKPOINT = "save_checkpoint", "load_checkpoint"
@@ -31,7 +31,8 @@ SELECT = "select"
 
 PUSH_SERVICE = _under(SIM_NODE, PUSH)
 PUSH_BATCH_SERVICE = _under(SIM_NODE, PUSH_BATCH)
-DESCRIBE_TASK_SERVICE = _under(SIM_NODE, DESCRIBE_TASK)
+DESCRIBE_TASK_SERVICE = _under(SIM_NODE, DESCRIBE_TASK)   # the task's node: sim_node, or any (examples/)
+EXECUTE_SERVICE = _under(SIM_NODE, EXECUTE)
 ADD_EXPERIENCES_SERVICE = _under(LEARNER_NODE, ADD_EXPERIENCES)
 TRAIN_SERVICE = _under(LEARNER_NODE, TRAIN)
 PREDICT_SERVICE = _under(LEARNER_NODE, PREDICT)
@@ -53,9 +54,10 @@ def sim_node(index: int) -> str:
     return SIM_NODE if index == 0 else f"{SIM_NODE}_{index}"
 
 
-def sim_services(index: int) -> tuple[str, str, str]:
-    """push, push_batch and describe_task of the index-th sim node."""
-    return tuple(_under(sim_node(index), name) for name in (PUSH, PUSH_BATCH, DESCRIBE_TASK))
+def task_node_services(index: int) -> tuple[str, str]:
+    """describe_task and execute of the index-th task node: what every task's node serves (push and push_batch
+    are the push tasks' conveniences)."""
+    return tuple(_under(sim_node(index), name) for name in (DESCRIBE_TASK, EXECUTE))
 
 
 def services_of_node(node: str) -> tuple[str, ...]:
@@ -64,12 +66,12 @@ def services_of_node(node: str) -> tuple[str, ...]:
         return SERVICES_OF_NODE[node]
     prefix, _, index = node.partition("_")
     if prefix == SIM_NODE and index.isdigit() and int(index) > 0:
-        return sim_services(int(index))
+        return task_node_services(int(index))
     raise ValueError(f"no graph node {node!r}: sim, sim_<i> (i >= 1), learner or selector")
 
 
 SERVICES_OF_NODE = {
-    SIM_NODE: (PUSH_SERVICE, PUSH_BATCH_SERVICE, DESCRIBE_TASK_SERVICE),
+    SIM_NODE: task_node_services(0),
     LEARNER_NODE: (ADD_EXPERIENCES_SERVICE, TRAIN_SERVICE, PREDICT_SERVICE, TRAINING_ERRORS_SERVICE, RESET_SERVICE,
                    SAVE_CHECKPOINT_SERVICE, LOAD_CHECKPOINT_SERVICE, ACQUIRE_GRAPH_SERVICE, RELEASE_GRAPH_SERVICE),
     SELECTOR_NODE: (SELECT_SERVICE,),

@@ -12,9 +12,9 @@ import numpy as np
 class ExperienceRecord:
     iteration: int
     strategy: str
-    input_raw: np.ndarray        # (alpha, x, y)
+    input_raw: np.ndarray        # the task's input row (push tasks: alpha, x, y)
     input_encoded: np.ndarray    # model encoding
-    effect: np.ndarray           # (dx, dy) [m]
+    effect: np.ndarray           # the task's effect row (push tasks: dx, dy [m])
     sigma: float
     min_distance: float
     learning_progress: float
@@ -40,7 +40,7 @@ class SelectionRecord:
     """What a backend's select returns: k picks with the factors they were chosen with, and the first `shown` of
     the candidates with their utility (C x 3 and C; C = 0 unless asked for) for the run's viewer markers."""
 
-    inputs: np.ndarray           # k x 3 raw
+    inputs: np.ndarray           # k raw input rows
     sigma: np.ndarray
     min_distance: np.ndarray
     learning_progress: np.ndarray
@@ -50,13 +50,19 @@ class SelectionRecord:
 
 
 @dataclass(frozen=True)
-class PushRecord:
-    """What a backend's push returns for k inputs: the pushed sphere's and the second sphere's displacement
-    (k x 2 each [m]; the second is zero without a second sphere) and whether each push came to rest."""
+class ExecutionRecord:
+    """What executing k inputs gave (a backend's or a task's execute): the effects (k x effect dimensions), whether
+    each came to rest normally (k), and further observations that are not learned (k x len(extra_names); the
+    push tasks: second_dx, second_dy, the second sphere's displacement, zero without one)."""
 
     effects: np.ndarray
-    second_effects: np.ndarray
     settled: np.ndarray
+    extra_names: tuple[str, ...] = ()
+    extras: np.ndarray | None = None
+
+    def extra(self, name: str) -> np.ndarray | None:
+        """The column of one extra observation, or None when there is none of that name."""
+        return None if name not in self.extra_names else self.extras[:, self.extra_names.index(name)]
 
 
 @dataclass(frozen=True)
@@ -80,14 +86,14 @@ class SceneRecord:
 @dataclass(frozen=True)
 class IterationRecord:
     """One iteration of Algorithm 1 as a viewer draws it: some candidates with the strategy's utility, the k
-    chosen inputs (raw, k x 3) and what their pushes did (PushRecord). Iteration 0 has no candidates."""
+    chosen inputs (raw, k rows) and what executing them gave. Iteration 0 has no candidates."""
 
     iteration: int
     strategy: str
     candidates: np.ndarray
     candidate_utility: np.ndarray
     inputs: np.ndarray
-    pushes: PushRecord
+    outcomes: ExecutionRecord
 
 
 @dataclass(frozen=True)

@@ -5,8 +5,9 @@ data-uncertainty estimate U_data = 1 / (l LP) (Eq. 4), with l the minimum distan
 and LP the region-wise learning progress (Eqs. 6-7). Every strategy is the product of a subset of these three
 factors (musel_ros.strategies names them).
 
-Shapes: C candidates, N training inputs, R = prod(bins) regions; raw inputs are rows of (alpha, x, y) and encoded
-inputs rows of (sin a, cos a, x, y on the unit box), see musel_ros.task.
+Shapes: C candidates, N training inputs, R = prod(bins) regions; raw inputs are rows of the task's input dimensions
+and encoded inputs rows of the model's inputs (push tasks: (alpha, x, y) and (sin a, cos a, x, y on the unit box)),
+see musel_ros.task.
 """
 from __future__ import annotations
 
@@ -19,7 +20,6 @@ from scipy.spatial import cKDTree
 from musel_ros.records import LearningProgressRecord
 from musel_ros.selection_config import LearningProgressConfig  # noqa: F401: the selector's settings, used here
 from musel_ros.strategies import LEARNING_PROGRESS, MIN_DISTANCE, SIGMA, check_request, check_strategy
-from musel_ros.task import INPUT_DIM
 
 def min_distance(candidates: np.ndarray, train: np.ndarray) -> np.ndarray:
     """l(x) of Eq. 5: C x D candidates, N x D training inputs (encoded) -> C exact Euclidean distances to the
@@ -70,13 +70,13 @@ class LearningProgress:
     discounted).
 
     Args:
-        lower, upper: corners of the raw input box (alpha, x, y), shape (3,).
-        bins: regions per axis, shape (3,).  window: p, history points kept per region.
+        lower, upper: corners of the raw input box, shape (D,).
+        bins: regions per input dimension, shape (D,).  window: p, history points kept per region.
         floor: LP for a non-decreasing error, and the lower clamp.
         normalization, history, min_history: see LearningProgressConfig.
     """
 
-    def __init__(self, lower, upper, bins=(7, 7, 7), window: int = 10, floor: float = 1e-4,
+    def __init__(self, lower, upper, bins, window: int = 10, floor: float = 1e-4,
                  normalization: str = "none", history: str = "every_round", min_history: int = 2):
         self.lower = np.asarray(lower, dtype=float)
         self.upper = np.asarray(upper, dtype=float)
@@ -90,14 +90,14 @@ class LearningProgress:
         self.seen = 0  # inputs received by earlier updates (the training set only grows)
 
     def regions(self, raw: np.ndarray) -> np.ndarray:
-        """N x 3 raw inputs -> N flat region indices (C order over alpha, x, y); edges fall into the last bin."""
-        raw = np.asarray(raw, dtype=float).reshape(-1, INPUT_DIM)
+        """N x D raw inputs -> N flat region indices (C order over the dimensions); edges fall into the last bin."""
+        raw = np.asarray(raw, dtype=float).reshape(-1, len(self.bins))
         scaled = (raw - self.lower) / (self.upper - self.lower) * self.bins
         index = np.clip(np.floor(scaled).astype(int), 0, self.bins - 1)
         return np.ravel_multi_index(index.T, self.bins)
 
     def update(self, raw: np.ndarray, errors: np.ndarray):
-        """Append E^t(r) for every region holding executed inputs (raw: N x 3, errors: N)."""
+        """Append E^t(r) for every region holding executed inputs (raw: N x D, errors: N)."""
         errors = np.asarray(errors, dtype=float).ravel()
         region = self.regions(raw)
         if len(region) != len(errors):
@@ -129,7 +129,7 @@ class LearningProgress:
         return np.where(self.lengths >= self.min_history, lp, 1.0)
 
     def __call__(self, raw: np.ndarray) -> np.ndarray:
-        """LP(x) for N x 3 raw inputs, shape (N,)."""
+        """LP(x) for N x D raw inputs, shape (N,)."""
         return self.region_values()[self.regions(raw)]
 
     def latest_errors(self) -> np.ndarray:
@@ -200,7 +200,7 @@ def select_top_k(strategy: str, k: int, candidates_encoded: np.ndarray, train_en
 class PendingSelection:
     """A selection between its two phases: the candidates drawn, waiting for their sigma.
 
-    candidates: C x 3 raw.  train_raw: N x 3, the data MD is measured to.  rng: the request's Generator, already
+    candidates: C x D raw.  train_raw: N x D, the data MD is measured to.  rng: the request's Generator, already
     advanced by the candidate draw (the ranking breaks ties with it).  lp_updated: this begin made an LP update
     (publish or log a snapshot)."""
 
@@ -229,8 +229,8 @@ class Selector:
 
     def _new_progress(self) -> LearningProgress:
         c = self.config
-        return LearningProgress(self.task_space.lower, self.task_space.upper, c.lp_bins, c.lp_window, c.lp_floor,
-                                c.lp_normalization, c.lp_history, c.lp_min_history)
+        return LearningProgress(self.task_space.lower, self.task_space.upper, c.bins_for(self.task_space.input_dim),
+                                c.lp_window, c.lp_floor, c.lp_normalization, c.lp_history, c.lp_min_history)
 
     def observe(self, round_: int, train_raw: np.ndarray, errors: np.ndarray) -> bool:
         """Take the learner's per-sample errors after `round_`; True when they made a new LP update."""

@@ -5,7 +5,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from musel_ros.settings import setting
-from musel_ros.task import INPUT_DIM
 
 LP_NORMALIZATIONS = ("none", "window_mean")
 LP_HISTORIES = ("every_round", "new_samples")
@@ -29,23 +28,35 @@ class LearningProgressConfig:
       lp_min_history    history points a region needs before its LP is fitted (LP = 1 before).
     MD (Eq. 5: "the minimum distance to the set of training inputs", x = (sin a, cos a, pos_x, pos_y), Sec. 4.1)
     leaves the scale of x open:
-      md_space          unit_box: positions scaled to [0, 1] over the region's bounding box (the model's input);
-                        metres: positions in metres, as the paper writes x.
+      md_space          unit_box: linear inputs scaled to [0, 1] over their bounds (the model's input);
+                        metres: linear inputs in their own units (metres for the push tasks), as the paper writes x.
+    LP regions split the raw input box into lp_bins equal cells per input dimension: the paper's 7 x 7 x 7 over
+    (alpha, pos_x, pos_y) is the default of one value, 7, for every dimension of any task.
     """
 
-    lp_bins: tuple[int, int, int] = setting((7, 7, 7), "LP regions per axis over raw (alpha, pos_x, pos_y)")
+    lp_bins: tuple[int, ...] = setting((7,), "LP regions per input dimension: one count for every dimension, or "
+                                             "one per dimension (paper: 7 x 7 x 7)")
     lp_window: int = setting(10, "p: error-history points per region used for the LP slope")
     lp_floor: float = setting(1e-4, "LP when the error does not decrease (and the lower clamp)")
     lp_normalization: str = setting("none", f"what Eq. 7 is applied to: {' | '.join(LP_NORMALIZATIONS)} "
                                             "(none: raw slope in m/round; window_mean: slope / window mean * p)")
     lp_history: str = setting("every_round", f"when a region's error history grows: {' | '.join(LP_HISTORIES)}")
     lp_min_history: int = setting(2, "history points before a region's LP is fitted (LP = 1 before)")
-    md_space: str = setting("unit_box", f"space MD (Eq. 5) is measured in: {' | '.join(MD_SPACES)} (unit_box: sin a, "
-                                        "cos a and positions scaled to [0, 1]; metres: positions in metres)")
+    md_space: str = setting("unit_box", f"space MD (Eq. 5) is measured in: {' | '.join(MD_SPACES)} (unit_box: sin and "
+                                        "cos of angles, linear inputs scaled to [0, 1]; metres: in their units)")
+
+    def bins_for(self, input_dim: int) -> tuple[int, ...]:
+        """The LP regions per dimension of a task with input_dim inputs; ValueError when lp_bins does not fit."""
+        if len(self.lp_bins) == 1:
+            return self.lp_bins * input_dim
+        if len(self.lp_bins) != input_dim:
+            raise ValueError(f"lp_bins has {len(self.lp_bins)} counts {list(self.lp_bins)}, the task has {input_dim} "
+                             "input dimensions: give one count, or one per dimension")
+        return self.lp_bins
 
     def __post_init__(self):
-        if len(self.lp_bins) != INPUT_DIM or min(self.lp_bins) < 1:
-            raise ValueError(f"lp_bins must be {INPUT_DIM} positive integers, got {self.lp_bins}")
+        if not self.lp_bins or min(self.lp_bins) < 1:
+            raise ValueError(f"lp_bins must be positive integers (one, or one per input dimension), got {self.lp_bins}")
         if self.lp_window < 2:
             raise ValueError(f"lp_window must be at least 2 (a slope needs two points), got {self.lp_window}")
         if not 0 < self.lp_floor <= 1:

@@ -7,16 +7,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from musel_ros.task import TaskSpace
+from musel_ros.world.config import push_task_space
 
-TASK = TaskSpace(alpha_range=(-np.pi / 3, np.pi / 3),
-                 polygon=np.array([[0.45, -0.2], [0.75, -0.2], [0.75, 0.1], [0.6, 0.2], [0.45, 0.2]]))
+TASK = push_task_space((-np.pi / 3, np.pi / 3),
+                       np.array([[0.45, -0.2], [0.75, -0.2], [0.75, 0.1], [0.6, 0.2], [0.45, 0.2]]), note="")
 
 
 def smooth_effect(raw: np.ndarray) -> np.ndarray:
     """A smooth push-like effect [m]: the push direction scaled by a position-dependent factor."""
     alpha, x, y = np.asarray(raw).T
-    b = TASK.bounds
-    u, v = (x - b[0]) / (b[1] - b[0]), (y - b[2]) / (b[3] - b[2])
+    (_, x0, y0), (_, x1, y1) = TASK.lower, TASK.upper
+    u, v = (x - x0) / (x1 - x0), (y - y0) / (y1 - y0)
     return np.column_stack([0.2 * np.cos(alpha) * (0.6 + 0.4 * np.sin(np.pi * u)),
                             0.2 * np.sin(alpha) * (0.6 + 0.4 * np.cos(np.pi * v)) + 0.05 * (u - 0.5)])

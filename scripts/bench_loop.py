@@ -46,8 +46,8 @@ def time_iterations(backend, log: McapWriter, iterations: int) -> dict:
         t.append(time.perf_counter())
         chosen = backend.select(STRATEGY, M_CAND, K, stream_seed(SEED, 1, i))
         t.append(time.perf_counter())
-        pushes = backend.push(chosen.inputs)
-        effects, settled = pushes.effects, pushes.settled
+        outcomes = backend.execute(chosen.inputs)
+        effects, settled = outcomes.effects, outcomes.settled
         t.append(time.perf_counter())
         backend.add(chosen.inputs, effects)
         t.append(time.perf_counter())

@@ -104,7 +104,7 @@ def push_costs() -> dict:
         group = LockstepGroup([RunConfig(task=task)], out=lambda line: None)
         backend = group.backends[0]
         raw = backend.task_space.sample(PUSHES, np.random.default_rng(3))
-        out[task] = timed(lambda i: backend.push(raw[i:i + 1]), PUSHES)
+        out[task] = timed(lambda i: backend.execute(raw[i:i + 1]), PUSHES)
         group.close()
     return out
 

@@ -87,8 +87,11 @@ def summary(contents: reader.LogContents) -> str:
 
 
 def write_csv(rows: list[dict], out: Path) -> None:
+    """One column per scalar of a row (the task's input and effect dimensions by name; the `input` and `effect`
+    lists repeat them and are left out)."""
+    columns = [name for name in (rows[0] if rows else reader.EXPERIENCE_COLUMNS) if name not in ("input", "effect")]
     with open(out, "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(reader.EXPERIENCE_COLUMNS))
+        writer = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore")
         writer.writeheader()
         writer.writerows(rows)
 

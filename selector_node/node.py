@@ -28,7 +28,6 @@ from musel_ros.ros.node_support import (check_limit, declare_limit, declare_sett
 from musel_ros.ros.task_client import TaskDescriptionClient
 from musel_ros.selection import LearningProgressConfig, Selector, learning_progress_record
 from musel_ros.strategies import check_request
-from musel_ros.task import INPUT_DIM
 
 SNAPSHOT_QUEUE = 10
 MAX_CANDIDATES = 100_000
@@ -74,7 +73,12 @@ class SelectorNode(Node):
 
     def _on_task(self, space, description):
         """The select service appears only now, so a client that sees it can rely on the input space."""
-        self.selector = Selector(space, self.config)
+        try:
+            self.selector = Selector(space, self.config)
+        except ValueError as exc:  # e.g. lp_bins for another number of input dimensions
+            self.get_logger().error(f"cannot select for task {description.task}: {exc}")
+            return
+        self.space = space  # the task's, for the sizes of requests
         serve(self, Select, f"~/{names.SELECT}", self.on_select)
         self.get_logger().info(f"task {description.task} (config {description.config_hash}): selecting")
 
@@ -118,7 +122,7 @@ class SelectorNode(Node):
         errors = await self._call(self.errors_client, TrainingErrors.Request(run_id=request.run_id))
         lap("learner_errors")
         pending = selector.begin(request.strategy, request.m_cand, request.k, request.seed, errors.round,
-                                 np.reshape(errors.inputs, (-1, INPUT_DIM)), np.asarray(errors.errors))
+                                 np.reshape(errors.inputs, (-1, self.space.input_dim)), np.asarray(errors.errors))
         if pending.lp_updated:
             self._publish_snapshot()
         lap("lp_update_and_sampling")

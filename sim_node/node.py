@@ -1,4 +1,5 @@
-"""sim_node: serves the pybullet push task over ROS 2 (push, batch push, task description).
+"""sim_node: serves the pybullet push task over ROS 2 (the task's description and execute, which every task's node
+serves: musel_ros.ros.task_server; and push, batch push as the push tasks' conveniences).
 
 The work happens in musel_ros.world.push; this node maps requests to it. A refused request (InvalidInputError is a ValueError) answers
 success=false with the reason and the node keeps serving (musel_ros.ros.node_support.serve).
@@ -12,13 +13,14 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 
 from musel_msgs.msg import PushResult
-from musel_msgs.srv import DescribeTask, Push, PushBatch
+from musel_msgs.srv import Push, PushBatch
 from musel_ros import names
 from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, flat,
                                         refuse_undeclared_parameters, rows, run_node, serve)
-from musel_ros.task import EFFECT_DIM, INPUT_DIM
+from musel_ros.ros.task_server import TaskServer
 from musel_ros.world.config import WorldConfig
 from musel_ros.world.push import PushWorld
+from musel_ros.world.test_grid import PAPER_GRID_SHAPES
 
 MAX_BATCH_ROWS = 1000
 
@@ -36,10 +38,14 @@ class SimNode(Node):
                                             "most pushes one PushBatch call may ask for (each takes ~30 ms)")
         refuse_undeclared_parameters(self)
         self.world = PushWorld(self.config, gui=gui)
-        self.pushes_served = 0  # pushes executed for callers (logged at shutdown: how a batch was spread over sims)
+        self._pushes = 0  # by push and push_batch (the task server counts its own)
         serve(self, Push, f"~/{names.PUSH}", self.on_push)
         serve(self, PushBatch, f"~/{names.PUSH_BATCH}", self.on_push_batch)
-        serve(self, DescribeTask, f"~/{names.DESCRIBE_TASK}", self.on_describe_task)
+        c = self.config
+        second = c.second_sphere_xy if c.has_second_sphere else (np.nan, np.nan)
+        self.task_server = TaskServer(self, self.world, PAPER_GRID_SHAPES[c.task], {
+            "sphere_radius": c.sphere_radius, "push_distance": c.push_distance, "second_sphere_x": second[0],
+            "second_sphere_y": second[1], "arm_mode": c.arm_mode}, self.max_batch_rows)
         self.get_logger().info(f"serving task {self.config.task} ({self.config.arm_mode} arm), "
                                f"config hash {self.config.config_hash()}")
 
@@ -50,7 +56,7 @@ class SimNode(Node):
 
     def on_push(self, request, response):
         outcome = self.world.push(request.alpha, request.pos_x, request.pos_y)
-        self.pushes_served += 1
+        self._pushes += 1
         response.result = PushResult(
             alpha=request.alpha, pos_x=request.pos_x, pos_y=request.pos_y,
             effect_dx=float(outcome.effect[0]), effect_dy=float(outcome.effect[1]),
@@ -60,8 +66,8 @@ class SimNode(Node):
 
     def on_push_batch(self, request, response):
         check_limit(request.rows, self.max_batch_rows, "rows", "max_batch_rows")
-        outcomes = self.world.push_batch(rows(request.inputs, request.rows, INPUT_DIM, "inputs"))
-        self.pushes_served += len(outcomes)
+        outcomes = self.world.push_batch(rows(request.inputs, request.rows, self.world.task_space.input_dim, "inputs"))
+        self._pushes += len(outcomes)
         response.effects = flat([o.effect for o in outcomes])
         response.second_effects = flat([o.second_effect for o in outcomes])
         response.settled = [o.settled for o in outcomes]
@@ -69,18 +75,10 @@ class SimNode(Node):
         capped = response.settled.count(False)
         response.message = f"{capped} pushes hit the settle time cap" if capped else ""
 
-    def on_describe_task(self, request, response):
-        space, config = self.world.task_space, self.config
-        response.task = config.task
-        response.alpha_min, response.alpha_max = space.alpha_range
-        response.region_polygon = flat(space.polygon)
-        response.excluded_disks = flat(space.excluded_disks)
-        response.region_bounds = flat(space.bounds)
-        response.sphere_radius = config.sphere_radius
-        response.push_distance = config.push_distance
-        response.second_sphere_xy = flat(config.second_sphere_xy if config.has_second_sphere
-                                         else (np.nan,) * EFFECT_DIM)
-        response.config_hash = config.config_hash()
+    @property
+    def pushes_served(self) -> int:
+        """Pushes executed for callers (logged at shutdown: how a batch was spread over sims)."""
+        return self._pushes + self.task_server.executed
 
 
 def main(args=None):

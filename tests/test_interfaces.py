@@ -21,12 +21,14 @@ def test_messages_import(name):
     assert msg.get_fields_and_field_types()
 
 
-def test_batch_shapes_match_the_core():
-    from musel_msgs.srv import Predict, PushBatch
-    from musel_ros.task import EFFECT_DIM, INPUT_DIM
+def test_the_push_conveniences_match_the_push_tasks_and_the_generic_services_fix_no_size():
+    from musel_msgs.srv import AddExperiences, Execute, Predict, PushBatch, Select
+    from musel_ros.world.config import WorldConfig
 
-    assert PushBatch.Request.INPUT_DIM == INPUT_DIM == Predict.Request.INPUT_DIM
-    assert PushBatch.Response.EFFECT_DIM == EFFECT_DIM == Predict.Response.EFFECT_DIM
+    space = WorldConfig().task_space()
+    assert (PushBatch.Request.INPUT_DIM, PushBatch.Response.EFFECT_DIM) == (space.input_dim, space.effect_dim)
+    for interface in (AddExperiences.Request, Predict.Request, Predict.Response, Select.Response, Execute.Request):
+        assert not [name for name in dir(interface) if name.endswith("_DIM")], interface
 
 
 def test_messages_serialize_round_trip():

@@ -9,13 +9,14 @@ from rosbags.highlevel import AnyReader
 
 from conftest import REPO, VENV_BIN
 from musel_ros import names
-from musel_ros.records import IterationRecord, PushRecord
+from musel_ros.records import ExecutionRecord, IterationRecord
 from musel_ros.ros.markers import header_at, iteration_markers
 from musel_ros.world.config import WorldConfig
 
 N_ITER, K, M_CAND, SHOWN = 12, 2, 40, 25
 VIRIDIS_TOP, VIRIDIS_BOTTOM = (0.993248, 0.906157, 0.143936), (0.267004, 0.004874, 0.329415)  # matplotlib's table
 MARKER_BYTES_LIMIT = 50 * 1024
+SECOND_SPHERE = ("second_dx", "second_dy")
 
 
 @pytest.fixture(scope="module")
@@ -94,7 +95,7 @@ def test_candidates_lie_in_the_allowed_region_and_point_along_their_push(run):
 def test_the_highest_utility_is_drawn_yellow_and_the_lowest_purple():
     record = IterationRecord(3, "musel", np.array([[0.1, 0.5, 0.0], [-0.2, 0.6, 0.1], [0.3, 0.55, -0.1]]),
                              np.array([2e-3, 5e-7, 4e-5]), np.array([[0.0, 0.5, 0.05]]),
-                             PushRecord(np.array([[0.01, 0.0]]), np.zeros((1, 2)), np.array([True])))
+                             ExecutionRecord(np.array([[0.01, 0.0]]), np.array([True])))
     array = iteration_markers(record, WorldConfig().scene_record(), header_at(0))
     (lines,) = by_ns(array, "candidates")
     colours = [(c.r, c.g, c.b) for c in lines.colors[0::2]]
@@ -107,7 +108,7 @@ def test_the_scene_has_the_table_five_walls_and_the_allowed_region(run):
     ((_, _, scene),) = run[names.SCENE_TOPIC]
     assert len(by_ns(scene, "scene/table")) == 1 and len(by_ns(scene, "scene/walls")) == 5
     (outline,) = by_ns(scene, "scene/allowed_region")
-    polygon = WorldConfig(task="two_sphere").task_space().polygon
+    polygon = WorldConfig(task="two_sphere").task_space().region.polygon
     assert np.allclose(xy(outline.points), np.vstack([polygon, polygon[:1]]))
     (disk,) = by_ns(scene, "scene/keep_out")
     assert math.isclose(disk.pose.position.x, 0.66) and math.isclose(disk.pose.position.y, -0.06)
@@ -130,7 +131,7 @@ def test_marker_messages_stay_small(run):
     config = WorldConfig(task="two_sphere")
     candidates = config.task_space().sample(500, np.random.default_rng(0))
     record = IterationRecord(1, "musel", candidates, np.arange(500.0), candidates[:1],
-                             PushRecord(np.zeros((1, 2)), np.zeros((1, 2)), np.array([True])))
+                             ExecutionRecord(np.zeros((1, 2)), np.array([True]), SECOND_SPHERE, np.zeros((1, 2))))
     assert len(serialize_message(iteration_markers(record, config.scene_record(), header_at(0)))) <= MARKER_BYTES_LIMIT
 
 

@@ -108,12 +108,26 @@ def test_experiences_table(written):
     path, messages = written
     rows = reader.experiences_table(read_log(path))
     assert len(rows) == 12
-    assert all(tuple(row) == reader.EXPERIENCE_COLUMNS for row in rows)
+    assert all(tuple(row) == (*reader.EXPERIENCE_COLUMNS, "input", "effect") for row in rows)  # a log without a task
+    # description is a push task's
     expected = reader.experience_row(_experience(5))
     assert rows[5] == expected
     assert (expected["alpha"], expected["pos_y"], expected["enc1"], expected["effect_dx"]) == (
         pytest.approx(0.5), 5.25, math.cos(5), pytest.approx(0.05))
     assert rows[5]["settled"] is True and rows[3]["settled"] is False and rows[5]["strategy"] == "musel"
+    assert rows[5]["input"] == [rows[5]["alpha"], rows[5]["pos_x"], rows[5]["pos_y"]]
+
+
+def test_rows_name_the_dimensions_of_the_recorded_task(tmp_path):
+    from musel_msgs.msg import Experience
+
+    space = {"inputs": [{"name": "q1"}, {"name": "q2"}], "effects": [{"name": "x"}, {"name": "y"}, {"name": "phi"}]}
+    with ExperienceLog(tmp_path / "arm.mcap", {"task_space": space}) as log:
+        log.write(EXPERIENCE_TOPIC, Experience(iteration=1, strategy="md", input_raw=[0.1, 0.2],
+                                               input_encoded=[0.0, 1.0, 0.5, 0.5], effect=[1.0, 2.0, 3.0]))
+    (row,) = reader.experiences_table(read_log(tmp_path / "arm.mcap"))
+    assert (row["q1"], row["q2"], row["effect_x"], row["effect_phi"], row["enc3"]) == (0.1, 0.2, 1.0, 3.0, 0.5)
+    assert "alpha" not in row and row["effect"] == [1.0, 2.0, 3.0]
 
 
 def test_readable_by_mcap_reader(written):
@@ -360,7 +374,7 @@ def test_inspect_complete_and_csv(written, tmp_path):
         rows = list(csv.DictReader(f))
     assert len(rows) == 12 and tuple(rows[0]) == reader.EXPERIENCE_COLUMNS
     expected = reader.experience_row(_experience(4))
-    assert {k: v for k, v in rows[4].items()} == {k: str(v) for k, v in expected.items()}
+    assert rows[4] == {k: str(v) for k, v in expected.items() if k not in ("input", "effect")}
 
 
 def test_inspect_truncated(written, tmp_path):

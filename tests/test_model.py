@@ -11,7 +11,6 @@ from musel_ros.model.effect_model import EffectModel, Prediction, RoundResult
 from musel_ros.model.group import ModelGroup
 from musel_ros.model.optim import FlatAdam
 from musel_ros.synthetic import TASK, smooth_effect
-from musel_ros.task import EFFECT_DIM
 
 torch.set_num_threads(1)
 
@@ -234,7 +233,7 @@ def test_a_cholesky_failing_in_one_model_of_a_group_leaves_the_others_as_if_alon
     expected = [m.train_round() for m in alone]
     grouped = models()
     group = ModelGroup(grouped)
-    outputs = EFFECT_DIM  # K_zz batch elements per model: one per output GP
+    outputs = TASK.effect_dim  # K_zz batch elements per model: one per output GP
     _failing_cholesky(monkeypatch, lambda call, element: call <= 2 and element // outputs == 1)
     results = group.train_round()
     assert results[1].incident == "step 1/2: K_zz not positive definite; succeeded with jitter 1.0e-02"

@@ -197,11 +197,22 @@ def test_bad_selection_requests_are_refused(request_args, words):
         check_request(*request_args)
 
 
-@pytest.mark.parametrize("kwargs, words", [(dict(lp_window=1), "lp_window"), (dict(lp_bins=(7, 7)), "lp_bins"),
-                                           (dict(lp_floor=0.0), "lp_floor")])
+@pytest.mark.parametrize("kwargs, words", [(dict(lp_window=1), "lp_window"), (dict(lp_bins=(7, 0)), "lp_bins"),
+                                           (dict(lp_bins=()), "lp_bins"), (dict(lp_floor=0.0), "lp_floor")])
 def test_bad_lp_settings_are_refused(kwargs, words):
     with pytest.raises(ValueError, match=words):
         LearningProgressConfig(**kwargs)
+
+
+def test_lp_bins_are_one_count_for_every_dimension_or_one_per_dimension():
+    from musel_ros.selection import Selector
+    from musel_ros.world.config import WorldConfig
+
+    space = WorldConfig().task_space()
+    assert Selector(space).progress.n_regions == 7 ** 3  # the paper's 7 x 7 x 7 from the default of one count
+    assert tuple(Selector(space, LearningProgressConfig(lp_bins=(3, 4, 5))).progress.bins) == (3, 4, 5)
+    with pytest.raises(ValueError, match="3 input dimensions"):
+        Selector(space, LearningProgressConfig(lp_bins=(7, 7)))
 
 
 def test_selector_updates_lp_once_per_new_round_and_starts_over_after_a_reset():

@@ -6,13 +6,14 @@ import subprocess
 import numpy as np
 import pytest
 
-from musel_msgs.srv import DescribeTask, Push, PushBatch
+from musel_msgs.srv import DescribeTask, Execute, Push, PushBatch
 from musel_ros.world.config import WorldConfig
 from musel_ros.world.push import PushWorld
 from rosutil import Graph
 from conftest import VENV_BIN
 
-PUSH, BATCH, DESCRIBE = "/musel/sim/push", "/musel/sim/push_batch", "/musel/sim/describe_task"
+PUSH, BATCH, DESCRIBE, EXECUTE = ("/musel/sim/push", "/musel/sim/push_batch", "/musel/sim/describe_task",
+                                  "/musel/sim/execute")
 
 
 @pytest.fixture
@@ -26,12 +27,19 @@ def graph(ros_context):
 
 def test_describe_task_matches_the_core_task_space(graph):
     response = graph.call(DescribeTask, DESCRIBE, DescribeTask.Request())
-    space = WorldConfig(task="two_sphere").task_space()
-    assert response.success and response.task == "two_sphere"
-    assert np.allclose(np.reshape(response.region_polygon, (-1, 2)), space.polygon)
-    assert np.allclose(np.reshape(response.excluded_disks, (-1, 3)), space.excluded_disks)
-    assert (response.alpha_min, response.alpha_max) == space.alpha_range
-    assert response.config_hash == WorldConfig(task="two_sphere").config_hash()
+    description, space = response.description, WorldConfig(task="two_sphere").task_space()
+    assert response.success and description.task == "two_sphere"
+    assert [(d.name, d.unit, d.kind) for d in description.inputs] == [
+        ("alpha", "rad", "angle"), ("pos_x", "m", "linear"), ("pos_y", "m", "linear")]
+    assert [(d.name, d.unit) for d in description.effects] == [("dx", "m"), ("dy", "m")]
+    assert list(description.region_dims) == ["pos_x", "pos_y"]
+    assert np.array_equal(np.reshape(description.region_polygon, (-1, 2)), space.region.polygon)
+    assert np.array_equal(np.reshape(description.excluded_disks, (-1, 3)), space.region.excluded_disks)
+    assert (description.inputs[0].lower, description.inputs[0].upper) == WorldConfig().alpha_range
+    assert description.config_hash == WorldConfig(task="two_sphere").config_hash()
+    assert list(description.test_grid) == [20, 25, 25]  # the paper's two-sphere grid
+    metadata = dict(zip(description.metadata_keys, description.metadata_values))
+    assert float(metadata["sphere_radius"]) == WorldConfig().sphere_radius
 
 
 def test_push_over_dds_equals_the_direct_push(graph):
@@ -44,6 +52,18 @@ def test_push_over_dds_equals_the_direct_push(graph):
     batch = graph.call(PushBatch, BATCH, PushBatch.Request(rows=2, inputs=x.ravel().tolist()))
     assert batch.success and np.array_equal(np.reshape(batch.effects, (2, 2)), [o.effect for o in direct])
     assert list(batch.settled) == [o.settled for o in direct]
+    executed = graph.call(Execute, EXECUTE, Execute.Request(rows=2, inputs=x.ravel().tolist()))
+    assert executed.success and list(executed.valid) == [True, True]
+    assert np.array_equal(np.reshape(executed.effects, (2, 2)), [o.effect for o in direct])
+    assert list(executed.extra_names) == ["second_dx", "second_dy"]
+    assert np.array_equal(np.reshape(executed.extras, (2, 2)), [o.second_effect for o in direct])
+
+
+def test_execute_refuses_a_batch_with_a_bad_row_and_says_which_rows_are_valid(graph):
+    rows = [0.0, 0.5, 0.1, 0.0, 0.66, -0.06, 0.3, 0.5, -0.1]  # the middle one overlaps the second sphere
+    response = graph.call(Execute, EXECUTE, Execute.Request(rows=3, inputs=rows))
+    assert not response.success and "row 1" in response.message and "second sphere" in response.message
+    assert list(response.valid) == [True, False, True] and not len(response.effects)
 
 
 @pytest.mark.parametrize("request_fields, words", [
@@ -78,7 +98,7 @@ def test_sim_node_process_serves_and_stops_cleanly_on_sigint(ros_context):
     graph = Graph(ros_context)
     try:
         response = graph.call(DescribeTask, DESCRIBE, DescribeTask.Request(), timeout=30.0)
-        assert response.success and response.task == "one_sphere"
+        assert response.success and response.description.task == "one_sphere"
     finally:
         graph.close()
         process.send_signal(signal.SIGINT)

@@ -26,8 +26,7 @@ def dataset(rows):
 
 def test_sim_names_and_their_services():
     assert [names.sim_node(i) for i in range(3)] == ["sim", "sim_1", "sim_2"]
-    assert names.services_of_node("sim_2") == ("/musel/sim_2/push", "/musel/sim_2/push_batch",
-                                                "/musel/sim_2/describe_task")
+    assert names.services_of_node("sim_2") == ("/musel/sim_2/describe_task", "/musel/sim_2/execute")
     assert names.services_of_node("sim") == names.SERVICES_OF_NODE["sim"]
     for wrong in ("sim_0", "sim_x", "simulator", "planner"):
         with pytest.raises(ValueError, match="no graph node"):
@@ -92,7 +91,7 @@ def test_two_sims_in_one_process_push_what_one_world_pushes(ros_context, tmp_pat
                          if type(r).__name__ == "ExperienceRecord"])
 
     def second_sphere(records):
-        return np.concatenate([r.pushes.second_effects for r in records if type(r).__name__ == "IterationRecord"])
+        return np.concatenate([r.outcomes.extras for r in records if type(r).__name__ == "IterationRecord"])
 
     assert len(experiences(graph_records)) == 1 + config.n_iter * config.k
     assert np.array_equal(experiences(graph_records), experiences(alone_records), equal_nan=True)

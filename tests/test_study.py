@@ -157,7 +157,7 @@ def test_figures_and_their_csvs(tiny_study):
     runs = [r for r in aggregate.discover_runs(study_dir)[0] if r.strategy == "musel"]
     xy = np.concatenate([analysis.selected_positions(r)[1] for r in runs])
     assert len(xy) == 2 * 6  # iterations >= 1 only: the m_init random experience is left out
-    bounds = WorldConfig().task_space().bounds
+    bounds = WorldConfig().task_space().region.bounds
     cell = [r for r in histogram if r["strategy"] == "musel" and float(r["x_low"]) <= xy[0, 0] < float(r["x_high"])
             and float(r["y_low"]) <= xy[0, 1] < float(r["y_high"])]
     assert len(cell) == 1 and float(cell[0]["fraction"]) >= 1 / 12
@@ -175,15 +175,15 @@ def test_figures_and_their_csvs(tiny_study):
 
 def test_boundary_distance_of_known_points():
     space = WorldConfig().task_space()
-    x0, x1, y0, y1 = space.bounds
-    diagonal = space.polygon[2:4].mean(axis=0)  # middle of the edge along the diagonal wall
+    x0, x1, y0, y1 = space.region.bounds
+    diagonal = space.region.polygon[2:4].mean(axis=0)  # middle of the edge along the diagonal wall
     inward = np.array([-1.0, -1.0]) / math.sqrt(2)
     points = np.array([[x0, 0.0], [x0 + 0.05, 0.0], [0.5 * (x0 + x1), y0 + 0.01], [x0 + 0.03, y0 + 0.05],
                        diagonal, diagonal + 0.04 * inward, [x0 - 0.02, 0.0]])
     distance = analysis.boundary_distance(space, points)
     assert distance == pytest.approx([0.0, 0.05, 0.01, 0.03, 0.0, 0.04, 0.02])
     two = WorldConfig(task="two_sphere").task_space()
-    cx, cy, radius = two.excluded_disks[0]
+    cx, cy, radius = two.region.excluded_disks[0]
     assert analysis.boundary_distance(two, [[cx + radius + 0.02, cy]])[0] == pytest.approx(0.02)
     assert 0.5 < analysis.band_fraction(space, 0.06, samples=20_000) < 0.8
     assert analysis.boundary_checkpoints(3000) == [500, 1000, 1500, 2000, 2500, 3000]

@@ -1,9 +1,9 @@
 # One executed experience of the active-learning loop, as logged and published.
 uint32 iteration               # loop iteration (0 for the m_init random ones)
 string strategy                # selection strategy that chose the input
-float64[3] input_raw           # (alpha [rad], pos_x [m], pos_y [m])
-float64[4] input_encoded       # (sin alpha, cos alpha, x and y scaled to the unit box): what the model sees
-float64[2] effect              # (dx, dy) [m]
+float64[] input_raw            # the task's input dimensions (push tasks: alpha [rad], pos_x [m], pos_y [m])
+float64[] input_encoded        # what the model sees (push tasks: sin alpha, cos alpha, x and y on the unit box)
+float64[] effect               # the task's effect dimensions (push tasks: dx, dy [m])
 float64 sigma                  # total predictive std at the pick [m]
 float64 min_distance           # MD: distance to the nearest training input (encoded space)
 float64 learning_progress      # LP of the pick's region, in [1e-4, 1]

@@ -184,20 +184,32 @@ def read_log(path: str | os.PathLike, topics: Iterable[str] | None = None) -> Lo
     return contents
 
 
-EXPERIENCE_COLUMNS = (
+LEGACY_INPUTS, LEGACY_EFFECTS = ("alpha", "pos_x", "pos_y"), ("dx", "dy")  # logs made before the task description
+EXPERIENCE_COLUMNS = (  # of the push tasks; another task's rows name its own input and effect dimensions
     "iteration", "strategy", "alpha", "pos_x", "pos_y", "enc0", "enc1", "enc2", "enc3", "effect_dx", "effect_dy",
     "sigma", "min_distance", "learning_progress", "utility", "settled", "train_time", "select_time",
     "push_time",
 )
 
 
-def experience_row(msg: Any) -> dict[str, Any]:
-    """One Experience message (decoded or rclpy) as a flat dict with `EXPERIENCE_COLUMNS`."""
-    raw, enc, effect = list(msg.input_raw), list(msg.input_encoded), list(msg.effect)
-    row = {"iteration": int(msg.iteration), "strategy": str(msg.strategy),
-           "alpha": float(raw[0]), "pos_x": float(raw[1]), "pos_y": float(raw[2])}
-    row.update({f"enc{i}": float(enc[i]) for i in range(4)})
-    row.update({"effect_dx": float(effect[0]), "effect_dy": float(effect[1])})
+def dimension_names(config: Mapping[str, Any]) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """(input names, effect names) of a run from its recorded task_space, or the push tasks' for older logs."""
+    space = config.get("task_space") if isinstance(config, Mapping) else None
+    if not space:
+        return LEGACY_INPUTS, LEGACY_EFFECTS
+    return tuple(d["name"] for d in space["inputs"]), tuple(d["name"] for d in space["effects"])
+
+
+def experience_row(msg: Any, inputs: tuple[str, ...] = LEGACY_INPUTS,
+                   effects: tuple[str, ...] = LEGACY_EFFECTS) -> dict[str, Any]:
+    """One Experience message (decoded or rclpy) as a flat dict: iteration, strategy, each input by name, enc<i>,
+    effect_<name> for each effect, the factors, settled, the times, and `input` / `effect` as lists."""
+    raw, enc, effect = [float(v) for v in msg.input_raw], [float(v) for v in msg.input_encoded], [
+        float(v) for v in msg.effect]
+    row = {"iteration": int(msg.iteration), "strategy": str(msg.strategy)}
+    row.update(zip(inputs, raw))
+    row.update({f"enc{i}": v for i, v in enumerate(enc)})
+    row.update({f"effect_{name}": v for name, v in zip(effects, effect)})
     for name in ("sigma", "min_distance", "learning_progress"):
         row[name] = float(getattr(msg, name))
     # Logs of older versions name the strategy's score model_uncertainty.
@@ -205,9 +217,11 @@ def experience_row(msg: Any) -> dict[str, Any]:
     row["settled"] = bool(msg.settled)
     for name in ("train_time", "select_time", "push_time"):
         row[name] = float(getattr(msg, name))
+    row["input"], row["effect"] = raw, effect
     return row
 
 
 def experiences_table(contents: LogContents, topic: str = EXPERIENCE_TOPIC) -> list[dict[str, Any]]:
-    """The Experience messages of a log as rows (dicts with `EXPERIENCE_COLUMNS`), in file order."""
-    return [experience_row(msg) for msg in contents.on(topic)]
+    """The Experience messages of a log as rows (experience_row, named by the run's task), in file order."""
+    inputs, effects = dimension_names(contents.config)
+    return [experience_row(msg, inputs, effects) for msg in contents.on(topic)]

@@ -15,17 +15,19 @@ from musel_ros.model.checkpoints import MAGIC
 from musel_ros.model.config import ModelConfig
 from musel_ros.model.gp import DTYPE, EffectGP, build_feature_extractor, build_likelihood
 from musel_ros.model.group import ModelGroup, RoundResult  # noqa: F401 (RoundResult: part of this API)
-from musel_ros.task import EFFECT_DIM, ENCODED_DIM, INPUT_DIM, TaskSpace, as_rows
+from musel_ros.task import TaskSpace, as_rows
+from musel_ros.world.config import push_task_space
 
 _GLOBAL_TORCH_RNG = threading.Lock()  # held while a model seeds and draws from torch's one global RNG
 INITIAL_CAPACITY = 256                # training-set rows preallocated; doubled when full
-CHECKPOINT_FORMAT = 2  # 2: the file starts with musel_ros.model.checkpoints.MAGIC
+CHECKPOINT_FORMAT = 3  # 2: the file starts with musel_ros.model.checkpoints.MAGIC; 3: any task's TaskSpace
+PUSH_TASK_FORMAT = 2   # its task_space is the push tasks' (alpha range, polygon, disks): still loaded
 
 
 @dataclass(frozen=True)
 class Prediction:
-    """Predictive mean and total std (latent + noise) per effect output [m], N x 2 each, and the paper's
-    sigma(x) = sqrt(var_dx + var_dy) [m], N."""
+    """Predictive mean and total std (latent + noise) per effect output, N x (effect outputs) each, and the
+    paper's sigma(x) = sqrt of the summed variances of the outputs (push tasks: sqrt(var_dx + var_dy) [m]), N."""
 
     mean: np.ndarray
     std: np.ndarray
@@ -40,11 +42,11 @@ class _TrainingSet:
         self._task_space = task_space
         self._effect_scale = effect_scale
         self.size = 0
-        self.raw = np.empty((INITIAL_CAPACITY, INPUT_DIM))
-        self.effects = np.empty((INITIAL_CAPACITY, EFFECT_DIM))
+        self.raw = np.empty((INITIAL_CAPACITY, task_space.input_dim))
+        self.effects = np.empty((INITIAL_CAPACITY, task_space.effect_dim))
         self.counts = np.zeros(INITIAL_CAPACITY, dtype=np.int64)
-        self.model_inputs = torch.empty(INITIAL_CAPACITY, ENCODED_DIM, dtype=DTYPE)
-        self.model_targets = torch.empty(INITIAL_CAPACITY, EFFECT_DIM, dtype=DTYPE)
+        self.model_inputs = torch.empty(INITIAL_CAPACITY, task_space.encoded_dim, dtype=DTYPE)
+        self.model_targets = torch.empty(INITIAL_CAPACITY, task_space.effect_dim, dtype=DTYPE)
 
     def append(self, raw: np.ndarray, effects: np.ndarray, counts: np.ndarray | None = None) -> None:
         new = len(raw)
@@ -71,9 +73,10 @@ class _TrainingSet:
 
 
 class EffectModel:
-    """SVDKL model of push effects (paper Sec. 3.2, 4.1) with prioritized training and numerically guarded steps.
+    """SVDKL model of a task's effects (paper Sec. 3.2, 4.1) with prioritized training and numerically guarded steps.
 
-    Callers pass raw inputs (alpha [rad], pos_x [m], pos_y [m]); the model encodes them with its TaskSpace.
+    Callers pass raw input rows and effect rows as the TaskSpace describes them; the model encodes the inputs with
+    it (sizes: the task's input, encoded and effect dimensions).
 
     Determinism: the MLP's initial weights come from a private torch RNG scope (torch.random.fork_rng +
     manual_seed(config.seed), so the global torch RNG is left alone; a lock keeps two threads, e.g. the runs of a
@@ -89,15 +92,16 @@ class EffectModel:
         self._rng = np.random.default_rng(config.seed)
         with _GLOBAL_TORCH_RNG, torch.random.fork_rng(devices=[]):
             torch.manual_seed(config.seed)
-            self._features = build_feature_extractor(config.hidden_sizes).to(DTYPE)
+            self._features = build_feature_extractor(task_space.encoded_dim, config.hidden_sizes).to(DTYPE)
         # Inducing points start as the features of inputs spread over the whole input space, so that they cover the
         # region candidates come from before there are M samples (the paper starts from one sample).
         with torch.no_grad():
             spread = torch.from_numpy(task_space.encode(task_space.sample(config.n_inducing, self._rng))).to(DTYPE)
-            initial_inducing = self._features(spread).expand(EFFECT_DIM, -1, -1).contiguous()
+            initial_inducing = self._features(spread).expand(task_space.effect_dim, -1, -1).contiguous()
         self._gp = EffectGP(initial_inducing).to(DTYPE)
-        self._likelihood = build_likelihood().to(DTYPE)
-        self._likelihood.task_noises = torch.full((EFFECT_DIM,), (config.initial_noise_std / config.effect_scale) ** 2)
+        self._likelihood = build_likelihood(task_space.effect_dim).to(DTYPE)
+        self._likelihood.task_noises = torch.full((task_space.effect_dim,),
+                                                  (config.initial_noise_std / config.effect_scale) ** 2)
         self._data = _TrainingSet(task_space, config.effect_scale)
         self._mean_initialised = False
         self.group: ModelGroup | None = None
@@ -114,12 +118,12 @@ class EffectModel:
 
     @property
     def inputs(self) -> np.ndarray:
-        """N x 3 raw training inputs, insertion order (a copy)."""
+        """N raw training input rows, insertion order (a copy)."""
         return self._data.raw[:self.n_samples].copy()
 
     @property
     def effects(self) -> np.ndarray:
-        """N x 2 training effects [m], insertion order (a copy)."""
+        """N training effect rows, insertion order (a copy)."""
         return self._data.effects[:self.n_samples].copy()
 
     @property
@@ -128,12 +132,13 @@ class EffectModel:
         return self._data.counts[:self.n_samples].copy()
 
     def add(self, raw, effects) -> None:
-        """Append experiences: raw N x 3 (alpha, pos_x, pos_y) and effects N x 2 (dx, dy) [m]; one row may be 1-d.
+        """Append experiences: N raw input rows and N effect rows of the task; one row may be 1-d.
 
         Only shape and finiteness are checked: the model does not restrict where it is trained or queried.
         """
-        raw = as_rows(raw, INPUT_DIM, "inputs", "(alpha, pos_x, pos_y)")
-        effects = as_rows(effects, EFFECT_DIM, "effects", "(dx, dy)")
+        space = self.task_space
+        raw = as_rows(raw, space.input_dim, "inputs", space.columns)
+        effects = as_rows(effects, space.effect_dim, "effects", "(" + ", ".join(space.effect_names) + ")")
         if len(raw) != len(effects):
             raise ValueError(f"got {len(raw)} input rows but {len(effects)} effect rows; they must pair up")
         self._data.append(raw, effects)
@@ -166,7 +171,7 @@ class EffectModel:
 
     @property
     def n_outputs(self) -> int:
-        return EFFECT_DIM
+        return self.task_space.effect_dim
 
     def plan_round(self) -> tuple[np.ndarray, torch.Tensor, torch.Tensor]:
         """This model's part of a round before its steps: (chosen sample indices, their model inputs C x 4 and
@@ -211,7 +216,7 @@ class EffectModel:
 
     def encoded(self, raw) -> torch.Tensor:
         """Raw inputs N x 3 (checked) as model inputs."""
-        raw = as_rows(raw, INPUT_DIM, "inputs", "(alpha, pos_x, pos_y)")
+        raw = as_rows(raw, self.task_space.input_dim, "inputs", self.task_space.columns)
         return torch.from_numpy(self.task_space.encode(raw)).to(DTYPE)
 
     def training_inputs(self) -> torch.Tensor:
@@ -246,9 +251,7 @@ class EffectModel:
         torch.save({
             "format": CHECKPOINT_FORMAT,
             "config": dataclasses.asdict(self.config),
-            "task_space": {"alpha_range": list(self.task_space.alpha_range),
-                           "polygon": torch.from_numpy(self.task_space.polygon.copy()),
-                           "excluded_disks": torch.from_numpy(self.task_space.excluded_disks.copy())},
+            "task_space": self.task_space.description(),
             "features": self._features.state_dict(),
             "gp": self._gp.state_dict(),
             "likelihood": self._likelihood.state_dict(),
@@ -274,11 +277,14 @@ class EffectModel:
             state = torch.load(io.BytesIO(data[len(MAGIC):]), weights_only=True)
         except Exception as exc:  # noqa: BLE001: torch's unpickler raises many types on a damaged file
             raise ValueError(f"{path}: a damaged checkpoint ({type(exc).__name__}: {exc})") from None
-        if not isinstance(state, dict) or state.get("format") != CHECKPOINT_FORMAT:
+        if not isinstance(state, dict) or state.get("format") not in (CHECKPOINT_FORMAT, PUSH_TASK_FORMAT):
             raise ValueError(f"{path}: not an EffectModel checkpoint of format {CHECKPOINT_FORMAT}")
         space = state["task_space"]
-        task_space = TaskSpace(alpha_range=tuple(space["alpha_range"]), polygon=space["polygon"].numpy(),
-                               excluded_disks=space["excluded_disks"].numpy())
+        if state["format"] == PUSH_TASK_FORMAT:
+            task_space = push_task_space(tuple(space["alpha_range"]), space["polygon"].numpy(),
+                                         space["excluded_disks"].numpy())
+        else:
+            task_space = TaskSpace.from_description(space)
         model = cls(task_space, ModelConfig(**state["config"]))
         model._features.load_state_dict(state["features"])  # copies into the views of the flat parameter
         model._gp.load_state_dict(state["gp"])

@@ -6,14 +6,14 @@ import gpytorch
 import torch
 
 from musel_ros.model.config import NOISE_FLOOR
-from musel_ros.task import EFFECT_DIM, ENCODED_DIM
 
 DTYPE = torch.float32                 # parameters and activations (gpytorch's default)
 
 
-def build_feature_extractor(hidden_sizes: tuple[int, ...]) -> torch.nn.Sequential:
-    """MLP from the 4-d encoded input to the feature space, ReLU after every layer but the last (Sec. 4.1)."""
-    widths = (ENCODED_DIM, *hidden_sizes)
+def build_feature_extractor(encoded_dim: int, hidden_sizes: tuple[int, ...]) -> torch.nn.Sequential:
+    """MLP from the encoded input (4-d for the push tasks) to the feature space, ReLU after every layer but the
+    last (Sec. 4.1)."""
+    widths = (encoded_dim, *hidden_sizes)
     layers: list[torch.nn.Module] = []
     for i, (n_in, n_out) in enumerate(zip(widths[:-1], widths[1:])):
         layers.append(torch.nn.Linear(n_in, n_out))
@@ -23,7 +23,7 @@ def build_feature_extractor(hidden_sizes: tuple[int, ...]) -> torch.nn.Sequentia
 
 
 class EffectGP(gpytorch.models.ApproximateGP):
-    """One independent SVGP per effect output on the MLP features, as a batch of EFFECT_DIM GPs.
+    """One independent SVGP per effect output on the MLP features, as a batch of one GP per output.
 
     Whitened variational inducing values u ~ N(m, L_S L_S^T) per output (CholeskyVariationalDistribution), inducing
     locations learned, constant prior mean, ScaleKernel(RBF) with its own lengthscale and outputscale per output.
@@ -31,13 +31,15 @@ class EffectGP(gpytorch.models.ApproximateGP):
     """
 
     def __init__(self, inducing_points: torch.Tensor):
-        batch = torch.Size([EFFECT_DIM])
+        """inducing_points: (effect outputs) x M x D initial inducing locations in feature space."""
+        effect_dim = inducing_points.shape[0]
+        batch = torch.Size([effect_dim])
         n_inducing = inducing_points.shape[-2]
         variational_distribution = gpytorch.variational.CholeskyVariationalDistribution(n_inducing, batch_shape=batch)
         strategy = gpytorch.variational.IndependentMultitaskVariationalStrategy(
             gpytorch.variational.VariationalStrategy(
                 self, inducing_points, variational_distribution, learn_inducing_locations=True),
-            num_tasks=EFFECT_DIM)
+            num_tasks=effect_dim)
         super().__init__(strategy)
         self.mean_module = gpytorch.means.ConstantMean(batch_shape=batch)
         self.covar_module = gpytorch.kernels.ScaleKernel(
@@ -46,7 +48,7 @@ class EffectGP(gpytorch.models.ApproximateGP):
         # Start from the whitened prior q(u) = N(0, I) exactly (gpytorch would add random noise to m on first use).
         with torch.no_grad():
             variational_distribution.variational_mean.zero_()
-            variational_distribution.chol_variational_covar.copy_(torch.eye(n_inducing).expand(EFFECT_DIM, -1, -1))
+            variational_distribution.chol_variational_covar.copy_(torch.eye(n_inducing).expand(effect_dim, -1, -1))
         self.variational_strategy.base_variational_strategy.variational_params_initialized.fill_(1)
 
     def forward(self, features: torch.Tensor) -> gpytorch.distributions.MultivariateNormal:
@@ -54,7 +56,7 @@ class EffectGP(gpytorch.models.ApproximateGP):
 
     @property
     def inducing_points(self) -> torch.Tensor:
-        """EFFECT_DIM x M x D inducing locations in feature space."""
+        """(effect outputs) x M x D inducing locations in feature space."""
         return self.variational_strategy.base_variational_strategy.inducing_points
 
     @property
@@ -63,8 +65,8 @@ class EffectGP(gpytorch.models.ApproximateGP):
         return self.variational_strategy.base_variational_strategy._variational_distribution
 
 
-def build_likelihood() -> gpytorch.likelihoods.MultitaskGaussianLikelihood:
+def build_likelihood(effect_dim: int) -> gpytorch.likelihoods.MultitaskGaussianLikelihood:
     """Independent Gaussian noise per effect output (rank 0, no shared global term), softplus above NOISE_FLOOR."""
     return gpytorch.likelihoods.MultitaskGaussianLikelihood(
-        num_tasks=EFFECT_DIM, rank=0, has_global_noise=False,
+        num_tasks=effect_dim, rank=0, has_global_noise=False,
         noise_constraint=gpytorch.constraints.GreaterThan(NOISE_FLOOR))

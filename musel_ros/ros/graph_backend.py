@@ -22,15 +22,14 @@ from rclpy.qos import DurabilityPolicy, QoSProfile
 from visualization_msgs.msg import MarkerArray
 
 from musel_msgs.msg import Evaluation, Experience, LearningProgressSnapshot
-from musel_msgs.srv import AddExperiences, DescribeTask, Lease, Predict, PushBatch, Reset, Select, Train
+from musel_msgs.srv import AddExperiences, DescribeTask, Execute, Lease, Predict, Reset, Select, Train
 from musel_ros import names
-from musel_ros.records import PushRecord, SelectionRecord, TrainingRecord
+from musel_ros.records import ExecutionRecord, SelectionRecord, TrainingRecord
 from musel_ros.ros.convert import from_snapshot_message, from_training_status
 from musel_ros.ros.node_support import flat, wait_for_future
 from musel_ros.ros.task_client import task_space_from_description
 from musel_ros.run.backend import ServiceError
 from musel_ros.run.writer import LATCHED
-from musel_ros.task import EFFECT_DIM, INPUT_DIM
 
 SERVICES = {
     "add_experiences": (AddExperiences, names.ADD_EXPERIENCES_SERVICE),
@@ -62,12 +61,12 @@ class GraphBackend:
         self.node, self.executor, self.call_timeout = node, executor, call_timeout
         self.clients = {key: node.create_client(srv, name) for key, (srv, name) in SERVICES.items()}
         self.sim_names = [names.sim_node(i) for i in range(sims)]
-        self.sim_clients = [node.create_client(PushBatch, names.sim_services(i)[1]) for i in range(sims)]
-        describe = [node.create_client(DescribeTask, names.sim_services(i)[2]) for i in range(sims)]
+        self.sim_clients = [node.create_client(Execute, names.task_node_services(i)[1]) for i in range(sims)]
+        describe = [node.create_client(DescribeTask, names.task_node_services(i)[0]) for i in range(sims)]
         self.clients.update({f"describe_{name}": client for name, client in zip(self.sim_names, describe)})
         self.rotation = list(range(sims))  # the sims that take pushes; a failed one leaves until the next rebuild
         self.wait_until_ready(wait_timeout, every_sim=True)
-        descriptions = [self._call(f"describe_{name}", DescribeTask.Request()) for name in self.sim_names]
+        descriptions = [self._call(f"describe_{name}", DescribeTask.Request()).description for name in self.sim_names]
         for name, other in zip(self.sim_names[1:], descriptions[1:]):
             if other.config_hash != descriptions[0].config_hash:
                 raise ServiceError(f"{names.node_path(name)} runs world {other.config_hash}, "
@@ -126,8 +125,8 @@ class GraphBackend:
         that are there once one is (the others rejoin at the next rebuild)."""
         deadline = time.monotonic() + timeout
         clients = {**{SERVICES[key][1]: client for key, client in self.clients.items() if key in SERVICES},
-                   **{names.sim_services(i)[1]: client for i, client in enumerate(self.sim_clients)}}
-        sims = {names.sim_services(i)[1] for i in range(len(self.sim_clients))}
+                   **{client.srv_name: client for client in self.sim_clients}}
+        sims = {client.srv_name for client in self.sim_clients}
         while True:
             self.executor.spin_once(timeout_sec=WAIT_STEP)
             missing = [name for name, client in clients.items() if not client.service_is_ready()]
@@ -176,6 +175,11 @@ class GraphBackend:
             except ServiceError:
                 pass
 
+    def rehearse(self, raw, effects) -> int:
+        """Nothing: the sims' histories are theirs (they may serve other runs, or have restarted); a resumed graph
+        run can differ from the uninterrupted one where a push depends on earlier ones (docs/SIMULATION.md)."""
+        return 0
+
     def reset(self, seed: int) -> None:
         if self.run_id:
             self.acquire(self.run_id, self._holder)
@@ -190,12 +194,13 @@ class GraphBackend:
             raise ServiceError(f"the learner reports {what} {found}, this run expects {expected}: a request from "
                                "before an outage arrived late")
 
-    def push(self, raw) -> PushRecord:
-        """The rows of raw spread round-robin over the sims in the rotation, pushed concurrently; a sim that fails
-        leaves the rotation and its rows go to the others."""
+    def execute(self, raw) -> ExecutionRecord:
+        """The rows of raw spread round-robin over the sims in the rotation, executed concurrently; a sim that
+        fails leaves the rotation and its rows go to the others."""
         raw = np.asarray(raw, dtype=float)
-        effects, second, settled = np.empty((len(raw), EFFECT_DIM)), np.empty((len(raw), EFFECT_DIM)), np.empty(
-            len(raw), dtype=bool)
+        effects = np.empty((len(raw), self.task_space.effect_dim))
+        settled = np.empty(len(raw), dtype=bool)
+        extra_names, extras = (), np.empty((len(raw), 0))
         pending = np.arange(len(raw))
         while len(pending):
             if not self.rotation:
@@ -207,7 +212,7 @@ class GraphBackend:
                 if len(rows):
                     client = self.sim_clients[sim]
                     try:
-                        calls[sim] = self._send(client, PushBatch.Request(rows=len(rows), inputs=flat(raw[rows])))
+                        calls[sim] = self._send(client, Execute.Request(rows=len(rows), inputs=flat(raw[rows])))
                     except ServiceError:
                         calls[sim] = None
             deadline, failed = time.monotonic() + self.call_timeout, []
@@ -222,16 +227,18 @@ class GraphBackend:
                     failed.append(sim)
                     continue
                 rows = share[sim]
-                effects[rows] = np.reshape(response.effects, (-1, EFFECT_DIM))
-                second[rows] = np.reshape(response.second_effects, (-1, EFFECT_DIM))
+                effects[rows] = np.reshape(response.effects, (len(rows), -1))
                 settled[rows] = response.settled
+                if extras.shape[1] != len(response.extra_names):  # the first answer says which extras there are
+                    extra_names, extras = tuple(response.extra_names), np.empty((len(raw), len(response.extra_names)))
+                extras[rows] = np.reshape(response.extras, (len(rows), -1))
             for sim in failed:
                 self.node.get_logger().warning(
-                    f"{names.node_path(self.sim_names[sim])} failed mid-batch; its {len(share[sim])} push(es) go to "
+                    f"{names.node_path(self.sim_names[sim])} failed mid-batch; its {len(share[sim])} input(s) go to "
                     "the other sims, and it leaves the rotation until the graph is rebuilt")
             self.rotation = [sim for sim in self.rotation if sim not in failed]
             pending = np.sort(np.concatenate([share[sim] for sim in failed])) if failed else pending[:0]
-        return PushRecord(effects, second, settled)
+        return ExecutionRecord(effects, settled, extra_names, extras)
 
     def add(self, raw, effects):
         response = self._call("add_experiences", AddExperiences.Request(rows=len(raw), inputs=flat(raw),
@@ -251,14 +258,16 @@ class GraphBackend:
     def select(self, strategy, m_cand, k, seed, shown=0) -> SelectionRecord:
         r = self._call("select", Select.Request(strategy=strategy, m_cand=m_cand, k=k, seed=seed,
                                                   return_candidates=shown > 0, run_id=self.run_id))
-        return SelectionRecord(np.reshape(r.selected, (-1, INPUT_DIM)), np.asarray(r.sigma),
+        input_dim = self.task_space.input_dim
+        return SelectionRecord(np.reshape(r.selected, (-1, input_dim)), np.asarray(r.sigma),
                                np.asarray(r.min_distance), np.asarray(r.learning_progress), np.asarray(r.utility),
-                               np.reshape(r.candidates, (-1, INPUT_DIM))[:shown],
+                               np.reshape(r.candidates, (-1, input_dim))[:shown],
                                np.asarray(r.candidate_utility)[:shown])
 
     def predict(self, raw):
         response = self._call("predict", Predict.Request(rows=len(raw), inputs=flat(raw)))
-        return (np.reshape(response.mean, (-1, EFFECT_DIM)), np.reshape(response.std, (-1, EFFECT_DIM)),
+        effect_dim = self.task_space.effect_dim
+        return (np.reshape(response.mean, (-1, effect_dim)), np.reshape(response.std, (-1, effect_dim)),
                 np.asarray(response.sigma))
 
     def publish(self, topic: str, message) -> None:

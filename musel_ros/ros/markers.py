@@ -20,7 +20,7 @@ from std_msgs.msg import ColorRGBA, Header
 from visualization_msgs.msg import Marker, MarkerArray
 
 from musel_ros.records import IterationRecord, LearningProgressRecord, SceneRecord
-from musel_ros.task import TaskSpace
+from musel_ros.world.config import push_task_space
 
 FRAME = "world"
 CANDIDATE_LINE = 0.025        # [m] length of a candidate's direction line
@@ -110,10 +110,11 @@ def iteration_markers(view: IterationRecord, scene: SceneRecord, header: Header)
         markers.append(marker(header, "push", Marker.ARROW, i, points=[point(*(start - r * d), z),
                                                                          point(*(start + r * d), z)],
                               scale=ARROW, color=color(PUSH)))
-    spheres = [("sphere", SPHERE, starts, view.pushes.effects)]
+    spheres = [("sphere", SPHERE, starts, view.outcomes.effects)]
     if scene.second_sphere_xy is not None:
         home = np.tile(scene.second_sphere_xy, (len(starts), 1))
-        spheres.append(("second_sphere", SECOND, home, view.pushes.second_effects))
+        second = np.column_stack([view.outcomes.extra("second_dx"), view.outcomes.extra("second_dy")])
+        spheres.append(("second_sphere", SECOND, home, second))
     diameter = Vector3(x=2 * z, y=2 * z, z=2 * z)
     for ns, rgb, start, effect in spheres:
         for suffix, xy, opacity in (("start", start, START_ALPHA), ("rest", start + effect, 1.0)):
@@ -129,7 +130,7 @@ def iteration_markers(view: IterationRecord, scene: SceneRecord, header: Header)
 
 
 def learning_progress_markers(snapshot: LearningProgressRecord, scene: SceneRecord, header: Header) -> MarkerArray:
-    space = TaskSpace(scene.alpha_range, scene.region_polygon, scene.excluded_disks)
+    space = push_task_space(scene.alpha_range, scene.region_polygon, scene.excluded_disks)
     bins = np.asarray(snapshot.bins)
     lower, upper = space.lower, space.upper
     size = (upper - lower) / bins

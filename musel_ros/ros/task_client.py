@@ -1,4 +1,5 @@
-"""The task description from the sim node: the input space every node must agree on."""
+"""The task description over ROS: TaskSpace <-> musel_msgs/TaskDescription, and the client that fetches it from the
+task's node (every node that samples or encodes inputs must agree with it)."""
 from __future__ import annotations
 
 from typing import Callable
@@ -6,23 +7,44 @@ from typing import Callable
 import numpy as np
 from rclpy.node import Node
 
+from musel_msgs.msg import EffectDimension, InputDimension, TaskDescription
 from musel_msgs.srv import DescribeTask
+from musel_ros.ros.node_support import flat
 from musel_ros.task import TaskSpace
 
 
-def task_space_from_description(response) -> TaskSpace:
-    """The TaskSpace that a DescribeTask response describes."""
-    return TaskSpace(alpha_range=(response.alpha_min, response.alpha_max),
-                     polygon=np.reshape(response.region_polygon, (-1, 2)),
-                     excluded_disks=np.reshape(response.excluded_disks, (-1, 3)))
+def description_message(task: str, config_hash: str, space: TaskSpace, test_grid=(), metadata=None) -> TaskDescription:
+    """The TaskDescription of a task: its name, configuration hash, space, test-grid shape and metadata (str -> str)."""
+    plain = space.description()
+    region = plain["region"] or {"dims": [], "polygon": [], "excluded_disks": [], "note": "", "keep_out_note": ""}
+    metadata = dict(metadata or {})
+    return TaskDescription(
+        task=task, config_hash=config_hash, inputs=[InputDimension(**d) for d in plain["inputs"]],
+        effects=[EffectDimension(**d) for d in plain["effects"]], region_dims=list(region["dims"]),
+        region_polygon=flat(np.ravel(region["polygon"])), excluded_disks=flat(np.ravel(region["excluded_disks"])),
+        region_note=region["note"], keep_out_note=region["keep_out_note"], test_grid=[int(n) for n in test_grid],
+        metadata_keys=list(metadata), metadata_values=[str(v) for v in metadata.values()])
+
+
+def task_space_from_description(description: TaskDescription) -> TaskSpace:
+    """The TaskSpace that a TaskDescription describes (ValueError when it is not a valid space)."""
+    region = None
+    if description.region_dims:
+        region = {"dims": list(description.region_dims), "polygon": np.reshape(description.region_polygon, (-1, 2)),
+                  "excluded_disks": np.reshape(description.excluded_disks, (-1, 3)), "note": description.region_note,
+                  "keep_out_note": description.keep_out_note}
+    return TaskSpace.from_description({
+        "inputs": [{"name": d.name, "unit": d.unit, "kind": d.kind, "lower": d.lower, "upper": d.upper}
+                   for d in description.inputs],
+        "effects": [{"name": d.name, "unit": d.unit} for d in description.effects], "region": region})
 
 
 class TaskDescriptionClient:
-    """Fetches the task description from the sim node without blocking: retried on a timer until it arrives.
+    """Fetches the task description from the task's node without blocking: retried on a timer until it arrives.
 
-    Nodes that sample or encode inputs must agree with the sim on the input space, so they take it from the sim
-    instead of rebuilding it from their own parameters. Until it arrives, `space` is None and the node logs what
-    it waits for every `log_period` seconds."""
+    Nodes that sample or encode inputs must agree with the task on the input space, so they take it from the task's
+    node instead of rebuilding it from their own parameters. Until it arrives, `space` is None and the node logs
+    what it waits for every `log_period` seconds."""
 
     def __init__(self, node: Node, service: str, on_ready: Callable[[TaskSpace, object], None],
                  retry_period: float = 0.2, log_period: float = 5.0):
@@ -38,7 +60,8 @@ class TaskDescriptionClient:
         if self.space is not None:
             return
         self._node.get_logger().info(f"waiting for the task description from {self._service} "
-                                     "(is sim_node running?)", throttle_duration_sec=self._log_period)
+                                     "(is the task's node, e.g. sim_node, running?)",
+                                     throttle_duration_sec=self._log_period)
         if self._future is None and self._client.service_is_ready():
             self._future = self._client.call_async(DescribeTask.Request())
             self._future.add_done_callback(self._received)
@@ -48,6 +71,6 @@ class TaskDescriptionClient:
         self._future = None
         if response is None or not response.success:
             return
-        self.space = task_space_from_description(response)
+        self.space = task_space_from_description(response.description)
         self._node.destroy_timer(self._timer)
-        self._on_ready(self.space, response)
+        self._on_ready(self.space, response.description)

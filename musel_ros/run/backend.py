@@ -6,7 +6,7 @@ from typing import Callable, Protocol
 
 import numpy as np
 
-from musel_ros.records import PushRecord, SelectionRecord, TrainingRecord
+from musel_ros.records import ExecutionRecord, SelectionRecord, TrainingRecord
 from musel_ros.task import TaskSpace
 
 INIT_STREAM, SELECT_STREAM = 0, 1  # SeedSequence streams of a run seed
@@ -37,7 +37,8 @@ class Backend(Protocol):
     world_hash: str     # config hash of the world that pushes (musel_ros.world.config.WorldConfig.config_hash)
 
     def reset(self, seed: int) -> None: ...
-    def push(self, raw: np.ndarray) -> PushRecord: ...   # k pushes, in the order of raw's rows
+    def execute(self, raw: np.ndarray) -> ExecutionRecord: ...   # k inputs run on the task, in the order of raw's rows
+    def rehearse(self, raw: np.ndarray, effects: np.ndarray) -> int: ...  # re-execute a resumed run's log (below)
     def add(self, raw: np.ndarray, effects: np.ndarray) -> None: ...
     def train(self) -> TrainingRecord: ...
     def select(self, strategy: str, m_cand: int, k: int, seed: int, shown: int = 0) -> SelectionRecord: ...

@@ -80,7 +80,8 @@ class RunConfig:
     m_cand: int = setting(500, "candidates sampled per iteration (paper: 500)")
     k: int = setting(1, "inputs selected and executed per iteration (paper: 1)")
     eval_every: int = setting(100, "test-RMSE evaluation every this many iterations (and after the last)")
-    grid: tuple[int, ...] = setting((), "test grid points per axis (alpha x y); empty: the paper's grid of the task")
+    grid: tuple[int, ...] = setting((), "test grid points per input dimension (push tasks: alpha x y); empty: the "
+                                        "paper's grid of the task")
     grid_workers: int = setting(2, "worker processes that simulate a missing test grid")
     arm_mode: str = setting("full", f"arm mode of the world: {', '.join(ARM_MODES)}")
     lp_log_every: int = setting(10, "log the LP of every region every this many training rounds (7^3 values)")
@@ -99,8 +100,9 @@ class RunConfig:
         for name, minimum in minimums.items():
             if getattr(self, name) < minimum:
                 raise ValueError(f"{name} must be at least {minimum}, got {getattr(self, name)}")
-        if self.grid and (len(self.grid) != 3 or min(self.grid) < 1):
-            raise ValueError(f"grid must be 3 positive point counts (alpha x y), got {list(self.grid)}")
+        dims = self.world_config().task_space().input_names
+        if self.grid and (len(self.grid) != len(dims) or min(self.grid) < 1):
+            raise ValueError(f"grid must be {len(dims)} positive point counts ({' x '.join(dims)}), got {list(self.grid)}")
         object.__setattr__(self, "settings", tuple(sorted(self.settings)))
         self.model_config(), self.progress_config()  # the overrides make valid settings
 

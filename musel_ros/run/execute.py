@@ -51,6 +51,7 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
             "same settings")
         return EXIT_FAILED
     record.update(backend.configuration())
+    record["task_space"] = backend.task_space.description()  # what the log's rows mean (musel_ros.log.reader)
     mismatch = settings_mismatch(config, backend.settings())
     if mismatch:
         say(f"error: the graph's nodes run {mismatch}; start them with these settings (-p NAME:=VALUE) or "

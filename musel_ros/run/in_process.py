@@ -7,12 +7,15 @@ import numpy as np
 
 from musel_ros.model.config import ModelConfig
 from musel_ros.model.effect_model import EffectModel, Prediction, RoundResult
-from musel_ros.records import PushRecord, SelectionRecord, TrainingRecord
+from musel_ros.records import SelectionRecord, TrainingRecord
 from musel_ros.run.backend import Sink
 from musel_ros.selection import LearningProgressConfig, Selector, learning_progress_record
 from musel_ros.settings import to_dict
 from musel_ros.world.config import WorldConfig
 from musel_ros.world.push import PushWorld
+
+
+REHEARSAL_ROWS = 100  # inputs per call while rehearsing
 
 
 class InProcessBackend:
@@ -56,10 +59,16 @@ class InProcessBackend:
         self.selector = Selector(self.task_space, self.progress_config)
         self.rounds = 0
 
-    def push(self, raw):
-        outcomes = self.world.push_batch(raw)
-        return PushRecord(np.array([o.effect for o in outcomes]), np.array([o.second_effect for o in outcomes]),
-                          np.array([o.settled for o in outcomes]))
+    def execute(self, raw):
+        return self.world.execute(raw)
+
+    def rehearse(self, raw, effects) -> int:
+        """Execute a resumed run's logged inputs again, in their order, so that this world has the history the
+        run's world had (a push can depend on earlier ones in its last bits: docs/SIMULATION.md, "Known limit");
+        returns how many effects differ from the logged ones (0 when the world is the one that made the log)."""
+        again = np.concatenate([self.world.execute(raw[i:i + REHEARSAL_ROWS]).effects
+                                for i in range(0, len(raw), REHEARSAL_ROWS)])
+        return int(np.sum(np.any(again != effects, axis=1)))
 
     def add(self, raw, effects):
         self.model.add(raw, effects)

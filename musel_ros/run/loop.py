@@ -1,9 +1,9 @@
 """Algorithm 1 of the paper (active learning with MUSEL), independent of where its parts run.
 
 `run_loop` drives a Backend (musel_ros.run.backend): m_init random experiences, then n_iter iterations of
-train -> select -> push -> add, evaluating the test RMSE every eval_every iterations. Every record goes to a sink
+train -> select -> execute -> add, evaluating the test RMSE every eval_every iterations. Every record goes to a sink
 (the run writer: MCAP log, metrics, live topics) as soon as it exists: per iteration the training round, the k
-experiences, an IterationRecord for viewers (config.marker_candidates candidates, the pushes) and, when due, the
+experiences, an IterationRecord for viewers (config.marker_candidates candidates, the outcomes) and, when due, the
 evaluation.
 """
 from __future__ import annotations
@@ -46,18 +46,18 @@ def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, pr
         chosen = backend.select(config.strategy, config.m_cand, config.k,
                                 stream_seed(config.seed, SELECT_STREAM, iteration), shown=config.marker_candidates)
         t2 = time.perf_counter()
-        pushes = backend.push(chosen.inputs)
+        outcomes = backend.execute(chosen.inputs)
         t3 = time.perf_counter()
-        backend.add(chosen.inputs, pushes.effects)
+        backend.add(chosen.inputs, outcomes.effects)
         sink(status)
-        for j, (raw, effect) in enumerate(zip(chosen.inputs, pushes.effects)):
+        for j, (raw, effect) in enumerate(zip(chosen.inputs, outcomes.effects)):
             sink(ExperienceRecord(iteration, config.strategy, raw, space.encode(raw)[0], effect,
                                   float(chosen.sigma[j]), float(chosen.min_distance[j]),
                                   float(chosen.learning_progress[j]), float(chosen.utility[j]),
-                                  bool(pushes.settled[j]), t1 - t0, t2 - t1, (t3 - t2) / len(chosen.inputs)))
+                                  bool(outcomes.settled[j]), t1 - t0, t2 - t1, (t3 - t2) / len(chosen.inputs)))
             n_experiences += 1
         sink(IterationRecord(iteration, config.strategy, chosen.candidates, chosen.candidate_utility,
-                             chosen.inputs, pushes))
+                             chosen.inputs, outcomes))
         if status.incident:
             bar.write(f"iteration {iteration}: {status.incident}")
         if config.evaluates_at(iteration):
@@ -78,11 +78,11 @@ def initial_experiences(backend: Backend, config: RunConfig, sink: Sink) -> int:
     backend.reset(config.seed)
     init_inputs = space.sample(config.m_init, np.random.default_rng(stream_seed(config.seed, INIT_STREAM)))
     started = time.perf_counter()
-    pushes = backend.push(init_inputs)
+    outcomes = backend.execute(init_inputs)
     push_time = (time.perf_counter() - started) / len(init_inputs)
-    backend.add(init_inputs, pushes.effects)
-    for raw, effect, ok in zip(init_inputs, pushes.effects, pushes.settled):
+    backend.add(init_inputs, outcomes.effects)
+    for raw, effect, ok in zip(init_inputs, outcomes.effects, outcomes.settled):
         sink(ExperienceRecord(0, INIT_STRATEGY, raw, space.encode(raw)[0], effect, np.nan, np.nan, np.nan, np.nan,
                               bool(ok), 0.0, 0.0, push_time))
-    sink(IterationRecord(0, INIT_STRATEGY, np.zeros((0, init_inputs.shape[1])), np.zeros(0), init_inputs, pushes))
+    sink(IterationRecord(0, INIT_STRATEGY, np.zeros((0, init_inputs.shape[1])), np.zeros(0), init_inputs, outcomes))
     return len(init_inputs)

@@ -5,6 +5,7 @@ Used by `musel-run --resume` (a stopped or killed run) and after a node of the g
 from __future__ import annotations
 
 import dataclasses
+import sys
 import time
 from dataclasses import dataclass
 
@@ -52,8 +53,7 @@ def logged_iterations(rows: list[dict], m_init: int, k: int) -> dict[int, tuple[
         group = by_iteration.get(iteration, [])
         if len(group) != (m_init if iteration == 0 else k):
             break
-        logged[iteration] = (np.array([[r["alpha"], r["pos_x"], r["pos_y"]] for r in group]),
-                             np.array([[r["effect_dx"], r["effect_dy"]] for r in group]))
+        logged[iteration] = np.array([r["input"] for r in group]), np.array([r["effect"] for r in group])
     return logged
 
 
@@ -61,11 +61,18 @@ def replay(backend: Backend, config: RunConfig, logged: dict[int, tuple[np.ndarr
            progress: bool = True) -> Resumption:
     """Rebuild the learner's and selector's state from logged experiences by redoing the run without pushing.
 
-    logged maps iteration -> (inputs k x 3, effects k x 2) for iterations 0..J (0: the m_init random ones). Every
+    logged maps iteration -> (inputs, effects: k rows each) for iterations 0..J (0: the m_init random ones). Every
     training round and selection is repeated in the original order (training and selection are deterministic), so
     the state after the replay equals the one the interrupted run had; each replayed selection is checked against
-    the logged inputs. Pushes are not repeated: their effects come from the log."""
+    the logged inputs. The effects come from the log; the backend rehearses the logged inputs first (the
+    in-process world executes them again, so that its history, and with it every later push, is the
+    uninterrupted run's), and a line says when rehearsed effects differ from the log."""
     backend.reset(config.seed)
+    every_input = np.concatenate([logged[i][0] for i in sorted(logged)])
+    differing = backend.rehearse(every_input, np.concatenate([logged[i][1] for i in sorted(logged)]))
+    if differing:
+        print(f"resume: {differing} of {len(every_input)} logged inputs gave other effects when executed again: "
+              "this world is not the one that made the log (other settings, code or machine)", file=sys.stderr)
     inputs, effects = logged[0]
     backend.add(inputs, effects)
     count = len(inputs)

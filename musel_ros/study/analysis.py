@@ -39,13 +39,13 @@ def boundary_distance(task_space, xy: np.ndarray) -> np.ndarray:
     """N x 2 positions -> distance [m] to the nearest edge of the allowed region: the polygon's edges (segments)
     and the circles of the keep-out disks."""
     xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-    a = task_space.polygon
+    a = task_space.region.polygon
     b = np.roll(a, -1, axis=0)
     ab = b - a                                                           # V x 2
     t = np.einsum("nvk,vk->nv", xy[:, None, :] - a[None], ab) / np.einsum("vk,vk->v", ab, ab)
     foot = a[None] + np.clip(t, 0.0, 1.0)[..., None] * ab[None]          # N x V x 2
     distance = np.linalg.norm(xy[:, None, :] - foot, axis=-1).min(axis=1)
-    for cx, cy, radius in task_space.excluded_disks:
+    for cx, cy, radius in task_space.region.excluded_disks:
         distance = np.minimum(distance, np.abs(np.hypot(xy[:, 0] - cx, xy[:, 1] - cy) - radius))
     return distance
 
@@ -142,7 +142,7 @@ def sampling_histogram(runs: Sequence[RunInfo], bins: int = HISTOGRAM_BINS) -> t
     """(H, x_edges, y_edges): positions selected in iterations >= 1, pooled over runs, bins x bins over the
     region's bounding box, normalized to sum 1 (H[i, j]: x bin i, y bin j)."""
     space = runs[0].world_config().task_space()
-    x0, x1, y0, y1 = space.bounds
+    x0, x1, y0, y1 = space.region.bounds
     xy = np.concatenate([selected_positions(run)[1] for run in runs])
     counts, x_edges, y_edges = np.histogram2d(xy[:, 0], xy[:, 1], bins=bins, range=[[x0, x1], [y0, y1]])
     return counts / max(counts.sum(), 1), x_edges, y_edges

@@ -91,7 +91,7 @@ def _histogram_figure(study_dir: Path, runs: Sequence[RunInfo], out) -> Path | N
     positive = np.concatenate([h[0][h[0] > 0] for h in histograms.values()])
     norm = LogNorm(vmin=positive.min(), vmax=positive.max())
     cmap = plt.get_cmap("viridis").with_extremes(bad="black")
-    x0, x1, y0, y1 = space.bounds
+    x0, x1, y0, y1 = space.region.bounds
     fig, axes = plt.subplots(1, len(groups), figsize=(5.2 * len(groups), 5.0), squeeze=False)
     rows = []
     for ax, (s, (h, xe, ye)) in zip(axes[0], histograms.items()):
@@ -100,7 +100,7 @@ def _histogram_figure(study_dir: Path, runs: Sequence[RunInfo], out) -> Path | N
             ax.axvline(x, color="white", lw=0.8)
         for y in np.linspace(y0, y1, LP_BINS_PER_AXIS + 1):
             ax.axhline(y, color="white", lw=0.8)
-        polygon = np.vstack([space.polygon, space.polygon[:1]])
+        polygon = np.vstack([space.region.polygon, space.region.polygon[:1]])
         ax.plot(polygon[:, 0], polygon[:, 1], color="tab:red", lw=1.0, ls="--")
         ax.set_xlim(x0, x1)
         ax.set_ylim(y0, y1)

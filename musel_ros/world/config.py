@@ -15,11 +15,26 @@ import numpy as np
 
 from musel_ros.records import SceneRecord
 from musel_ros.settings import setting, settings_hash
-from musel_ros.task import TaskSpace
+from musel_ros.task import ANGLE, LINEAR, EffectDimension, InputDimension, Region, TaskSpace
 
 TABLE_HALF_Z = 0.02   # half thickness of the table box [m]; its top is z = 0
 SIM_VERSION = 1  # bump when a code change alters effects: it is part of the config hash that keys cached grids
 TASKS = ("one_sphere", "two_sphere")
+DIAGONAL_NOTE = "minus the corner cut off by the diagonal wall"
+
+
+def push_task_space(alpha_range, polygon, excluded_disks=np.zeros((0, 3)), note: str = DIAGONAL_NOTE,
+                    keep_out_note: str = "the second sphere") -> TaskSpace:
+    """The push tasks' input space: push angle alpha [rad] x the sphere's start (pos_x, pos_y) [m] in a convex
+    polygon minus keep-out disks; effect: the sphere's displacement (dx, dy) [m]."""
+    polygon = np.asarray(polygon, dtype=float).reshape(-1, 2)
+    lo, hi = polygon.min(axis=0), polygon.max(axis=0)
+    inputs = (InputDimension("alpha", "rad", ANGLE, *alpha_range),
+              InputDimension("pos_x", "m", LINEAR, lo[0], hi[0]),
+              InputDimension("pos_y", "m", LINEAR, lo[1], hi[1]))
+    effects = (EffectDimension("dx", "m"), EffectDimension("dy", "m"))
+    region = Region(("pos_x", "pos_y"), polygon, excluded_disks, note=note, keep_out_note=keep_out_note)
+    return TaskSpace(inputs, effects, region)
 ARM_MODES = ("full", "fast")
 
 
@@ -95,7 +110,7 @@ class WorldConfig:
         disks = np.zeros((0, 3))
         if self.has_second_sphere:
             disks = np.array([[*self.second_sphere_xy, d + self.sphere_radius]])
-        return TaskSpace(alpha_range=self.alpha_range, polygon=polygon, excluded_disks=disks)
+        return push_task_space(self.alpha_range, polygon, disks)
 
     def wall_boxes(self) -> list[tuple[tuple[float, float], tuple[float, float], float]]:
         """(centre xy, half extents xy, yaw) of the four walls and the diagonal wall [m, rad]; z from wall_height."""
@@ -123,7 +138,7 @@ class WorldConfig:
         h = self.wall_height / 2
         boxes = [("table", *self.table_box(), 0.0)] + [
             (f"wall_{i}", (x, y, h), (hx, hy, h), yaw) for i, ((x, y), (hx, hy), yaw) in enumerate(self.wall_boxes())]
-        return SceneRecord(self.task, tuple(boxes), space.polygon, space.excluded_disks, space.alpha_range,
+        return SceneRecord(self.task, tuple(boxes), space.region.polygon, space.region.excluded_disks, self.alpha_range,
                            self.sphere_radius, self.push_distance,
                            tuple(self.second_sphere_xy) if self.has_second_sphere else None)
 

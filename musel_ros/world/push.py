@@ -18,11 +18,12 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet
 
-from musel_ros.task import EFFECT_DIM
+from musel_ros.records import ExecutionRecord
 from musel_ros.world.config import WorldConfig
 from musel_ros.world.scene import ARM_HOME, Scene
 
 TOOL_DOWN = (0.0, math.pi, 0.0)          # roll, pitch, yaw of the flange with the pusher pointing down
+SECOND_SPHERE = ("second_dx", "second_dy")  # the extra observations of a push: the second sphere's displacement [m]
 
 
 @dataclass(frozen=True)
@@ -36,7 +37,8 @@ class PushOutcome:
 
 
 class PushWorld:
-    """The push task: validates inputs against the task space and executes pushes deterministically.
+    """The push task (a musel_ros.task.Task): validates inputs against the task space and executes pushes
+    deterministically.
 
     Args:
         config: the world; its hash keys cached test grids.
@@ -50,6 +52,19 @@ class PushWorld:
         # The fast mode settles the spheres in a second, arm-less world: stepping the 7-link arm dominates otherwise.
         self.settle_scene = Scene(config, with_arm=False) if config.arm_mode == "fast" else None
         self._tool_down = pybullet.getQuaternionFromEuler(TOOL_DOWN)
+
+    @property
+    def name(self) -> str:
+        return self.config.task
+
+    def config_hash(self) -> str:
+        return self.config.config_hash()
+
+    def execute(self, raw: np.ndarray) -> ExecutionRecord:
+        """Push every row (all validated first); the second sphere's displacement comes as extras."""
+        outcomes = self.push_batch(raw)
+        return ExecutionRecord(np.array([o.effect for o in outcomes]), np.array([o.settled for o in outcomes]),
+                               SECOND_SPHERE, np.array([o.second_effect for o in outcomes]))
 
     def close(self):
         self.scene.close()
@@ -150,7 +165,7 @@ class PushWorld:
         effects = [f - i for f, i in zip(final, initial)]
         return PushOutcome(
             effect=effects[0],
-            second_effect=effects[1] if len(effects) > 1 else np.zeros(EFFECT_DIM),
+            second_effect=effects[1] if len(effects) > 1 else np.zeros(2),
             settled=settled,
             sim_time=(steps - hold_steps + settle_steps) * c.time_step)
 

@@ -1,0 +1,43 @@
+"""Serve any task (musel_ros.task.Task: a task space and an execute) over ROS, so that the learner, the selector and
+musel-run work with it unchanged: DescribeTask (the TaskDescription) and Execute (rows of inputs -> rows of effects,
+all rows checked before the first runs) under the task node's name. sim_node serves the push tasks with it, and
+examples/planar_arm_node.py a task of your own."""
+from __future__ import annotations
+
+from rclpy.node import Node
+
+from musel_msgs.srv import DescribeTask, Execute
+from musel_ros import names
+from musel_ros.ros.node_support import check_limit, flat, rows, serve
+from musel_ros.ros.task_client import description_message
+
+
+class TaskServer:
+    """Args:
+        node: the task's node (named names.SIM_NODE, or sim_<i> as one of several).  task: what executes inputs.
+        test_grid: points per input dimension of the task's test grid.  metadata: task-specific facts (str -> text).
+        max_rows: the most rows one Execute may ask for (a huge request would block the node)."""
+
+    def __init__(self, node: Node, task, test_grid=(), metadata=None, max_rows: int = 1000,
+                 limit_parameter: str = "max_batch_rows"):
+        self.task, self.max_rows, self.limit_parameter = task, max_rows, limit_parameter
+        self.executed = 0  # rows executed
+        self.description = description_message(task.name, task.config_hash(), task.task_space, test_grid, metadata)
+        serve(node, DescribeTask, f"~/{names.DESCRIBE_TASK}", self.on_describe_task)
+        serve(node, Execute, f"~/{names.EXECUTE}", self.on_execute)
+
+    def on_describe_task(self, request, response):
+        response.description = self.description
+
+    def on_execute(self, request, response):
+        check_limit(request.rows, self.max_rows, "rows", self.limit_parameter)
+        raw = rows(request.inputs, request.rows, self.task.task_space.input_dim, "inputs")
+        response.valid = [bool(ok) for ok in self.task.task_space.contains(raw)]  # kept when the batch is refused
+        outcome = self.task.execute(raw)  # validates every row first (InvalidInputError: the batch is refused)
+        self.executed += len(raw)
+        response.effects, response.settled = flat(outcome.effects), [bool(s) for s in outcome.settled]
+        response.extra_names = list(outcome.extra_names)
+        if outcome.extra_names:
+            response.extras = flat(outcome.extras)
+        capped = response.settled.count(False)
+        response.message = f"{capped} of {len(raw)} did not come to rest in time" if capped else ""
