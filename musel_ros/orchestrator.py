@@ -43,8 +43,8 @@ def build_parser() -> OneLineParser:
         flag = "--" + field.name.replace("_", "-")
         if field.name == "settings":
             parser.add_argument(flag, nargs="+", metavar="NAME=VALUE", help=docs[field.name])
-        elif isinstance(field.default, tuple):
-            parser.add_argument(flag, type=int, nargs=3, metavar=("ALPHA", "X", "Y"), help=docs[field.name])
+        elif isinstance(field.default, tuple):  # grid: a count per input dimension of the task
+            parser.add_argument(flag, type=int, nargs="+", metavar="N", help=docs[field.name])
         else:
             parser.add_argument(flag, type=type(field.default), default=field.default, help=docs[field.name])
     parser.add_argument("--in-process", action="store_true",
@@ -110,9 +110,7 @@ def group_spec(args) -> list[tuple[str, RunConfig]]:
 
 def run_record(config: RunConfig, grid, mode: str) -> dict:
     """The configuration record of a run (config.yaml) before the backend adds its own part."""
-    world = config.world_config()
-    return {"run": to_dict(config), "mode": mode, "world": to_dict(world), "world_hash": world.config_hash(),
-            "test_grid": str(grid.path), "test_points": len(grid.inputs), "numerics": numerics.record(),
+    return {"run": to_dict(config), "mode": mode, **config.task_ref().record(), "test_grid": str(grid.path), "test_points": len(grid.inputs), "numerics": numerics.record(),
             "command": sys.argv, "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
 
 
@@ -120,12 +118,12 @@ def main(argv=None) -> int:
     args, config = parse(argv)
     spec = group_spec(args) if args.group is not None else None
     from musel_ros.ros.convert import RecordCodec
-    from musel_ros.world import test_grid
 
     if spec is not None:
         return run_lockstep_group(args, spec, RecordCodec())
-    grid = test_grid.load_or_create(config.world_config(), config.grid or None, workers=config.grid_workers,
-                                    progress=not args.no_progress)
+    from musel_ros.world import test_grid
+
+    grid = test_grid.load_for(config.task_ref(), config.grid or None, config.grid_workers, progress=not args.no_progress)
     record = run_record(config, grid, "in-process" if args.in_process else "graph")
     options = RunOptions(runs_dir=args.runs_dir, run_id=args.run_id, resume=args.resume,
                          max_reconnects=args.max_reconnects, reconnect_timeout=args.reconnect_timeout,
@@ -138,13 +136,13 @@ def main(argv=None) -> int:
 def run_in_process(args, config, grid, record, codec, options) -> int:
     import torch
 
-    from musel_ros.run.in_process import InProcessBackend
+    from musel_ros.run.in_process import InProcessBackend, open_task
 
     # One thread, as learner_node uses: the thread count changes the last bits of training, and more threads
     # than free cores slow a round down by 100x (measured with two runs on two cores).
     torch.set_num_threads(args.torch_threads)
     record["torch_threads"] = args.torch_threads
-    backend = InProcessBackend(config.world_config(), config.model_config(), config.progress_config())
+    backend = InProcessBackend(open_task(config.task_ref()), config.model_config(), config.progress_config())
     try:
         return execute(backend, config, grid, record, codec, options)
     finally:
@@ -155,12 +153,13 @@ def run_lockstep_group(args, spec, codec) -> int:
     import torch
 
     from musel_ros.run.lockstep import run_group
-    from musel_ros.world import test_grid
 
     configs = [config for _, config in spec]
     torch.set_num_threads(args.torch_threads)
-    grid = test_grid.load_or_create(configs[0].world_config(), configs[0].grid or None,
-                                    workers=configs[0].grid_workers, progress=not args.no_progress)
+    from musel_ros.world import test_grid
+
+    grid = test_grid.load_for(configs[0].task_ref(), configs[0].grid or None, configs[0].grid_workers,
+                              progress=not args.no_progress)
     records = [{**run_record(config, grid, "in-process"), "torch_threads": args.torch_threads} for config in configs]
     options = [RunOptions(runs_dir=args.runs_dir, run_id=run_id, progress=False) for run_id, _ in spec]
     statuses = run_group(configs, grid, records, codec, options, out=say)

@@ -10,8 +10,11 @@ tasks: where the pusher clears every wall). Effects are rows of named dimensions
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Protocol
 
 import numpy as np
+
+from musel_ros.records import ExecutionRecord
 
 ANGLE, LINEAR = "angle", "linear"
 KINDS = (ANGLE, LINEAR)
@@ -295,3 +298,15 @@ class TaskSpace:
                    Region(dims=tuple(region["dims"]), polygon=region["polygon"], excluded_disks=region["excluded_disks"],
                           note=region.get("note", ""), keep_out_note=region.get("keep_out_note", "a keep-out disk"))
                    if region else None)
+
+
+class Task(Protocol):
+    """What executes inputs: the push worlds (musel_ros.world.push.PushWorld), or your robot (docs/PLUG_IN.md,
+    examples/planar_arm.py). Optionally also `test_grid`: points per input dimension of its test grid."""
+
+    name: str
+    task_space: TaskSpace
+
+    def config_hash(self) -> str: ...       # equal hash, equal effects (keys cached test grids)
+    def execute(self, raw: np.ndarray) -> ExecutionRecord: ...  # every row validated before the first runs
+    def close(self) -> None: ...

@@ -23,7 +23,7 @@ from musel_ros.records import ExperienceRecord
 from musel_ros.ros.convert import RecordCodec, to_message
 from musel_ros.run.backend import stream_seed
 from musel_ros.run.config import RunConfig
-from musel_ros.run.in_process import InProcessBackend
+from musel_ros.run.in_process import InProcessBackend, open_task
 
 SIZES = (100, 1000, 2000)
 PHASES = ("train", "select", "push", "add", "log")
@@ -73,8 +73,7 @@ def main(argv=None):
     parser.add_argument("--out", type=Path, default=Path("results/bench_loop.json"))
     args = parser.parse_args(argv)
     sizes, iterations = ((100,), 5) if args.quick else (SIZES, args.iterations)
-    world = RunConfig().world_config()
-    backends = {"in_process": InProcessBackend(world)}
+    backends = {"in_process": InProcessBackend(open_task(RunConfig().task_ref()))}
     if not args.in_process_only:
         import rclpy
         from rclpy.executors import SingleThreadedExecutor
@@ -88,7 +87,7 @@ def main(argv=None):
         backends["graph"] = GraphBackend(node, executor)
         backends["graph"].acquire("bench-loop", "scripts/bench_loop.py")
     report = {"iterations": iterations, "cpus": os.cpu_count(), "strategy": STRATEGY, "m_cand": M_CAND,
-              "arm_mode": world.arm_mode, "sizes": {}}
+              "arm_mode": RunConfig().arm_mode, "sizes": {}}
     with tempfile.TemporaryDirectory() as tmp:
         for n in sizes:
             row = {}

@@ -12,7 +12,7 @@ from rclpy.executors import MultiThreadedExecutor
 from conftest import REPO, VENV_BIN
 from musel_ros.world import test_grid as test_grids
 from musel_ros.run.config import RunConfig
-from musel_ros.run.in_process import InProcessBackend
+from musel_ros.run.in_process import InProcessBackend, open_task
 from musel_ros.run.loop import run_loop
 from musel_ros.log.reader import experiences_table, read_log
 from musel_ros.ros.convert import RecordCodec
@@ -109,7 +109,7 @@ def test_the_viewer_markers_are_published_live_as_they_are_logged(graph_run):
 
 def test_in_process_path_gives_the_same_experiences(graph_run, small_grid, tmp_path):
     writer = RunWriter(RunFolder(tmp_path), {"run": "in-process"}, RecordCodec())
-    backend = InProcessBackend(CONFIG.world_config(), sink=writer)
+    backend = InProcessBackend(open_task(CONFIG.task_ref()), sink=writer)
     try:
         run_loop(backend, CONFIG, small_grid, writer, progress=False)
     finally:

@@ -13,7 +13,7 @@ from musel_ros import names
 from musel_ros.ros.params_file import renamed_sections
 from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import RunFolder
-from musel_ros.run.in_process import InProcessBackend
+from musel_ros.run.in_process import InProcessBackend, open_task
 from musel_ros.run.loop import run_loop
 from musel_ros.world import test_grid as test_grids
 
@@ -79,7 +79,7 @@ def test_two_sims_in_one_process_push_what_one_world_pushes(ros_context, tmp_pat
     assert [s.pushes_served for s in sims] == [1 + config.n_iter, config.n_iter]  # m_init = 1 went to the first
 
     alone_records = Sink()
-    alone = InProcessBackend(config.world_config(), config.model_config(), config.progress_config(),
+    alone = InProcessBackend(open_task(config.task_ref()), config.model_config(), config.progress_config(),
                              sink=alone_records)
     try:
         run_loop(alone, config, grid, alone_records, progress=False)

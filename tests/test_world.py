@@ -134,7 +134,8 @@ def test_test_grid_is_simulated_once_and_cached_by_config_hash(tmp_path, monkeyp
     monkeypatch.setattr(grid, "simulate", lambda *a, **k: pytest.fail("a cached grid must not be re-simulated"))
     second = grid.load_or_create(config, shape, cache_dir=tmp_path)
     assert second.effects.tobytes() == first.effects.tobytes()
-    other = grid.grid_path(WorldConfig(rolling_friction=3e-3), shape, tmp_path)
+    other_world = WorldConfig(rolling_friction=3e-3)
+    other = grid.grid_path(other_world.task, other_world.config_hash(), shape, tmp_path)
     assert other != first.path
 
 

@@ -8,7 +8,7 @@ from rclpy.node import Node
 
 from musel_msgs.srv import DescribeTask, Execute
 from musel_ros import names
-from musel_ros.ros.node_support import check_limit, flat, rows, serve
+from musel_ros.ros.node_support import check_limit, flat, rows, run_node, serve
 from musel_ros.ros.task_client import description_message
 
 
@@ -41,3 +41,15 @@ class TaskServer:
             response.extras = flat(outcome.extras)
         capped = response.settled.count(False)
         response.message = f"{capped} of {len(raw)} did not come to rest in time" if capped else ""
+
+
+def run_task_node(task, args=None, node_name: str = names.SIM_NODE) -> int:
+    """Serve `task` as the graph's task node (/musel/sim by default) until Ctrl-C: what a node of your own runs
+    (examples/planar_arm.py). The learner and the selector take the task's description from it."""
+    def make() -> Node:
+        node = Node(node_name, namespace=names.NAMESPACE)
+        node.task_server = TaskServer(node, task, getattr(task, "test_grid", ()))
+        node.get_logger().info(f"serving task {task.name} (config hash {task.config_hash()})")
+        return node
+
+    return run_node(make, args=args)

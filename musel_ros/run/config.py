@@ -72,7 +72,8 @@ def parse_label(text: str) -> tuple[str, tuple[str, ...]]:
 class RunConfig:
     """One run of Algorithm 1; defaults from the paper (Sec. 4.1) where it gives them."""
 
-    task: str = setting("one_sphere", f"task: {', '.join(TASKS)}")
+    task: str = setting("one_sphere", f"task: {', '.join(TASKS)}, or one of your own as path/to/file.py:NAME or "
+                                      "package.module:NAME (docs/PLUG_IN.md)")
     strategy: str = setting("musel", f"selection strategy: {', '.join(STRATEGIES)}")
     seed: int = setting(0, "run seed: initial experiences, model initialisation and every selection")
     n_iter: int = setting(3000, "active-learning iterations (paper: 3000)")
@@ -91,7 +92,9 @@ class RunConfig:
                                             "lp_normalization=window_mean); on the graph the nodes must run with them")
 
     def __post_init__(self):
-        self.world_config()  # task and arm_mode: WorldConfig says what is wrong
+        if self.arm_mode not in ARM_MODES:
+            raise ValueError(f"arm_mode must be one of {', '.join(ARM_MODES)}, got {self.arm_mode!r}")
+        space = self.task_ref().space()  # an unknown task, or one that does not load, says what is wrong
         check_request(self.strategy, self.m_cand, self.k)
         if self.seed < 0:
             raise ValueError(f"seed must be >= 0, got {self.seed}")
@@ -100,7 +103,7 @@ class RunConfig:
         for name, minimum in minimums.items():
             if getattr(self, name) < minimum:
                 raise ValueError(f"{name} must be at least {minimum}, got {getattr(self, name)}")
-        dims = self.world_config().task_space().input_names
+        dims = space.input_names
         if self.grid and (len(self.grid) != len(dims) or min(self.grid) < 1):
             raise ValueError(f"grid must be {len(dims)} positive point counts ({' x '.join(dims)}), got {list(self.grid)}")
         object.__setattr__(self, "settings", tuple(sorted(self.settings)))
@@ -126,7 +129,14 @@ class RunConfig:
         return {**model, **progress}
 
     def world_config(self) -> WorldConfig:
+        """The push world of a push task (ValueError for a task of your own: it has no WorldConfig)."""
         return WorldConfig(task=self.task, arm_mode=self.arm_mode)
+
+    def task_ref(self):
+        """The run's task: what it executes and what the run needs to know of it (musel_ros.tasks)."""
+        from musel_ros.tasks import task_ref
+
+        return task_ref(self.task, self.arm_mode)
 
     def lockstep_key(self) -> tuple:
         """What runs must share to run as one lockstep group (musel_ros.run.lockstep): then they ask for the same

@@ -89,7 +89,9 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
         if resumption is not None:
             writer.experiences = resumption.experiences
         backend.attach(writer)
-        writer(config.world_config().scene_record())  # the static world, for viewers (each log segment has it)
+        scene = config.task_ref().scene()
+        if scene is not None:
+            writer(scene)  # the static world, for viewers (each log segment has it)
         what = f"resumed after iteration {resumption.iteration}" if resumption else f"{config.n_iter} iterations"
         say(f"{record['mode']} run {folder.name}, {what}, test grid of {len(grid.inputs)} points")
         _run_with_reconnects(backend, config, grid, writer, folder, resumption, options)

@@ -26,9 +26,14 @@ from musel_ros.records import EvaluationRecord
 
 LOG_STEM = "experiences"
 CONFIG, SUMMARY, METRICS, RMSE_PLOT = "config.yaml", "summary.yaml", "metrics.csv", "rmse.png"
-METRICS_COLUMNS = ("iteration", "n_train", "n_test", "rmse", "rmse_dx", "rmse_dy", "elapsed_s", "nll", "within_1_sigma",
-                   "within_2_sigma", "sigma_error_spearman")
-QUALITY_COLUMNS = METRICS_COLUMNS[7:]  # absent from the metrics of runs made before they were recorded
+QUALITY_COLUMNS = ("nll", "within_1_sigma", "within_2_sigma", "sigma_error_spearman")  # absent from the metrics of
+# runs made before they were recorded
+
+
+def metrics_columns(effects: tuple[str, ...] = ("dx", "dy")) -> tuple[str, ...]:
+    """The header of metrics.csv: the RMSE overall and per effect dimension (rmse_<name>), then the rest."""
+    return ("iteration", "n_train", "n_test", "rmse", *(f"rmse_{name}" for name in effects), "elapsed_s",
+            *QUALITY_COLUMNS)
 MISSING, COMPLETED, UNFINISHED = "missing", "completed", "unfinished"
 
 
@@ -117,10 +122,10 @@ class RunFolder:
         return [msg for path in self.log_segments() for msg in read_log(path, topics=[topic]).on(topic)]
 
     # --- metrics ---------------------------------------------------------------------------------------------
-    def start_metrics(self) -> None:
-        """An empty metrics.csv with its header."""
+    def start_metrics(self, effects: tuple[str, ...] = ("dx", "dy")) -> None:
+        """An empty metrics.csv with its header (an RMSE column per effect dimension)."""
         with open(self.path / METRICS, "w", newline="") as f:
-            csv.writer(f).writerow(METRICS_COLUMNS)
+            csv.writer(f).writerow(metrics_columns(effects))
 
     def append_metrics(self, record: EvaluationRecord, elapsed_s: float) -> None:
         with open(self.path / METRICS, "a", newline="") as f:
@@ -135,8 +140,9 @@ class RunFolder:
                 rows = list(csv.DictReader(f))
         except FileNotFoundError:
             return []
+        per_output = [name for name in (rows[0] if rows else ()) if name.startswith("rmse_")]
         return [EvaluationRecord(int(r["iteration"]), int(r["n_train"]), int(r["n_test"]), float(r["rmse"]),
-                                 np.array([float(r["rmse_dx"]), float(r["rmse_dy"])]),
+                                 np.array([float(r[name]) for name in per_output]),
                                  **{name: float(r.get(name) or "nan") for name in QUALITY_COLUMNS}) for r in rows]
 
     def metrics(self) -> tuple[np.ndarray, np.ndarray]:

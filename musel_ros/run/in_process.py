@@ -11,11 +11,19 @@ from musel_ros.records import SelectionRecord, TrainingRecord
 from musel_ros.run.backend import Sink
 from musel_ros.selection import LearningProgressConfig, Selector, learning_progress_record
 from musel_ros.settings import to_dict
-from musel_ros.world.config import WorldConfig
-from musel_ros.world.push import PushWorld
+from musel_ros.task import Task
 
 
 REHEARSAL_ROWS = 100  # inputs per call while rehearsing
+
+
+def open_task(task_ref) -> Task:
+    """The task a run executes (musel_ros.tasks): a push world, or the loaded task of your own."""
+    if hasattr(task_ref, "world"):
+        from musel_ros.world.push import PushWorld
+
+        return PushWorld(task_ref.world)
+    return task_ref.task
 
 
 class InProcessBackend:
@@ -24,11 +32,13 @@ class InProcessBackend:
     The selection drives musel_ros.selection.Selector's two phases exactly as the selector node does: learner
     errors -> begin (LP update, candidates) -> sigma -> finish."""
 
-    def __init__(self, world: WorldConfig, model: ModelConfig = ModelConfig(),
+    def __init__(self, task: Task, model: ModelConfig = ModelConfig(),
                  progress: LearningProgressConfig = LearningProgressConfig(), sink: Sink | None = None):
-        self.world = PushWorld(world)
-        self.task_space = self.world.task_space
-        self.world_hash = world.config_hash()
+        """task: what executes inputs (a push world, or a task of your own; musel_ros.tasks opens it); closed by
+        close()."""
+        self.world = task
+        self.task_space = task.task_space
+        self.world_hash = task.config_hash()
         self.model_config, self.progress_config = model, progress
         self.sink = sink or (lambda record: None)
         self.reset(model.seed)

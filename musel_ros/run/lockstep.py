@@ -21,7 +21,7 @@ from typing import Callable, Sequence
 from musel_ros.model.group import ModelGroup
 from musel_ros.run.config import RunConfig
 from musel_ros.run.execute import EXIT_FAILED, RunOptions, execute
-from musel_ros.run.in_process import InProcessBackend
+from musel_ros.run.in_process import InProcessBackend, open_task
 from musel_ros.world.test_grid import TestGrid
 
 PROGRESS_EVERY = 100          # rounds between two progress lines of a group
@@ -93,7 +93,7 @@ class MemberBackend(InProcessBackend):
 
     def __init__(self, group: LockstepGroup, member: int, config: RunConfig):
         self._group, self._member = group, member
-        super().__init__(config.world_config(), config.model_config(), config.progress_config())
+        super().__init__(open_task(config.task_ref()), config.model_config(), config.progress_config())
 
     def _train_round(self):
         return self._group.rendezvous.call(self._member, "train", None, self._group.train)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import time
 from typing import Any, Callable, NamedTuple, Protocol
 
+from musel_ros.log.reader import dimension_names
 from musel_ros.log.writer import McapWriter
 from musel_ros.names import EXPERIENCE_TOPIC, SCENE_TOPIC
 from musel_ros.records import EvaluationRecord, LearningProgressRecord, SceneRecord
@@ -42,7 +43,7 @@ class RunWriter:
             self.evaluations: list[EvaluationRecord] = folder.evaluations()
         else:
             self.evaluations = []
-            folder.start_metrics()
+            folder.start_metrics(dimension_names(record)[1])
         self.publish: Callable[[str, Any], None] | None = None  # set by a backend with live topics
         self.experiences = 0
         self.lp_log_every = lp_log_every

@@ -113,7 +113,7 @@ def prepare_grids(configs: Iterable[RunConfig], workers: int, progress: bool = T
     for config in configs:
         world = config.world_config()
         shape = tuple(config.grid) or test_grids.PAPER_GRID_SHAPES[config.task]
-        path = test_grids.grid_path(world, shape)
+        path = test_grids.grid_path(world.task, world.config_hash(), shape)
         if path in seen:
             continue
         seen.add(path)
@@ -131,7 +131,7 @@ def grid_pushes_needed(configs: Iterable[RunConfig]) -> int:
     for config in configs:
         world = config.world_config()
         shape = tuple(config.grid) or test_grids.PAPER_GRID_SHAPES[config.task]
-        path = test_grids.grid_path(world, shape)
+        path = test_grids.grid_path(world.task, world.config_hash(), shape)
         if not path.exists():
             needed[path] = len(world.task_space().grid(shape))
     return sum(needed.values())

@@ -1,8 +1,9 @@
-"""Test grids (paper Sec. 4.1): every push on a regular (alpha, x, y) grid over the allowed region.
+"""Test grids (paper Sec. 4.1): every input of a regular grid over the allowed input space, executed once.
 
-A grid is simulated once, with worker processes, and cached on disk keyed by the world configuration's hash and
-the grid shape, so every run and every seed evaluates against the same effects without re-simulating them. Only the
-workers load the simulator, so finding and loading a cached grid needs no pybullet.
+A push world's grid is simulated once, with worker processes, and cached on disk keyed by the world configuration's
+hash and the grid shape, so every run and every seed evaluates against the same effects without re-simulating
+them; only the workers load the simulator, so finding and loading a cached grid needs no pybullet. A task of your
+own (musel_ros.tasks) has its grid executed in this process, cached by its name, hash and the shape.
 """
 from __future__ import annotations
 
@@ -25,7 +26,7 @@ CHUNK_ROWS = 16  # pushes per worker task: small enough for a smooth progress ba
 
 @dataclass(frozen=True)
 class TestGrid:
-    """Grid inputs (N x 3 raw) with their simulated effects (N x 2) and whether each push came to rest."""
+    """Grid inputs (N raw rows) with their effects (N rows) and whether each execution came to rest."""
 
     inputs: np.ndarray
     effects: np.ndarray
@@ -37,10 +38,10 @@ def default_cache_dir() -> Path:
     return Path(os.environ.get(CACHE_ENV, Path.home() / ".cache" / "musel"))
 
 
-def grid_path(config: WorldConfig, shape: tuple[int, int, int], cache_dir: Path | None = None) -> Path:
+def grid_path(task: str, config_hash: str, shape: tuple[int, ...], cache_dir: Path | None = None) -> Path:
     # Grids simulated with the CPU's own kernels (numerics opt-out) differ in the last bits: kept apart.
     native = "-native" if numerics.native() else ""
-    name = f"grid-{config.task}-{config.config_hash()}-{'x'.join(map(str, shape))}{native}.npz"
+    name = f"grid-{task}-{config_hash}-{'x'.join(map(str, shape))}{native}.npz"
     return (cache_dir or default_cache_dir()) / name
 
 
@@ -84,15 +85,46 @@ def load_or_create(config: WorldConfig, shape: tuple[int, int, int] | None = Non
                    cache_dir: Path | None = None, progress: bool = True) -> TestGrid:
     """The cached grid for this configuration and shape (the paper's shape by default), simulated if missing."""
     shape = tuple(shape or PAPER_GRID_SHAPES[config.task])
-    path = grid_path(config, shape, cache_dir)
+    path = grid_path(config.task, config.config_hash(), shape, cache_dir)
     if path.exists():
-        with np.load(path) as data:
-            return TestGrid(data["inputs"], data["effects"], data["settled"], path)
+        return _load(path)
     inputs = config.task_space().grid(shape)
     effects, settled = simulate(config, inputs, workers, progress, desc=f"test grid {'x'.join(map(str, shape))}")
+    return _save(path, inputs, effects, settled, shape, str(to_dict(config)))
+
+
+def load_for(task_ref, shape=None, workers: int = 2, progress: bool = True) -> TestGrid:
+    """The test grid of a run's task (musel_ros.tasks): a push world's simulated by workers, a task of your own's
+    executed here (its test_grid shape by default)."""
+    if hasattr(task_ref, "world"):
+        return load_or_create(task_ref.world, shape, workers=workers, progress=progress)
+    return load_or_execute(task_ref.task, shape or task_ref.task.test_grid, progress=progress)
+
+
+def load_or_execute(task, shape, cache_dir: Path | None = None, progress: bool = True) -> TestGrid:
+    """The cached grid of a task of your own (musel_ros.task.Task), executed in this process if missing."""
+    shape = tuple(int(n) for n in shape)
+    path = grid_path(task.name, task.config_hash(), shape, cache_dir)
+    if path.exists():
+        return _load(path)
+    inputs = task.task_space.grid(shape)
+    effects, settled = [], []
+    for start in tqdm(range(0, len(inputs), CHUNK_ROWS), desc=f"test grid {'x'.join(map(str, shape))}",
+                      unit="chunk", disable=not progress):
+        outcome = task.execute(inputs[start:start + CHUNK_ROWS])
+        effects.append(outcome.effects)
+        settled.append(outcome.settled)
+    return _save(path, inputs, np.concatenate(effects), np.concatenate(settled), shape, task.name)
+
+
+def _load(path: Path) -> TestGrid:
+    with np.load(path) as data:
+        return TestGrid(data["inputs"], data["effects"], data["settled"], path)
+
+
+def _save(path: Path, inputs, effects, settled, shape, config_text: str) -> TestGrid:
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(".tmp.npz")
-    np.savez(tmp, inputs=inputs, effects=effects, settled=settled, shape=np.array(shape),
-             config=np.array(str(to_dict(config))))
+    np.savez(tmp, inputs=inputs, effects=effects, settled=settled, shape=np.array(shape), config=np.array(config_text))
     os.replace(tmp, path)  # atomic: a crash never leaves a half-written grid under the real name
     return TestGrid(inputs, effects, settled, path)

@@ -1,0 +1,108 @@
+"""Which task a run names: a push task of the paper (one_sphere, two_sphere: the pybullet world of
+musel_ros.world), or a task of your own, named `path/to/file.py:NAME` or `package.module:NAME`, where NAME is an
+object with the musel_ros.task.Task interface (or a callable that returns one): examples/planar_arm.py.
+
+A TaskRef answers what a run needs to know before it runs, without loading a simulator: the task's space and
+configuration hash, the scene viewers draw (push worlds only) and what the run record says. Opening the task
+(musel_ros.run.in_process.open_task) and its test grid (musel_ros.world.test_grid.load_for) build on it.
+"""
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import sys
+from pathlib import Path
+
+from musel_ros.records import SceneRecord
+from musel_ros.settings import to_dict
+from musel_ros.task import Task, TaskSpace
+from musel_ros.world.config import TASKS, WorldConfig
+
+SPEC_SEPARATOR = ":"
+
+
+def is_spec(name: str) -> bool:
+    """A task of your own (path/to/file.py:NAME or package.module:NAME) rather than a push task's name."""
+    return SPEC_SEPARATOR in name
+
+
+def load_task(spec: str) -> Task:
+    """The Task that `spec` names; ValueError saying what is wrong (no such file or module, no such name, not a
+    Task)."""
+    where, _, attribute = spec.rpartition(SPEC_SEPARATOR)
+    try:
+        if where.endswith(".py"):
+            path = Path(where).resolve()
+            module_spec = importlib.util.spec_from_file_location(f"musel_task_{path.stem}", path)
+            if module_spec is None or not path.is_file():
+                raise ValueError(f"task {spec!r}: no Python file {where}")
+            module = sys.modules.get(module_spec.name)
+            if module is None:
+                module = importlib.util.module_from_spec(module_spec)
+                sys.modules[module_spec.name] = module
+                module_spec.loader.exec_module(module)
+        else:
+            module = importlib.import_module(where)
+    except ImportError as exc:
+        raise ValueError(f"task {spec!r}: cannot import {where}: {exc}") from None
+    found = getattr(module, attribute, None)
+    if found is None:
+        raise ValueError(f"task {spec!r}: {where} has no {attribute}")
+    task = found() if callable(found) and not hasattr(found, "execute") else found
+    missing = [name for name in ("name", "task_space", "config_hash", "execute", "close") if not hasattr(task, name)]
+    if missing or not isinstance(task.task_space, TaskSpace):
+        raise ValueError(f"task {spec!r}: not a musel_ros.task.Task (missing or wrong: "
+                         f"{', '.join(missing) or 'task_space'})")
+    return task
+
+
+class PushTaskRef:
+    """A push task: its WorldConfig says everything."""
+
+    def __init__(self, task: str, arm_mode: str):
+        self.world = WorldConfig(task=task, arm_mode=arm_mode)
+        self.name = task
+
+    def space(self) -> TaskSpace:
+        return self.world.task_space()
+
+    def config_hash(self) -> str:
+        return self.world.config_hash()
+
+    def scene(self) -> SceneRecord | None:
+        return self.world.scene_record()
+
+    def record(self) -> dict:
+        return {"world": to_dict(self.world), "world_hash": self.config_hash()}
+
+
+
+class PluginTaskRef:
+    """A task of your own, loaded from its spec (the loaded object is the task a run executes)."""
+
+    def __init__(self, spec: str):
+        self.spec = spec
+        self.task = load_task(spec)
+        self.name = self.task.name
+
+    def space(self) -> TaskSpace:
+        return self.task.task_space
+
+    def config_hash(self) -> str:
+        return self.task.config_hash()
+
+    def scene(self) -> SceneRecord | None:
+        return None
+
+    def record(self) -> dict:
+        return {"task_spec": self.spec, "task_name": self.name, "world_hash": self.config_hash()}
+
+
+def task_ref(task: str, arm_mode: str = "full") -> PushTaskRef | PluginTaskRef:
+    """The TaskRef of a run's task; ValueError naming the push tasks when it is neither one nor a spec."""
+    if is_spec(task):
+        return PluginTaskRef(task)
+    if task not in TASKS:
+        raise ValueError(f"task must be one of {', '.join(TASKS)} or a task of your own as path/to/file.py:NAME or "
+                         f"package.module:NAME, got {task!r}")
+    return PushTaskRef(task, arm_mode)

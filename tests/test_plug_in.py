@@ -1,0 +1,71 @@
+"""A task of your own plugs in without changing learner, selector or orchestrator: the planar-arm example
+(examples/planar_arm.py, two angles in, three effects out) runs in-process and on the graph, with the same
+experiences, and its log names the example's dimensions."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+from conftest import REPO, VENV_BIN
+from musel_ros.run.folder import RunFolder
+from musel_ros.tasks import load_task, task_ref
+
+SPEC = str(REPO / "examples" / "planar_arm.py") + ":TASK"
+RUN = ["--task", SPEC, "--n-iter", "12", "--k", "2", "--eval-every", "6", "--grid", "6", "6", "--seed", "2",
+       "--settings", "effect_scale=0.3", "--no-progress"]
+COLUMNS = ("iteration", "q1", "q2", "effect_x", "effect_y", "effect_phi", "sigma", "utility")
+
+
+def dataset(run_dir):
+    return np.array([[row[c] for c in COLUMNS] for row in RunFolder(run_dir).experiences()])
+
+
+def test_the_example_is_a_task_with_its_own_shape_and_checked_inputs():
+    task = load_task(SPEC)
+    space = task.task_space
+    assert (space.input_dim, space.encoded_dim, space.effect_dim) == (2, 4, 3)
+    outcome = task.execute([[0.0, np.pi / 2]])  # shoulder straight ahead, elbow at a right angle
+    assert np.allclose(outcome.effects, [[0.30, 0.25, np.pi / 2]])
+    with pytest.raises(ValueError, match="q2=3 rad is outside the valid range"):
+        task.execute([[0.0, 3.0]])
+    with pytest.raises(ValueError, match="has no NOPE"):
+        load_task(str(REPO / "examples" / "planar_arm.py") + ":NOPE")
+    with pytest.raises(ValueError, match="one_sphere, two_sphere or a task of your own"):
+        task_ref("planar")
+
+
+@pytest.fixture(scope="module")
+def in_process(tmp_path_factory):
+    runs = tmp_path_factory.mktemp("runs")
+    result = subprocess.run([str(VENV_BIN / "musel-run"), "--in-process", *RUN, "--runs-dir", str(runs), "--run-id",
+                             "arm"], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    return runs / "arm"
+
+
+def test_in_process_the_run_learns_the_example_and_logs_its_dimensions(in_process):
+    rows = RunFolder(in_process).experiences()
+    assert len(rows) == 1 + 12 * 2
+    truth = load_task(SPEC).execute(np.array([[r["q1"], r["q2"]] for r in rows])).effects
+    assert np.array_equal(truth, [[r["effect_x"], r["effect_y"], r["effect_phi"]] for r in rows])
+    evaluations = RunFolder(in_process).evaluations()
+    assert [e.iteration for e in evaluations] == [6, 12] and len(evaluations[0].rmse_per_output) == 3
+    assert evaluations[-1].rmse < evaluations[0].rmse * 2  # trained, not diverged (a 25-point start)
+
+
+def test_on_the_graph_the_example_node_serves_the_task_and_the_run_equals_in_process(in_process, tmp_path):
+    domain = str(1 + (os.getpid() + 61) % 100)
+    env = dict(os.environ, ROS_DOMAIN_ID=domain)
+    task_node = subprocess.Popen([str(VENV_BIN / "python"), str(REPO / "examples" / "planar_arm.py")], env=env,
+                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        result = subprocess.run(
+            ["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", domain, "--only", "learner,selector",
+             "--learner-args", "-p effect_scale:=0.3", "--", str(VENV_BIN / "musel-run"), *RUN, "--runs-dir",
+             str(tmp_path), "--run-id", "arm"], capture_output=True, text=True, timeout=300, env=env)
+    finally:
+        task_node.terminate()
+        task_node.wait(timeout=30)
+    assert result.returncode == 0, result.stderr
+    assert np.array_equal(dataset(tmp_path / "arm"), dataset(in_process), equal_nan=True)
