@@ -29,6 +29,7 @@ bench: setup
 scene: setup
 	$(PY) scripts/render_scene.py --task one_sphere --out results/scene_one_sphere.png
 	$(PY) scripts/render_scene.py --task two_sphere --out results/scene_two_sphere.png
+	$(PY) scripts/render_scene.py --task box --out results/scene_box.png
 
 clean:
 	rm -rf $(VENV) .pytest_cache

@@ -37,7 +37,10 @@ def from_dict(cls, values: dict[str, Any]):
     return cls(**{k: tuple(v) if isinstance(v, (list, tuple)) else v for k, v in values.items()})
 
 
-def settings_hash(config, salt: str = "") -> str:
-    """Short content hash of a settings dataclass (and a code-version salt): equal inputs give equal results."""
-    text = salt + json.dumps(to_dict(config), sort_keys=True)
+def settings_hash(config, salt: str = "", exclude: tuple[str, ...] = ()) -> str:
+    """Short content hash of a settings dataclass (and a code-version salt): equal inputs give equal results.
+    exclude: settings that cannot change this configuration's results (left out, so adding such a setting keeps
+    earlier hashes)."""
+    values = {name: value for name, value in to_dict(config).items() if name not in exclude}
+    text = salt + json.dumps(values, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:16]

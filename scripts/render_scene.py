@@ -26,7 +26,7 @@ REGION_RGBA = (0.2, 0.45, 1.0, 0.45)
 
 def add_region_overlay(world: PushWorld):
     """A flat, visual-only polygon on the table showing the allowed initial positions (rendering only)."""
-    poly = world.task_space.polygon
+    poly = world.task_space.region.polygon
     z = 0.001
     vertices = [[x, y, z] for x, y in poly] + [[poly[:, 0].mean(), poly[:, 1].mean(), z]]
     centre = len(poly)
@@ -50,19 +50,25 @@ def camera_image(world: PushWorld) -> np.ndarray:
     return np.reshape(rgba, (IMAGE_SIZE[1], IMAGE_SIZE[0], 4))[..., :3]
 
 
-def top_view(ax, world: PushWorld, push: tuple[float, float, float]):
+def top_view(ax, world: PushWorld, push: tuple[float, ...]):
     c, space = world.config, world.task_space
     for centre, half, yaw in world.config.wall_boxes():
         corners = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]]) * half
         rot = np.array([[math.cos(yaw), -math.sin(yaw)], [math.sin(yaw), math.cos(yaw)]])
         ax.add_patch(Polygon(corners @ rot.T + centre, color="saddlebrown"))
-    ax.add_patch(Polygon(space.polygon, color=REGION_RGBA[:3], alpha=0.35, label="allowed initial positions"))
-    for cx, cy, radius in space.excluded_disks:
+    ax.add_patch(Polygon(space.region.polygon, color=REGION_RGBA[:3], alpha=0.35, label="allowed initial positions"))
+    for cx, cy, radius in space.region.excluded_disks:
         ax.add_patch(Circle((cx, cy), radius, fill=False, ls="--", color="navy", label="keep-out of sphere 2"))
         ax.add_patch(Circle((cx, cy), c.sphere_radius, color="royalblue", label="sphere 2"))
-    alpha, x, y = push
-    start, end = world._push_line(alpha, x, y)
-    ax.add_patch(Circle((x, y), c.sphere_radius, color=(0.9, 0.25, 0.1), label="pushed sphere"))
+    alpha, x, y = push[:3]
+    start, end = world._push_line(*push)
+    if c.has_box:
+        h = c.box_half_size
+        corners = np.array([[-h, -h], [h, -h], [h, h], [-h, h]])
+        rot = np.array([[math.cos(alpha), -math.sin(alpha)], [math.sin(alpha), math.cos(alpha)]])
+        ax.add_patch(Polygon(corners @ rot.T + (x, y), color=(0.9, 0.25, 0.1), label="pushed box"))
+    else:
+        ax.add_patch(Circle((x, y), c.sphere_radius, color=(0.9, 0.25, 0.1), label="pushed sphere"))
     ax.annotate("", xy=end, xytext=start, arrowprops=dict(arrowstyle="->", color="k", lw=1.5))
     ax.plot(*start, "ko", ms=3, label=r"$p_{start} \to p_{end}$")
     reach = np.linspace(-0.6, 0.6, 100)
@@ -81,20 +87,23 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--task", choices=TASKS, default="one_sphere")
     parser.add_argument("--alpha", type=float, default=0.5, help="push angle of the staged push [rad]")
+    parser.add_argument("--offset", type=float, default=0.012, help="box task: contact offset of the push [m]")
     parser.add_argument("--out", type=Path, default=Path("results/scene.png"))
     args = parser.parse_args(argv)
     with PushWorld(WorldConfig(task=args.task)) as world:
         # Stage the allowed position nearest the region's centroid (the centroid may be in a keep-out disk).
-        positions = world.task_space.sample(500, np.random.default_rng(0))[:, 1:]
-        centre = world.task_space.polygon.mean(axis=0)
+        positions = world.task_space.sample(500, np.random.default_rng(0))[:, 1:3]
+        centre = world.task_space.region.polygon.mean(axis=0)
         push = (args.alpha, *positions[np.argmin(np.linalg.norm(positions - centre, axis=1))])
+        push += (args.offset,) if world.config.has_box else ()
         world.task_space.validate(push)
         world.stage(*push)
         add_region_overlay(world)
         fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5.2), gridspec_kw={"width_ratios": [1.35, 1]})
         left.imshow(camera_image(world))
         left.set_axis_off()
-        left.set_title(f"{args.task}: KUKA iiwa at p_start, alpha = {args.alpha:.2f} rad")
+        left.set_title(f"{args.task}: KUKA iiwa at p_start, alpha = {args.alpha:.2f} rad"
+                       + (f", contact offset {1e3 * args.offset:.0f} mm" if world.config.has_box else ""))
         top_view(right, world, push)
     fig.tight_layout()
     args.out.parent.mkdir(parents=True, exist_ok=True)

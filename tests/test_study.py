@@ -310,4 +310,4 @@ def test_bad_input_is_one_line_and_nonzero(tmp_path):
     result = subprocess.run([sys.executable, str(REPO / "scripts" / "study.py"), "run", "--preset", "fast"],
                             capture_output=True, text=True, timeout=60)
     assert result.returncode == 2 and result.stdout == ""
-    assert result.stderr.splitlines() == ["study.py: error: unknown preset 'fast'; valid: quick, paper, paper-full"]
+    assert result.stderr.splitlines() == ["study.py: error: unknown preset 'fast'; valid: quick, paper, paper-full, box"]

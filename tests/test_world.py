@@ -71,7 +71,7 @@ def test_some_pushes_bounce_off_walls(pushes):
 
         def watched_step():
             step()
-            contacts = pybullet.getContactPoints(bodyA=scene.sphere, physicsClientId=scene.client)
+            contacts = pybullet.getContactPoints(bodyA=scene.pushed, physicsClientId=scene.client)
             hits[-1] |= any(c[2] in scene.walls for c in contacts)
 
         scene.step = watched_step

@@ -5,10 +5,11 @@ Three topics, so that a viewer seeking in a log (it shows the latest message of 
   outline, and the second sphere's keep-out disk).
 - names.MARKERS_TOPIC, every iteration: the first RunConfig.marker_candidates candidates as short lines along their
   push direction, coloured by the rank of the strategy's utility among them (viridis: yellow = highest); the
-  chosen pushes as arrows p_start -> p_end (paper Eq. 9); the pushed sphere at its start (translucent) and rest
-  position; the second sphere likewise; a caption.
+  chosen pushes as arrows p_start -> p_end (paper Eq. 9; the box task's shifted by the contact offset); the pushed
+  sphere (or box, turned) at its start (translucent) and rest position; the second sphere likewise; a caption.
 - names.LP_MARKERS_TOPIC, with every logged LP snapshot: each region that holds inputs as a cube over its (x, y)
-  cell, stacked by push angle (the region's alpha bin sets the height), coloured by its LP (viridis).
+  cell, stacked by push angle (the region's alpha bin sets the height), coloured by its LP (viridis); the box
+  task's 4-d regions are not drawn.
 Every array of the per-iteration topics starts with DELETEALL, so nothing of an earlier iteration lingers.
 """
 from __future__ import annotations
@@ -98,19 +99,31 @@ def iteration_markers(view: IterationRecord, scene: SceneRecord, header: Header)
     r, z = scene.push_distance, scene.sphere_radius
     markers = [delete_all(header)]
     if len(view.candidates):
-        alpha, x, y = view.candidates.T
+        alpha, x, y = view.candidates[:, :3].T
         ends = np.stack([x + CANDIDATE_LINE * np.cos(alpha), y + CANDIDATE_LINE * np.sin(alpha)], axis=1)
         points = [p for c, e in zip(view.candidates, ends) for p in (point(c[1], c[2]), point(*e))]
         colors = [c for c in viridis(ranks(view.candidate_utility)) for _ in range(2)]
         markers.append(marker(header, "candidates", Marker.LINE_LIST, points=points, colors=colors,
                               scale=Vector3(x=LINE_WIDTH), color=color((1, 1, 1, 1))))
-    starts = view.inputs[:, 1:3]
-    direction = np.stack([np.cos(view.inputs[:, 0]), np.sin(view.inputs[:, 0])], axis=1)
-    for i, (start, d) in enumerate(zip(starts, direction)):
-        markers.append(marker(header, "push", Marker.ARROW, i, points=[point(*(start - r * d), z),
-                                                                         point(*(start + r * d), z)],
+    starts, alpha = view.inputs[:, 1:3], view.inputs[:, 0]
+    direction = np.stack([np.cos(alpha), np.sin(alpha)], axis=1)
+    offset = view.inputs[:, 3:4] if view.inputs.shape[1] > 3 else np.zeros((len(alpha), 1))  # the box task's
+    lines = starts + offset * np.stack([-direction[:, 1], direction[:, 0]], axis=1)
+    for i, (centre, d) in enumerate(zip(lines, direction)):
+        markers.append(marker(header, "push", Marker.ARROW, i, points=[point(*(centre - r * d), z),
+                                                                         point(*(centre + r * d), z)],
                               scale=ARROW, color=color(PUSH)))
-    spheres = [("sphere", SPHERE, starts, view.outcomes.effects)]
+    if scene.task == "box":
+        effects = view.outcomes.effects
+        for suffix, xy, yaw, opacity in (("start", starts, alpha, START_ALPHA),
+                                         ("rest", starts + effects[:, :2], alpha + effects[:, 2] / z, 1.0)):
+            for i, ((a, b), angle) in enumerate(zip(xy, yaw)):
+                markers.append(marker(header, f"box/{suffix}", Marker.CUBE, i,
+                                      pose=Pose(position=point(a, b, z), orientation=yaw_quaternion(angle)),
+                                      scale=Vector3(x=2 * z, y=2 * z, z=2 * z), color=color((*SPHERE, opacity))))
+        spheres = []
+    else:
+        spheres = [("sphere", SPHERE, starts, view.outcomes.effects)]
     if scene.second_sphere_xy is not None:
         home = np.tile(scene.second_sphere_xy, (len(starts), 1))
         second = np.column_stack([view.outcomes.extra("second_dx"), view.outcomes.extra("second_dy")])
@@ -130,8 +143,10 @@ def iteration_markers(view: IterationRecord, scene: SceneRecord, header: Header)
 
 
 def learning_progress_markers(snapshot: LearningProgressRecord, scene: SceneRecord, header: Header) -> MarkerArray:
-    space = push_task_space(scene.alpha_range, scene.region_polygon, scene.excluded_disks)
     bins = np.asarray(snapshot.bins)
+    if len(bins) != 3:  # the lattice is drawn over (alpha, x, y); the box task's has a fourth dimension
+        return MarkerArray(markers=[delete_all(header)])
+    space = push_task_space(scene.alpha_range, scene.region_polygon, scene.excluded_disks)
     lower, upper = space.lower, space.upper
     size = (upper - lower) / bins
     held = np.flatnonzero(np.asarray(snapshot.history_length) > 0)

@@ -62,6 +62,7 @@ def run_id(config: RunConfig) -> str:
 
 
 PAPER_TWO_SPHERE_STRATEGIES = ("random", "md", "musel")   # the paper's Fig. 5: the two-sphere task ran these
+PAPER_TASKS = ("one_sphere", "two_sphere")
 
 
 def preset_paper() -> Preset:
@@ -77,7 +78,7 @@ def preset_paper() -> Preset:
 
 def preset_paper_full() -> Preset:
     """The paper's protocol with all eight strategies on both tasks: 160 runs (the 110 of `paper` and 50 more)."""
-    return Preset("paper-full", {task: {s: 10 for s in STRATEGIES} for task in TASKS}, n_iter=3000,
+    return Preset("paper-full", {task: {s: 10 for s in STRATEGIES} for task in PAPER_TASKS}, n_iter=3000,
                   eval_every=100, description=_first_line(preset_paper_full))
 
 
@@ -104,8 +105,16 @@ def preset_quick() -> Preset:
     return Preset("quick", plan, n_iter=1000, eval_every=50, description=_first_line(preset_quick))
 
 
+def preset_box() -> Preset:
+    """Beyond the paper: the box task (4 inputs: alpha, x, y, contact offset; 3 effects: dx, dy, turn) with
+    random, md and musel x 5 seeds at the quick budget (1000 iterations, eval every 50, the box's 9x12x12x5 grid).
+    15 runs, one lockstep group per strategy pair of workers: about 10 min on this 2-core machine."""
+    return Preset("box", {"box": {s: 5 for s in PAPER_TWO_SPHERE_STRATEGIES}}, n_iter=1000, eval_every=50,
+                  description=_first_line(preset_box))
+
+
 PRESETS: dict[str, Callable[[], Preset]] = {"quick": preset_quick, "paper": preset_paper,
-                                            "paper-full": preset_paper_full}
+                                            "paper-full": preset_paper_full, "box": preset_box}
 
 
 def _first_line(fn) -> str:

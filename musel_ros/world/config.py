@@ -19,7 +19,8 @@ from musel_ros.task import ANGLE, LINEAR, EffectDimension, InputDimension, Regio
 
 TABLE_HALF_Z = 0.02   # half thickness of the table box [m]; its top is z = 0
 SIM_VERSION = 1  # bump when a code change alters effects: it is part of the config hash that keys cached grids
-TASKS = ("one_sphere", "two_sphere")
+TASKS = ("one_sphere", "two_sphere", "box")
+BOX_ONLY = ("box_half_size", "box_mass", "max_contact_offset")  # settings that shape only the box task's effects
 DIAGONAL_NOTE = "minus the corner cut off by the diagonal wall"
 
 
@@ -54,6 +55,10 @@ class WorldConfig:
     sphere_radius: float = setting(0.03, "radius of both spheres [m]")
     sphere_mass: float = setting(0.1, "mass of each sphere [kg]")
     second_sphere_xy: tuple[float, float] = setting((0.66, -0.06), "start of the second sphere (two_sphere) [m]")
+    box_half_size: float = setting(0.03, "box task: half the edge of the pushed cube [m]")
+    box_mass: float = setting(0.2, "box task: mass of the cube [kg]")
+    max_contact_offset: float = setting(0.02, "box task: the push line's offset along the pushed face ranges over "
+                                              "+- this [m] (off-centre pushes turn the box)")
     pusher_radius: float = setting(0.012, "radius of the capsule pusher on the flange [m]")
     pusher_length: float = setting(0.08, "length of the pusher's cylinder part [m]")
     push_distance: float = setting(0.07, "r of Eq. 9: p_start/p_end = pos -/+ r (cos a, sin a) [m]")
@@ -95,13 +100,25 @@ class WorldConfig:
         return self.task == "two_sphere"
 
     @property
+    def has_box(self) -> bool:
+        return self.task == "box"
+
+    @property
+    def object_half_height(self) -> float:
+        """Half the height of the pushed object: the pusher's tip strikes at this height [m]."""
+        return self.box_half_size if self.has_box else self.sphere_radius
+
+    @property
     def pusher_clearance(self) -> float:
         """Distance from the sphere's centre that the pusher sweeps during a push, plus the clearance."""
         return self.push_distance + self.pusher_radius + self.wall_clearance
 
     def task_space(self) -> TaskSpace:
-        """Positions from which p_start and p_end, for every alpha, keep the pusher clear of every wall."""
-        d = self.pusher_clearance
+        """Positions from which p_start and p_end, for every alpha (and contact offset), keep the pusher clear of
+        every wall. The box task adds the contact offset [m] to the inputs and the box's turn to the effects, as
+        the arc its face centres move, turn = box_half_size * dyaw [m]: in metres like dx and dy, so that one
+        test RMSE and one effect_scale fit all three (a turn in radians would be ten times the displacements)."""
+        d = self.pusher_clearance + (self.max_contact_offset if self.has_box else 0.0)
         x0, x1 = self.arena_x[0] + d, self.arena_x[1] - d
         y0, y1 = self.arena_y[0] + d, self.arena_y[1] - d
         # The diagonal wall's face lies on x + y = c; keep the pusher circle d away from it.
@@ -110,7 +127,11 @@ class WorldConfig:
         disks = np.zeros((0, 3))
         if self.has_second_sphere:
             disks = np.array([[*self.second_sphere_xy, d + self.sphere_radius]])
-        return push_task_space(self.alpha_range, polygon, disks)
+        space = push_task_space(self.alpha_range, polygon, disks)
+        if not self.has_box:
+            return space
+        offset = InputDimension("offset", "m", LINEAR, -self.max_contact_offset, self.max_contact_offset)
+        return TaskSpace((*space.inputs, offset), (*space.effects, EffectDimension("turn", "m")), space.region)
 
     def wall_boxes(self) -> list[tuple[tuple[float, float], tuple[float, float], float]]:
         """(centre xy, half extents xy, yaw) of the four walls and the diagonal wall [m, rad]; z from wall_height."""
@@ -139,9 +160,9 @@ class WorldConfig:
         boxes = [("table", *self.table_box(), 0.0)] + [
             (f"wall_{i}", (x, y, h), (hx, hy, h), yaw) for i, ((x, y), (hx, hy), yaw) in enumerate(self.wall_boxes())]
         return SceneRecord(self.task, tuple(boxes), space.region.polygon, space.region.excluded_disks, self.alpha_range,
-                           self.sphere_radius, self.push_distance,
+                           self.object_half_height, self.push_distance,
                            tuple(self.second_sphere_xy) if self.has_second_sphere else None)
 
     def config_hash(self) -> str:
         """Short content hash: equal configurations give equal effects, so they share cached grids."""
-        return settings_hash(self, salt=f"sim-v{SIM_VERSION}")
+        return settings_hash(self, salt=f"sim-v{SIM_VERSION}", exclude=() if self.has_box else BOX_ONLY)

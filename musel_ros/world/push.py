@@ -4,6 +4,11 @@ push(alpha) at the sphere's initial position (x, y) moves the pusher to p_start 
 strikes along the line to p_end = (x + r cos a, y + r sin a) (paper Eq. 9), withdraws, and waits until every sphere
 rests. The effect is the pushed sphere's displacement (dx, dy). The world's settings are musel_ros.world.config.
 
+The box task (beyond the paper) pushes a cube placed at (x, y) with its face square to the push (yaw = alpha), along
+the same line shifted by a contact offset o along the face (p -/+ r d + o n, n the face direction): four inputs
+(alpha, x, y, o), three effects (dx, dy, turn), since an off-centre push turns the box; turn = box_half_size * dyaw
+[m], the arc the face centres move (WorldConfig.task_space says why in metres).
+
 Determinism: the same (alpha, x, y) gives a bitwise-identical effect whatever was pushed before and in any process.
 That needs deterministicOverlappingPairs, restoring one saved state before every push, a collision pass after the
 restore and re-issued motor targets (measured: without them 1-2 of 40 pushes depended on earlier pushes). A rare
@@ -30,7 +35,7 @@ SECOND_SPHERE = ("second_dx", "second_dy")  # the extra observations of a push: 
 class PushOutcome:
     """Result of one push. Lengths in m, times in s."""
 
-    effect: np.ndarray          # (dx, dy) of the pushed sphere
+    effect: np.ndarray          # (dx, dy) of the pushed sphere; (dx, dy, turn) of the box
     second_effect: np.ndarray   # (dx, dy) of the second sphere; zeros in one_sphere
     settled: bool               # False: max_settle_time ended the settle phase before the rest rule held
     sim_time: float             # simulated time from the strike's start to rest (or the cap)
@@ -79,7 +84,7 @@ class PushWorld:
 
     # --- kinematics -------------------------------------------------------------------------------------------
     def _tip_target(self, xy, height=0.0) -> list[float]:
-        return [float(xy[0]), float(xy[1]), self.config.sphere_radius + height]
+        return [float(xy[0]), float(xy[1]), self.config.object_half_height + height]
 
     def _ik(self, target, iterations: int, posture: bool = False) -> list[float]:
         """IK for the tip, seeded with the current joint state; posture pulls the null space towards ARM_HOME."""
@@ -115,15 +120,18 @@ class PushWorld:
         """N x 3 raw inputs -> N x 2 tip position errors [m] of the IK solutions at p_start and p_end."""
         raw = self.task_space.validate(raw)
         errors = np.empty((len(raw), 2))
-        for i, (alpha, x, y) in enumerate(raw):
-            start, end = self._push_line(alpha, x, y)
+        for i, row in enumerate(raw):
+            start, end = self._push_line(*row)
             self.scene.restore()
             errors[i] = [self._teleport_arm(self._tip_target(start)), self._teleport_arm(self._tip_target(end))]
         return errors
 
-    def _push_line(self, alpha, x, y):
+    def _push_line(self, alpha, x, y, offset=0.0):
         r, d = self.config.push_distance, np.array([math.cos(alpha), math.sin(alpha)])
-        return np.array([x, y]) - r * d, np.array([x, y]) + r * d
+        if not offset:
+            return np.array([x, y]) - r * d, np.array([x, y]) + r * d
+        shift = offset * np.array([-math.sin(alpha), math.cos(alpha)])
+        return np.array([x, y]) - r * d + shift, np.array([x, y]) + r * d + shift
 
     # --- pushing ----------------------------------------------------------------------------------------------
     def push(self, alpha: float, x: float, y: float) -> PushOutcome:
@@ -135,20 +143,25 @@ class PushWorld:
         """Execute every row of an N x 3 raw input array; all rows are validated before the first push."""
         return [self._push(*row) for row in self.task_space.validate(raw)]
 
-    def stage(self, alpha: float, x: float, y: float) -> tuple[np.ndarray, np.ndarray]:
-        """Restore the saved state, place the sphere at (x, y) and the pusher at p_start; return (p_start, p_end)."""
+    def stage(self, alpha: float, x: float, y: float, offset: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+        """Restore the saved state, place the pushed object at (x, y) (the box square to the push) and the pusher
+        at p_start; return (p_start, p_end)."""
         s = self.scene
-        start, end = self._push_line(alpha, x, y)
+        start, end = self._push_line(alpha, x, y, offset)
         s.restore()
-        s.place(s.sphere, (x, y))
+        if self.config.has_box:
+            s.place(s.pushed, (x, y), orientation=pybullet.getQuaternionFromEuler((0.0, 0.0, alpha)))
+        else:
+            s.place(s.pushed, (x, y))
         self._teleport_arm(self._tip_target(start))
         pybullet.performCollisionDetection(physicsClientId=s.client)
         return start, end
 
-    def _push(self, alpha, x, y) -> PushOutcome:
+    def _push(self, alpha, x, y, offset=0.0) -> PushOutcome:
         c, s = self.config, self.scene
-        start, end = self.stage(alpha, x, y)
-        initial = [s.xy(b) for b in s.spheres()]
+        start, end = self.stage(alpha, x, y, offset)
+        initial = [s.xy(b) for b in s.objects()]
+        initial_yaw = s.yaw(s.pushed) if c.has_box else 0.0
 
         waypoints = self._waypoints(start, end)
         stride = c.fast_ik_stride if c.arm_mode == "fast" else 1
@@ -161,8 +174,11 @@ class PushWorld:
         hold_steps = round(c.hold_time / c.time_step)
         settle_world = s if self.settle_scene is None else self._handover()
         settled, settle_steps = self._settle(settle_world)
-        final = [settle_world.xy(b) for b in settle_world.spheres()]
+        final = [settle_world.xy(b) for b in settle_world.objects()]
         effects = [f - i for f, i in zip(final, initial)]
+        if c.has_box:  # the turn (yaw wrapped to [-pi, pi)) as the arc of the face centres
+            dyaw = (settle_world.yaw(settle_world.pushed) - initial_yaw + math.pi) % (2 * math.pi) - math.pi
+            effects[0] = np.append(effects[0], c.box_half_size * dyaw)
         return PushOutcome(
             effect=effects[0],
             second_effect=effects[1] if len(effects) > 1 else np.zeros(2),
@@ -200,7 +216,7 @@ class PushWorld:
         """Copy the spheres' states into the arm-less world (fast mode) and return it."""
         src, dst = self.scene, self.settle_scene
         dst.restore()
-        for a, b in zip(src.spheres(), dst.spheres()):
+        for a, b in zip(src.objects(), dst.objects()):
             pos, orn = pybullet.getBasePositionAndOrientation(a, physicsClientId=src.client)
             vel = pybullet.getBaseVelocity(a, physicsClientId=src.client)
             dst.place(b, pos[:2], velocity=vel, orientation=orn, z=pos[2])

@@ -1,5 +1,6 @@
-"""One pybullet client holding the push task's bodies: the table, the walls, the spheres and (optionally) the
-7-DOF arm with its capsule pusher, with a history-free restore of one saved state (see `_Scene.restore`)."""
+"""One pybullet client holding the push task's bodies: the table, the walls, the pushed object (a sphere, or the
+box task's cube), the second sphere and (optionally) the 7-DOF arm with its capsule pusher, with a history-free
+restore of one saved state (see `_Scene.restore`)."""
 from __future__ import annotations
 
 import math
@@ -67,7 +68,7 @@ class Scene:
                    numSolverIterations=c.solver_iterations, deterministicOverlappingPairs=1)
         self.table = self._add_table()
         self.walls = [self._add_wall(*w) for w in c.wall_boxes()]
-        self.sphere = self._add_sphere((0.9, 0.25, 0.1, 1))
+        self.pushed = self._add_box((0.9, 0.25, 0.1, 1)) if c.has_box else self._add_sphere((0.9, 0.25, 0.1, 1))
         self.second = self._add_sphere((0.2, 0.4, 0.9, 1)) if c.has_second_sphere else None
         self.arm = None
         if with_arm:
@@ -89,10 +90,10 @@ class Scene:
             for joint, angle in zip(self.arm_joints, ARM_HOME):
                 self._call(pybullet.resetJointState, self.arm, joint, angle)
         # Save/restore is not compatible with Bullet's sleeping (bullet3 issue #3993): keep every body awake.
-        for body in self.spheres() + ([self.arm] if self.arm is not None else []):
+        for body in self.objects() + ([self.arm] if self.arm is not None else []):
             self._call(pybullet.changeDynamics, body, -1,
                        activationState=pybullet.ACTIVATION_STATE_DISABLE_SLEEPING)
-        self.park_spheres()
+        self.park_objects()
 
     def _add_table(self):
         """A finite box (not an infinite plane), so that parking the bodies far away drops every contact pair."""
@@ -118,6 +119,17 @@ class Scene:
                    lateralFriction=c.lateral_friction)
         return body
 
+    def _add_box(self, rgba):
+        """The box task's cube: the spheres' friction and restitution, its own size and mass."""
+        c = self.config
+        half = [c.box_half_size] * 3
+        shape = self._call(pybullet.createCollisionShape, pybullet.GEOM_BOX, halfExtents=half)
+        visual = self._call(pybullet.createVisualShape, pybullet.GEOM_BOX, halfExtents=half, rgbaColor=rgba)
+        body = self._call(pybullet.createMultiBody, c.box_mass, shape, visual, [0, 0, c.box_half_size])
+        self._call(pybullet.changeDynamics, body, -1, lateralFriction=c.lateral_friction,
+                   spinningFriction=c.spinning_friction, restitution=c.sphere_restitution)
+        return body
+
     def _add_sphere(self, rgba):
         c = self.config
         shape = self._call(pybullet.createCollisionShape, pybullet.GEOM_SPHERE, radius=c.sphere_radius)
@@ -129,15 +141,15 @@ class Scene:
                    restitution=c.sphere_restitution)
         return body
 
-    def park_spheres(self):
-        """Put the spheres where a saved state expects them: pushed sphere at the arena centre, second at home."""
+    def park_objects(self):
+        """Put the objects where a saved state expects them: the pushed one at the arena centre, second at home."""
         c = self.config
-        self.place(self.sphere, (np.mean(c.arena_x), np.mean(c.arena_y)))
+        self.place(self.pushed, (np.mean(c.arena_x), np.mean(c.arena_y)))
         if self.second is not None:
             self.place(self.second, c.second_sphere_xy)
 
     def place(self, body, xy, velocity=((0, 0, 0), (0, 0, 0)), orientation=(0, 0, 0, 1), z=None):
-        z = self.config.sphere_radius if z is None else z
+        z = self.config.object_half_height if z is None else z
         self._call(pybullet.resetBasePositionAndOrientation, body, [xy[0], xy[1], z], orientation)
         self._call(pybullet.resetBaseVelocity, body, velocity[0], velocity[1])
 
@@ -148,21 +160,26 @@ class Scene:
         would depend (in the last bits) on earlier pushes. Parking every moving body far apart first drops all
         pairs; the collision pass after the restore recreates them in sorted order (deterministicOverlappingPairs).
         """
-        for i, body in enumerate(self.spheres() + ([self.arm] if self.arm is not None else [])):
+        for i, body in enumerate(self.objects() + ([self.arm] if self.arm is not None else [])):
             self._call(pybullet.resetBasePositionAndOrientation, body, [PARKING_DISTANCE * (i + 1), 0, 0],
                        [0, 0, 0, 1])
         self._call(pybullet.performCollisionDetection)
         self._call(pybullet.restoreState, self.state)
         self._call(pybullet.performCollisionDetection)
 
-    def spheres(self):
-        return [b for b in (self.sphere, self.second) if b is not None]
+    def objects(self):
+        """The bodies a push moves: the pushed object and the second sphere (if any)."""
+        return [b for b in (self.pushed, self.second) if b is not None]
 
     def xy(self, body) -> np.ndarray:
         return np.array(self._call(pybullet.getBasePositionAndOrientation, body)[0][:2])
 
+    def yaw(self, body) -> float:
+        orientation = self._call(pybullet.getBasePositionAndOrientation, body)[1]
+        return float(self._call(pybullet.getEulerFromQuaternion, orientation)[2])
+
     def max_speed(self) -> float:
-        return max(math.hypot(*self._call(pybullet.getBaseVelocity, b)[0]) for b in self.spheres())
+        return max(math.hypot(*self._call(pybullet.getBaseVelocity, b)[0]) for b in self.objects())
 
     def step(self):
         self._call(pybullet.stepSimulation)

@@ -19,7 +19,8 @@ from musel_ros import numerics
 from musel_ros.settings import to_dict
 from musel_ros.world.config import WorldConfig
 
-PAPER_GRID_SHAPES = {"one_sphere": (25, 20, 20), "two_sphere": (20, 25, 25)}  # alpha x pos_x x pos_y
+PAPER_GRID_SHAPES = {"one_sphere": (25, 20, 20), "two_sphere": (20, 25, 25),  # alpha x pos_x x pos_y (paper)
+                     "box": (9, 12, 12, 5)}  # alpha x pos_x x pos_y x offset: beyond the paper, its own grid
 CACHE_ENV = "MUSEL_CACHE_DIR"
 CHUNK_ROWS = 16  # pushes per worker task: small enough for a smooth progress bar
 
