@@ -267,6 +267,8 @@ def make_figures(study_dir: Path, out: Callable[[str], None] = print, band: floa
                     "one sphere: MUSEL ablations (Fig. 3 right)", out),
         _rmse_panel(study_dir, summary, "two_sphere", TWO_SPHERE_COMPARISON, "rmse_two_sphere",
                     "two spheres: MUSEL vs MD and random (Fig. 5)", out),
+        _rmse_panel(study_dir, summary, "box", TWO_SPHERE_COMPARISON, "rmse_box",
+                    "box, 4 inputs, 3 effects (beyond the paper): MUSEL vs MD and random", out),
         _histogram_figure(study_dir, runs, out),
         _boundary_figure(study_dir, runs, out, band),
         _lp_figure(study_dir, runs, out),
