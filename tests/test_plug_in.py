@@ -31,7 +31,7 @@ def test_the_example_is_a_task_with_its_own_shape_and_checked_inputs():
         task.execute([[0.0, 3.0]])
     with pytest.raises(ValueError, match="has no NOPE"):
         load_task(str(REPO / "examples" / "planar_arm.py") + ":NOPE")
-    with pytest.raises(ValueError, match="one_sphere, two_sphere or a task of your own"):
+    with pytest.raises(ValueError, match="one_sphere, two_sphere, box or a task of your own"):
         task_ref("planar")
 
 
