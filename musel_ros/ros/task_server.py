@@ -1,7 +1,7 @@
 """Serve any task (musel_ros.task.Task: a task space and an execute) over ROS, so that the learner, the selector and
 musel-run work with it unchanged: DescribeTask (the TaskDescription) and Execute (rows of inputs -> rows of effects,
 all rows checked before the first runs) under the task node's name. sim_node serves the push tasks with it, and
-examples/planar_arm_node.py a task of your own."""
+examples/planar_arm.py a task of your own."""
 from __future__ import annotations
 
 from rclpy.node import Node
