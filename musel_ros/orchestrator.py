@@ -24,6 +24,7 @@ from musel_ros.run.config import RunConfig
 from musel_ros.run.execute import EXIT_FAILED, EXIT_INTERRUPTED, RunOptions, execute, say
 from musel_ros.run.folder import RunFolder
 from musel_ros.settings import describe, to_dict
+from musel_ros.tasks import SERVED
 
 EXIT_USAGE = 2
 
@@ -87,9 +88,12 @@ def parse(argv=None) -> tuple[argparse.Namespace, RunConfig]:
         except (OSError, yaml.YAMLError, ValueError, KeyError, TypeError) as exc:
             parser.error(f"cannot resume {args.resume}: no readable config.yaml of a run ({exc})")
     try:
-        return args, RunConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in values.items()})
+        config = RunConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in values.items()})
     except ValueError as exc:
         parser.error(str(exc))
+    if config.task == SERVED and (args.in_process or args.group is not None):
+        parser.error(f"--task {SERVED} is the task the graph's task node serves: it runs on the graph only")
+    return args, config
 
 
 def group_spec(args) -> list[tuple[str, RunConfig]]:
@@ -102,15 +106,17 @@ def group_spec(args) -> list[tuple[str, RunConfig]]:
         build_parser().error(f"--group {args.group}: not a group spec ({type(exc).__name__}: {exc})")
     if not spec:
         build_parser().error(f"--group {args.group}: no runs listed")
+    if any(config.task == SERVED for _, config in spec):
+        build_parser().error(f"--group {args.group}: a group runs in-process; --task {SERVED} runs on the graph only")
     if len({config.lockstep_key() for _, config in spec}) > 1:
         build_parser().error(f"--group {args.group}: the runs must share task, arm_mode, n_iter, m_init, k, "
                              "eval_every, grid and the model settings")
     return spec
 
 
-def run_record(config: RunConfig, grid, mode: str) -> dict:
+def run_record(config: RunConfig, task_ref, grid, mode: str) -> dict:
     """The configuration record of a run (config.yaml) before the backend adds its own part."""
-    return {"run": to_dict(config), "mode": mode, **config.task_ref().record(), "test_grid": str(grid.path), "test_points": len(grid.inputs), "numerics": numerics.record(),
+    return {"run": to_dict(config), "mode": mode, **task_ref.record(), "test_grid": str(grid.path), "test_points": len(grid.inputs), "numerics": numerics.record(),
             "command": sys.argv, "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
 
 
@@ -121,16 +127,16 @@ def main(argv=None) -> int:
 
     if spec is not None:
         return run_lockstep_group(args, spec, RecordCodec())
-    from musel_ros.world import test_grid
-
-    grid = test_grid.load_for(config.task_ref(), config.grid or None, config.grid_workers, progress=not args.no_progress)
-    record = run_record(config, grid, "in-process" if args.in_process else "graph")
     options = RunOptions(runs_dir=args.runs_dir, run_id=args.run_id, resume=args.resume,
                          max_reconnects=args.max_reconnects, reconnect_timeout=args.reconnect_timeout,
                          progress=not args.no_progress)
-    if args.in_process:
-        return run_in_process(args, config, grid, record, RecordCodec(), options)
-    return run_on_graph(args, config, grid, record, RecordCodec(), options)
+    if not args.in_process:
+        return run_on_graph(args, config, RecordCodec(), options)
+    from musel_ros.world import test_grid
+
+    task = config.task_ref()
+    grid = test_grid.load_for(task, config.grid or None, config.grid_workers, progress=not args.no_progress)
+    return run_in_process(args, config, grid, run_record(config, task, grid, "in-process"), RecordCodec(), options)
 
 
 def run_in_process(args, config, grid, record, codec, options) -> int:
@@ -160,7 +166,8 @@ def run_lockstep_group(args, spec, codec) -> int:
 
     grid = test_grid.load_for(configs[0].task_ref(), configs[0].grid or None, configs[0].grid_workers,
                               progress=not args.no_progress)
-    records = [{**run_record(config, grid, "in-process"), "torch_threads": args.torch_threads} for config in configs]
+    records = [{**run_record(config, config.task_ref(), grid, "in-process"), "torch_threads": args.torch_threads}
+               for config in configs]
     options = [RunOptions(runs_dir=args.runs_dir, run_id=run_id, progress=False) for run_id, _ in spec]
     statuses = run_group(configs, grid, records, codec, options, out=say)
     if EXIT_INTERRUPTED in statuses:
@@ -168,12 +175,13 @@ def run_lockstep_group(args, spec, codec) -> int:
     return EXIT_FAILED if any(statuses) else 0
 
 
-def run_on_graph(args, config, grid, record, codec, options) -> int:
+def run_on_graph(args, config, codec, options) -> int:
     import rclpy
     from rclpy.signals import SignalHandlerOptions
 
     from musel_ros.ros.graph_backend import GraphBackend
     from musel_ros.run.backend import ServiceError
+    from musel_ros.world import test_grid
 
     # Keep Python's SIGINT -> KeyboardInterrupt, so Ctrl-C finishes the log instead of killing the context.
     rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
@@ -183,10 +191,24 @@ def run_on_graph(args, config, grid, record, codec, options) -> int:
         executor.add_node(node)
         try:
             backend = GraphBackend(node, executor, args.call_timeout, args.wait_timeout, args.sims)
+            task = config.task_ref()
+            progress = not args.no_progress
+            if config.task == SERVED:  # known from the graph: its test grid is executed there
+                task.bind(backend.name, backend.task_space, backend.world_hash)
+                shape = tuple(config.grid or backend.description.test_grid)
+                if len(shape) != backend.task_space.input_dim:
+                    say(f"error: the served task {backend.name} has inputs {backend.task_space.columns}: give "
+                        f"--grid {backend.task_space.input_dim} point counts (it names no test grid of its own)"
+                        if not shape else f"error: --grid has {len(shape)} counts, the served task {backend.name} "
+                        f"has {backend.task_space.input_dim} inputs {backend.task_space.columns}")
+                    return EXIT_FAILED
+                grid = test_grid.load_or_execute(backend, shape, progress=progress)
+            else:
+                grid = test_grid.load_for(task, config.grid or None, config.grid_workers, progress=progress)
         except ServiceError as exc:
             say(f"error: {exc}")
             return EXIT_FAILED
-        return execute(backend, config, grid, record, codec, options)
+        return execute(backend, config, grid, run_record(config, task, grid, "graph"), codec, options)
     finally:
         rclpy.try_shutdown()
 

@@ -1,6 +1,8 @@
-"""Which task a run names: a push task of the paper (one_sphere, two_sphere: the pybullet world of
-musel_ros.world), or a task of your own, named `path/to/file.py:NAME` or `package.module:NAME`, where NAME is an
-object with the musel_ros.task.Task interface (or a callable that returns one): examples/planar_arm.py.
+"""Which task a run names: a push task of the paper (one_sphere, two_sphere, and the box: the pybullet world of
+musel_ros.world), a task of your own, named `path/to/file.py:NAME` or `package.module:NAME`, where NAME is an
+object with the musel_ros.task.Task interface (or a callable that returns one): examples/planar_arm.py, or
+`served`: whatever the graph's task node serves (a robot whose driver is not Python), known only from its
+TaskDescription, its test grid executed through the graph.
 
 A TaskRef answers what a run needs to know before it runs, without loading a simulator: the task's space and
 configuration hash, the scene viewers draw (push worlds only) and what the run record says. Opening the task
@@ -19,6 +21,7 @@ from musel_ros.task import Task, TaskSpace
 from musel_ros.world.config import TASKS, WorldConfig
 
 SPEC_SEPARATOR = ":"
+SERVED = "served"  # the task the graph's task node describes (graph runs only)
 
 
 def is_spec(name: str) -> bool:
@@ -98,11 +101,35 @@ class PluginTaskRef:
         return {"task_spec": self.spec, "task_name": self.name, "world_hash": self.config_hash()}
 
 
-def task_ref(task: str, arm_mode: str = "full") -> PushTaskRef | PluginTaskRef:
+class ServedTaskRef:
+    """The task the graph serves: its space and hash come from the graph (bind), nothing is known before."""
+
+    def __init__(self):
+        self.name, self._space, self._hash = SERVED, None, None
+
+    def bind(self, name: str, space: TaskSpace, config_hash: str) -> None:
+        self.name, self._space, self._hash = name, space, config_hash
+
+    def space(self) -> TaskSpace | None:
+        return self._space
+
+    def config_hash(self) -> str | None:
+        return self._hash
+
+    def scene(self) -> SceneRecord | None:
+        return None
+
+    def record(self) -> dict:
+        return {"task_served": self.name, "world_hash": self._hash}
+
+
+def task_ref(task: str, arm_mode: str = "full") -> PushTaskRef | PluginTaskRef | ServedTaskRef:
     """The TaskRef of a run's task; ValueError naming the push tasks when it is neither one nor a spec."""
     if is_spec(task):
         return PluginTaskRef(task)
+    if task == SERVED:
+        return ServedTaskRef()
     if task not in TASKS:
-        raise ValueError(f"task must be one of {', '.join(TASKS)} or a task of your own as path/to/file.py:NAME or "
-                         f"package.module:NAME, got {task!r}")
+        raise ValueError(f"task must be one of {', '.join(TASKS)}, a task of your own as path/to/file.py:NAME or "
+                         f"package.module:NAME, or {SERVED} (whatever the graph serves), got {task!r}")
     return PushTaskRef(task, arm_mode)

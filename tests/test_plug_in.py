@@ -31,7 +31,7 @@ def test_the_example_is_a_task_with_its_own_shape_and_checked_inputs():
         task.execute([[0.0, 3.0]])
     with pytest.raises(ValueError, match="has no NOPE"):
         load_task(str(REPO / "examples" / "planar_arm.py") + ":NOPE")
-    with pytest.raises(ValueError, match="one_sphere, two_sphere, box or a task of your own"):
+    with pytest.raises(ValueError, match="one_sphere, two_sphere, box, a task of your own .* or served"):
         task_ref("planar")
 
 
@@ -55,17 +55,32 @@ def test_in_process_the_run_learns_the_example_and_logs_its_dimensions(in_proces
 
 
 def test_on_the_graph_the_example_node_serves_the_task_and_the_run_equals_in_process(in_process, tmp_path):
+    """Named by its file (musel-run loads it for the hash and the grid) and as `served` (known only from the graph,
+    its test grid executed through the example node, as a robot's would be): both equal the in-process run."""
     domain = str(1 + (os.getpid() + 61) % 100)
     env = dict(os.environ, ROS_DOMAIN_ID=domain)
+    served = [str(VENV_BIN / "musel-run"), *RUN, "--task", "served", "--runs-dir", str(tmp_path), "--run-id", "served"]
+    both = f'"$@" --runs-dir {tmp_path} --run-id arm && MUSEL_CACHE_DIR={tmp_path / "cache"} {" ".join(served)}'
     task_node = subprocess.Popen([str(VENV_BIN / "python"), str(REPO / "examples" / "planar_arm.py")], env=env,
                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         result = subprocess.run(
             ["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", domain, "--only", "learner,selector",
-             "--learner-args", "-p effect_scale:=0.3", "--", str(VENV_BIN / "musel-run"), *RUN, "--runs-dir",
-             str(tmp_path), "--run-id", "arm"], capture_output=True, text=True, timeout=300, env=env)
+             "--learner-args", "-p effect_scale:=0.3", "--", "bash", "-c", both, "musel-run",
+             str(VENV_BIN / "musel-run"), *RUN], capture_output=True, text=True, timeout=300, env=env)
     finally:
         task_node.terminate()
         task_node.wait(timeout=30)
     assert result.returncode == 0, result.stderr
     assert np.array_equal(dataset(tmp_path / "arm"), dataset(in_process), equal_nan=True)
+    assert np.array_equal(dataset(tmp_path / "served"), dataset(in_process), equal_nan=True)
+    assert list((tmp_path / "cache").glob("grid-planar_arm-*-6x6.npz")), "the served task's grid was executed"
+    assert [e.rmse for e in RunFolder(tmp_path / "served").evaluations()] == [
+        e.rmse for e in RunFolder(in_process).evaluations()]
+    assert "served" in (tmp_path / "served" / "config.yaml").read_text()
+
+
+def test_a_served_task_runs_on_the_graph_only():
+    result = subprocess.run([str(VENV_BIN / "musel-run"), "--in-process", "--task", "served"], capture_output=True,
+                            text=True, timeout=60)
+    assert result.returncode == 2 and "runs on the graph only" in result.stderr.splitlines()[-1]

@@ -72,6 +72,7 @@ class GraphBackend:
                 raise ServiceError(f"{names.node_path(name)} runs world {other.config_hash}, "
                                    f"{names.node_path(self.sim_names[0])} runs {descriptions[0].config_hash}: "
                                    "start every sim node with the same settings", unavailable=False)
+        self.description = descriptions[0]
         self.task_space = task_space_from_description(descriptions[0])
         self.world_hash = descriptions[0].config_hash
         self._parameters = None
@@ -174,6 +175,14 @@ class GraphBackend:
                 self._call("release_graph", Lease.Request(run_id=self.run_id, holder=self._holder))
             except ServiceError:
                 pass
+
+    # The served task as a musel_ros.task.Task, so that its test grid can be executed through the graph.
+    @property
+    def name(self) -> str:
+        return self.description.task
+
+    def config_hash(self) -> str:
+        return self.world_hash
 
     def rehearse(self, raw, effects) -> int:
         """Nothing: the sims' histories are theirs (they may serve other runs, or have restarted); a resumed graph

@@ -72,8 +72,8 @@ def parse_label(text: str) -> tuple[str, tuple[str, ...]]:
 class RunConfig:
     """One run of Algorithm 1; defaults from the paper (Sec. 4.1) where it gives them."""
 
-    task: str = setting("one_sphere", f"task: {', '.join(TASKS)}, or one of your own as path/to/file.py:NAME or "
-                                      "package.module:NAME (docs/PLUG_IN.md)")
+    task: str = setting("one_sphere", f"task: {', '.join(TASKS)}, one of your own as path/to/file.py:NAME or "
+                                      "package.module:NAME, or served: the graph's (docs/PLUG_IN.md)")
     strategy: str = setting("musel", f"selection strategy: {', '.join(STRATEGIES)}")
     seed: int = setting(0, "run seed: initial experiences, model initialisation and every selection")
     n_iter: int = setting(3000, "active-learning iterations (paper: 3000)")
@@ -95,6 +95,7 @@ class RunConfig:
         if self.arm_mode not in ARM_MODES:
             raise ValueError(f"arm_mode must be one of {', '.join(ARM_MODES)}, got {self.arm_mode!r}")
         space = self.task_ref().space()  # an unknown task, or one that does not load, says what is wrong
+        # (a served task's space is known only from the graph, which checks the grid: musel_ros.orchestrator)
         check_request(self.strategy, self.m_cand, self.k)
         if self.seed < 0:
             raise ValueError(f"seed must be >= 0, got {self.seed}")
@@ -103,9 +104,11 @@ class RunConfig:
         for name, minimum in minimums.items():
             if getattr(self, name) < minimum:
                 raise ValueError(f"{name} must be at least {minimum}, got {getattr(self, name)}")
-        dims = space.input_names
-        if self.grid and (len(self.grid) != len(dims) or min(self.grid) < 1):
-            raise ValueError(f"grid must be {len(dims)} positive point counts ({' x '.join(dims)}), got {list(self.grid)}")
+        if self.grid and min(self.grid) < 1:
+            raise ValueError(f"grid counts must be positive, got {list(self.grid)}")
+        if self.grid and space is not None and len(self.grid) != space.input_dim:
+            raise ValueError(f"grid must be {space.input_dim} positive point counts ({' x '.join(space.input_names)}), "
+                             f"got {list(self.grid)}")
         object.__setattr__(self, "settings", tuple(sorted(self.settings)))
         self.model_config(), self.progress_config()  # the overrides make valid settings
 
