@@ -135,7 +135,11 @@ def main(argv=None) -> int:
     from musel_ros.world import test_grid
 
     task = config.task_ref()
-    grid = test_grid.load_for(task, config.grid or None, config.grid_workers, progress=not args.no_progress)
+    try:
+        grid = test_grid.load_for(task, config.grid or None, config.grid_workers, progress=not args.no_progress)
+    except ValueError as exc:  # a grid the task cannot have
+        say(f"error: {exc}")
+        return EXIT_FAILED
     return run_in_process(args, config, grid, run_record(config, task, grid, "in-process"), RecordCodec(), options)
 
 
@@ -164,8 +168,12 @@ def run_lockstep_group(args, spec, codec) -> int:
     torch.set_num_threads(args.torch_threads)
     from musel_ros.world import test_grid
 
-    grid = test_grid.load_for(configs[0].task_ref(), configs[0].grid or None, configs[0].grid_workers,
-                              progress=not args.no_progress)
+    try:
+        grid = test_grid.load_for(configs[0].task_ref(), configs[0].grid or None, configs[0].grid_workers,
+                                  progress=not args.no_progress)
+    except ValueError as exc:
+        say(f"error: {exc}")
+        return EXIT_FAILED
     records = [{**run_record(config, config.task_ref(), grid, "in-process"), "torch_threads": args.torch_threads}
                for config in configs]
     options = [RunOptions(runs_dir=args.runs_dir, run_id=run_id, progress=False) for run_id, _ in spec]
@@ -205,8 +213,8 @@ def run_on_graph(args, config, codec, options) -> int:
                 grid = test_grid.load_or_execute(backend, shape, progress=progress)
             else:
                 grid = test_grid.load_for(task, config.grid or None, config.grid_workers, progress=progress)
-        except ServiceError as exc:
-            say(f"error: {exc}")
+        except (ServiceError, ValueError) as exc:  # a graph that is not there, or serves a task that cannot be
+            say(f"error: {exc}")  # (an invalid description, a grid it cannot have)
             return EXIT_FAILED
         return execute(backend, config, grid, run_record(config, task, grid, "graph"), codec, options)
     finally:

@@ -38,7 +38,7 @@ class TrainingRecord:
 @dataclass(frozen=True)
 class SelectionRecord:
     """What a backend's select returns: k picks with the factors they were chosen with, and the first `shown` of
-    the candidates with their utility (C x 3 and C; C = 0 unless asked for) for the run's viewer markers."""
+    the candidates with their utility (C rows and C values; C = 0 unless asked for) for the run's viewer markers."""
 
     inputs: np.ndarray           # k raw input rows
     sigma: np.ndarray
@@ -70,8 +70,9 @@ class SceneRecord:
     """The static world of a run as a viewer draws it (musel_ros.world.config.WorldConfig.scene_record).
 
     boxes: (name, centre xyz, half extents xyz, yaw) of the table and the walls [m, rad].  region_polygon: V x 2
-    allowed sphere positions [m]; excluded_disks: D x 3 (cx, cy, radius) removed from it.  second_sphere_xy: the
-    second sphere's start, or None."""
+    allowed positions of the pushed object [m]; excluded_disks: D x 3 (cx, cy, radius) removed from it.
+    sphere_radius: half the size of the pushed object (the sphere's radius, the box's half edge).
+    second_sphere_xy: the second sphere's start, or None."""
 
     task: str
     boxes: tuple

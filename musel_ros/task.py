@@ -18,6 +18,8 @@ from musel_ros.records import ExecutionRecord
 
 ANGLE, LINEAR = "angle", "linear"
 KINDS = (ANGLE, LINEAR)
+RESERVED_NAMES = ("iteration", "strategy", "sigma", "min_distance", "learning_progress", "utility", "settled",
+                  "train_time", "select_time", "push_time", "input", "effect")  # columns of a logged experience row
 
 
 class InvalidInputError(ValueError):
@@ -146,6 +148,10 @@ class TaskSpace:
         for kind, names in (("input", self.input_names), ("effect", self.effect_names)):
             if len(set(names)) != len(names):
                 raise ValueError(f"{kind} dimension names must be distinct, got {list(names)}")
+        taken = [n for n in self.input_names if n in RESERVED_NAMES or (n.startswith("enc") and n[3:].isdigit())]
+        if taken:
+            raise ValueError(f"input names {taken} are taken by the run log's own columns ({', '.join(RESERVED_NAMES)}, "
+                             "enc<i>)")
         if self.region is not None:
             for name in self.region.dims:
                 if name not in self.input_names or self.inputs[self.input_names.index(name)].kind != LINEAR:

@@ -10,6 +10,7 @@ configuration hash, the scene viewers draw (push worlds only) and what the run r
 """
 from __future__ import annotations
 
+import hashlib
 import importlib
 import importlib.util
 import sys
@@ -29,29 +30,42 @@ def is_spec(name: str) -> bool:
     return SPEC_SEPARATOR in name
 
 
+_LOADED: dict[str, Task] = {}  # spec -> its task: one object per process, however often a run asks for it
+
+
 def load_task(spec: str) -> Task:
-    """The Task that `spec` names; ValueError saying what is wrong (no such file or module, no such name, not a
+    """The Task that `spec` names (a class or factory is called once; the same object for every later call);
+    ValueError saying what is wrong in one line (no such file or module, an error in it, no such name, not a
     Task)."""
+    if spec not in _LOADED:
+        _LOADED[spec] = _load(spec)
+    return _LOADED[spec]
+
+
+def _load(spec: str) -> Task:
     where, _, attribute = spec.rpartition(SPEC_SEPARATOR)
     try:
         if where.endswith(".py"):
             path = Path(where).resolve()
-            module_spec = importlib.util.spec_from_file_location(f"musel_task_{path.stem}", path)
-            if module_spec is None or not path.is_file():
+            if not path.is_file():
                 raise ValueError(f"task {spec!r}: no Python file {where}")
-            module = sys.modules.get(module_spec.name)
+            name = f"musel_task_{hashlib.sha256(str(path).encode()).hexdigest()[:12]}"  # one module per file
+            module = sys.modules.get(name)
             if module is None:
+                module_spec = importlib.util.spec_from_file_location(name, path)
                 module = importlib.util.module_from_spec(module_spec)
-                sys.modules[module_spec.name] = module
                 module_spec.loader.exec_module(module)
+                sys.modules[name] = module
         else:
             module = importlib.import_module(where)
-    except ImportError as exc:
-        raise ValueError(f"task {spec!r}: cannot import {where}: {exc}") from None
-    found = getattr(module, attribute, None)
-    if found is None:
-        raise ValueError(f"task {spec!r}: {where} has no {attribute}")
-    task = found() if callable(found) and not hasattr(found, "execute") else found
+        found = getattr(module, attribute, None)
+        if found is None:
+            raise ValueError(f"task {spec!r}: {where} has no {attribute}")
+        task = found() if isinstance(found, type) or (callable(found) and not hasattr(found, "execute")) else found
+    except ValueError:
+        raise
+    except Exception as exc:  # noqa: BLE001: whatever the user's file raises becomes one line
+        raise ValueError(f"task {spec!r}: cannot load {where}: {type(exc).__name__}: {exc}") from None
     missing = [name for name in ("name", "task_space", "config_hash", "execute", "close") if not hasattr(task, name)]
     if missing or not isinstance(task.task_space, TaskSpace):
         raise ValueError(f"task {spec!r}: not a musel_ros.task.Task (missing or wrong: "

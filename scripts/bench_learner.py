@@ -27,7 +27,6 @@ import torch
 from musel_ros.model.config import ModelConfig
 from musel_ros.model.effect_model import EffectModel
 from musel_ros.synthetic import TASK, smooth_effect
-from musel_ros.task import ENCODED_DIM
 
 SEED = 0
 IMPLEMENTATIONS = ("fused", "gpytorch")
@@ -91,7 +90,7 @@ def measured_peak_flops() -> float:
 def epoch_flops(n_samples: int, config: ModelConfig, n_outputs: int = 2) -> dict:
     """Multiply-add count (x2) of one fused epoch: the matmuls of the MLP (backward ~2x forward), the kernel and
     its gradient, Cholesky and triangular inverse (M^3 / 3 each), the whitened predictive and its gradient, Adam."""
-    widths = (ENCODED_DIM, *config.hidden_sizes)
+    widths = (TASK.encoded_dim, *config.hidden_sizes)
     mlp_per_sample = 2 * sum(a * b for a, b in zip(widths[:-1], widths[1:]))
     m, d, t = config.n_inducing, config.hidden_sizes[-1], n_outputs
     n_parameters = sum(a * b + b for a, b in zip(widths[:-1], widths[1:])) + t * (m * d + m + m * m + 4)

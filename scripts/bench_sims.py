@@ -3,7 +3,7 @@
 
 Each repetition starts the graph with scripts/start_nodes.sh --sims N (separate processes, as a user runs it),
 runs `musel-run --sims N --k 4` for a few iterations and reads the phase times from the run's log (train, select,
-and the push phase: the wall time of the iteration's concurrent PushBatch calls). N = 1 and N = 2 alternate, so a
+and the push phase: the wall time of the iteration's concurrent Execute calls). N = 1 and N = 2 alternate, so a
 noisy box slows both alike; the JSON reports medians per N and the ratios N=2 / N=1.
 
 Usage: .venv/bin/python scripts/bench_sims.py [--iterations 40] [--repeats 2] [--out results/bench_sims.json]

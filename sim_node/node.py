@@ -35,7 +35,8 @@ class SimNode(Node):
         gui = self.declare_parameter("gui", False, ParameterDescriptor(
             description="open pybullet's window (needs a display)", read_only=True)).value
         self.max_batch_rows = declare_limit(self, "max_batch_rows", MAX_BATCH_ROWS,
-                                            "most pushes one PushBatch call may ask for (each takes ~30 ms)")
+                                            "most pushes one Execute or PushBatch call may ask for (each takes "
+                                            "~15 ms)")
         refuse_undeclared_parameters(self)
         self.world = PushWorld(self.config, gui=gui)
         self._pushes = 0  # by push and push_batch (the task server counts its own)
@@ -54,7 +55,14 @@ class SimNode(Node):
         self.world.close()
         super().destroy_node()
 
+    def _sphere_task_only(self, service: str):
+        """push and push_batch carry the sphere tasks' (alpha, pos_x, pos_y) -> (dx, dy); other tasks use execute."""
+        if self.config.has_box:
+            raise ValueError(f"{service} serves the sphere tasks; the box task (4 inputs, 3 effects) is executed "
+                             f"through ~/{names.EXECUTE}")
+
     def on_push(self, request, response):
+        self._sphere_task_only(names.PUSH)
         outcome = self.world.push(request.alpha, request.pos_x, request.pos_y)
         self._pushes += 1
         response.result = PushResult(
@@ -65,6 +73,7 @@ class SimNode(Node):
         response.message = "" if outcome.settled else "push hit the settle time cap"
 
     def on_push_batch(self, request, response):
+        self._sphere_task_only(names.PUSH_BATCH)
         check_limit(request.rows, self.max_batch_rows, "rows", "max_batch_rows")
         outcomes = self.world.push_batch(rows(request.inputs, request.rows, self.world.task_space.input_dim, "inputs"))
         self._pushes += len(outcomes)

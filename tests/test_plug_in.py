@@ -8,7 +8,9 @@ import numpy as np
 import pytest
 
 from conftest import REPO, VENV_BIN
+from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import RunFolder
+from musel_ros.task import EffectDimension, InputDimension, TaskSpace
 from musel_ros.tasks import load_task, task_ref
 
 SPEC = str(REPO / "examples" / "planar_arm.py") + ":TASK"
@@ -84,3 +86,30 @@ def test_a_served_task_runs_on_the_graph_only():
     result = subprocess.run([str(VENV_BIN / "musel-run"), "--in-process", "--task", "served"], capture_output=True,
                             text=True, timeout=60)
     assert result.returncode == 2 and "runs on the graph only" in result.stderr.splitlines()[-1]
+
+
+def test_a_class_names_a_task_once_and_a_broken_file_or_name_is_one_line(tmp_path):
+    arm = load_task(str(REPO / "examples" / "planar_arm.py") + ":PlanarArm")
+    assert arm.task_space.input_dim == 2 and arm is load_task(str(REPO / "examples" / "planar_arm.py") + ":PlanarArm")
+    broken = tmp_path / "broken.py"
+    broken.write_text("def oops(:\n")
+    with pytest.raises(ValueError, match="cannot load .*SyntaxError"):
+        load_task(f"{broken}:TASK")
+    with pytest.raises(ValueError, match="taken by the run log's own columns"):
+        TaskSpace((InputDimension("sigma", "m", "linear", 0, 1),), (EffectDimension("y", "m"),))
+
+
+def test_settings_that_do_not_fit_the_task_are_refused_before_the_run():
+    with pytest.raises(ValueError, match="lp_bins has 3 counts"):
+        RunConfig(task="box", settings=("lp_bins=7,7,7",))
+    with pytest.raises(ValueError, match="grid must be 2"):
+        RunConfig(task=SPEC, grid=(3, 3, 3))
+
+
+def test_a_task_without_a_test_grid_needs_grid_in_one_line(tmp_path):
+    plain = tmp_path / "plain.py"
+    plain.write_text((REPO / "examples" / "planar_arm.py").read_text().replace("    test_grid = (25, 25)", ""))
+    result = subprocess.run([str(VENV_BIN / "musel-run"), "--in-process", "--task", f"{plain}:TASK", "--runs-dir",
+                             str(tmp_path)], capture_output=True, text=True, timeout=120)
+    lines = [line for line in result.stderr.splitlines() if "pybullet build time" not in line]
+    assert result.returncode == 1 and len(lines) == 1 and "names no test grid of its own" in lines[0], lines

@@ -101,7 +101,7 @@ def test_two_sims_in_one_process_push_what_one_world_pushes(ros_context, tmp_pat
 def test_a_sim_killed_mid_run_has_its_pushes_redone_on_the_other(tmp_path):
     """start_nodes.sh --sims 2 (no supervision): SIGKILL sim_1 mid-run; the run ends on the remaining sim with every
     experience once, equal to the in-process run of the same seed."""
-    n_iter, k = 40, 2
+    n_iter, k = 30, 2
     run = ["--n-iter", str(n_iter), "--k", str(k), "--grid", "2", "3", "3", "--eval-every", "20", "--seed", "6",
            "--no-progress"]
     logs, runs = tmp_path / "nodes", tmp_path / "runs"

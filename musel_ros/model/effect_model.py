@@ -174,7 +174,7 @@ class EffectModel:
         return self.task_space.effect_dim
 
     def plan_round(self) -> tuple[np.ndarray, torch.Tensor, torch.Tensor]:
-        """This model's part of a round before its steps: (chosen sample indices, their model inputs C x 4 and
+        """This model's part of a round before its steps: (chosen sample indices, their model inputs C x (encoded dims) and
         targets T x C in minibatch order)."""
         n = self.n_samples
         if n == 0:
@@ -203,7 +203,7 @@ class EffectModel:
 
     # ------------------------------------------------------------------------------------------------- prediction
     def predict(self, raw) -> Prediction:
-        """Predictive mean and total std (latent variance + likelihood noise) of the effect at raw inputs N x 3;
+        """Predictive mean and total std (latent variance + likelihood noise) of the effect at N raw input rows;
         sigma as ModelConfig.sigma_source says (predictive: from the total std; latent: from f's std alone)."""
         mean, variance = self._predict_scaled(self.encoded(raw))
         return self.prediction(mean, variance)
@@ -215,7 +215,7 @@ class EffectModel:
         return self.errors(self._predict_scaled(self.training_inputs())[0])
 
     def encoded(self, raw) -> torch.Tensor:
-        """Raw inputs N x 3 (checked) as model inputs."""
+        """N raw input rows (checked) as model inputs."""
         raw = as_rows(raw, self.task_space.input_dim, "inputs", self.task_space.columns)
         return torch.from_numpy(self.task_space.encode(raw)).to(DTYPE)
 
@@ -223,7 +223,7 @@ class EffectModel:
         return self._data.model_inputs[:self.n_samples]
 
     def prediction(self, mean: torch.Tensor, variance: torch.Tensor) -> Prediction:
-        """A Prediction in metres from the N x 2 scaled predictive mean and variance."""
+        """A Prediction in metres from the N x (effect dims) scaled predictive mean and variance."""
         scale = self.config.effect_scale
         variance = variance.clamp_min(0.0).numpy().astype(float) * scale ** 2
         if self.config.sigma_source == "latent":
@@ -238,7 +238,7 @@ class EffectModel:
         return np.linalg.norm(mean.numpy().astype(float) * self.config.effect_scale - self.effects, axis=1)
 
     def _predict_scaled(self, model_inputs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """N x 2 predictive mean and variance of the scaled effect (noise included), retrying a failed Cholesky."""
+        """N x (effect dims) predictive mean and variance of the scaled effect (noise included), retrying a failed Cholesky."""
         if self.n_samples == 0:
             raise RuntimeError("the model has no training data yet: add() experiences before predicting")
         return self.group.predict_scaled([self._row], [model_inputs])[0]

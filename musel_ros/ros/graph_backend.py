@@ -6,7 +6,8 @@ ServiceError with the node's message, so the CLI can report it in one line.
 
 With several sim nodes (/musel/sim, /musel/sim_1, ...: `sims`), the k pushes of an iteration are spread over them
 round-robin and run concurrently; the effects come back in the order of the inputs. A sim that goes away or does
-not answer in time has its rows pushed again on the others (nothing lost, nothing twice) and leaves the rotation;
+not answer in time has its rows pushed again on the others (nothing lost, nothing logged twice; a sim that was
+only slow may still run its rows, which matters on hardware, not in a simulation) and leaves the rotation;
 when none is left, the push raises ServiceError(unavailable), and the rebuild that follows takes back every sim
 that is there again.
 """
@@ -125,9 +126,10 @@ class GraphBackend:
         ServiceError naming the missing. A run starts with every sim (every_sim); a rebuild goes on with the sims
         that are there once one is (the others rejoin at the next rebuild)."""
         deadline = time.monotonic() + timeout
+        describe = [self.clients[f"describe_{name}"] for name in self.sim_names]
         clients = {**{SERVICES[key][1]: client for key, client in self.clients.items() if key in SERVICES},
-                   **{client.srv_name: client for client in self.sim_clients}}
-        sims = {client.srv_name for client in self.sim_clients}
+                   **{client.srv_name: client for client in self.sim_clients + describe}}
+        sims = {client.srv_name for client in self.sim_clients + describe}
         while True:
             self.executor.spin_once(timeout_sec=WAIT_STEP)
             missing = [name for name, client in clients.items() if not client.service_is_ready()]
@@ -231,15 +233,22 @@ class GraphBackend:
                         raise ServiceError(f"{self.sim_clients[sim].srv_name} is not available")
                     response = self._answer(self.sim_clients[sim], future, deadline)
                 except ServiceError as exc:
-                    if not exc.unavailable:
-                        raise  # refused: every sim would refuse these rows
+                    if not exc.unavailable:  # refused: every sim would refuse these rows
+                        for other, pending_call in calls.items():
+                            if pending_call is not None and not pending_call.done():
+                                self.sim_clients[other].remove_pending_request(pending_call)
+                        raise
                     failed.append(sim)
                     continue
                 rows = share[sim]
                 effects[rows] = np.reshape(response.effects, (len(rows), -1))
                 settled[rows] = response.settled
-                if extras.shape[1] != len(response.extra_names):  # the first answer says which extras there are
+                if not extra_names and response.extra_names:  # the first answer says which extras there are
                     extra_names, extras = tuple(response.extra_names), np.empty((len(raw), len(response.extra_names)))
+                elif tuple(response.extra_names) != extra_names:
+                    raise ServiceError(f"{self.sim_clients[sim].srv_name} answers extras {list(response.extra_names)}, "
+                                       f"another sim {list(extra_names)}: the sims run different tasks",
+                                       unavailable=False)
                 extras[rows] = np.reshape(response.extras, (len(rows), -1))
             for sim in failed:
                 self.node.get_logger().warning(

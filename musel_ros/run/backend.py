@@ -43,7 +43,7 @@ class Backend(Protocol):
     def train(self) -> TrainingRecord: ...
     def select(self, strategy: str, m_cand: int, k: int, seed: int, shown: int = 0) -> SelectionRecord: ...
     # shown: also return the first `shown` candidates and their utility (for the viewer markers)
-    def predict(self, raw: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]: ...  # mean, std N x 2; sigma N
+    def predict(self, raw: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]: ...  # mean, std N x (effects); sigma N
     def configuration(self) -> dict: ...     # what the run record says about where the run ran
     def settings(self) -> dict: ...          # the effective learner and selector settings, by name
     def attach(self, writer) -> None: ...     # route LP snapshots to writer (and live topics, where there are any)

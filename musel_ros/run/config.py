@@ -110,7 +110,9 @@ class RunConfig:
             raise ValueError(f"grid must be {space.input_dim} positive point counts ({' x '.join(space.input_names)}), "
                              f"got {list(self.grid)}")
         object.__setattr__(self, "settings", tuple(sorted(self.settings)))
-        self.model_config(), self.progress_config()  # the overrides make valid settings
+        progress = (self.model_config(), self.progress_config())[1]  # the overrides make valid settings
+        if space is not None:
+            progress.bins_for(space.input_dim)  # lp_bins fit the task's inputs
 
     def evaluates_at(self, iteration: int) -> bool:
         """Algorithm 1 evaluates the test RMSE after this iteration (every eval_every, and after the last)."""

@@ -59,13 +59,14 @@ def logged_iterations(rows: list[dict], m_init: int, k: int) -> dict[int, tuple[
 
 def replay(backend: Backend, config: RunConfig, logged: dict[int, tuple[np.ndarray, np.ndarray]],
            progress: bool = True) -> Resumption:
-    """Rebuild the learner's and selector's state from logged experiences by redoing the run without pushing.
+    """Rebuild the learner's and selector's state from logged experiences by redoing the run with the logged
+    effects.
 
     logged maps iteration -> (inputs, effects: k rows each) for iterations 0..J (0: the m_init random ones). Every
     training round and selection is repeated in the original order (training and selection are deterministic), so
     the state after the replay equals the one the interrupted run had; each replayed selection is checked against
-    the logged inputs. The effects come from the log; the backend rehearses the logged inputs first (the
-    in-process world executes them again, so that its history, and with it every later push, is the
+    the logged inputs. The effects come from the log; the backend rehearses the logged inputs first (an
+    in-process push world executes them again, so that its history, and with it every later push, is the
     uninterrupted run's), and a line says when rehearsed effects differ from the log."""
     backend.reset(config.seed)
     every_input = np.concatenate([logged[i][0] for i in sorted(logged)])

@@ -90,8 +90,12 @@ class WorldConfig:
             raise ValueError(f"task must be one of {', '.join(TASKS)}, got {self.task!r}")
         if self.arm_mode not in ARM_MODES:
             raise ValueError(f"arm_mode must be one of {', '.join(ARM_MODES)}, got {self.arm_mode!r}")
-        if self.push_distance <= self.sphere_radius + self.pusher_radius:
-            raise ValueError("push_distance must exceed sphere_radius + pusher_radius (the pusher starts clear)")
+        if self.push_distance <= self.object_half_height + self.pusher_radius:
+            raise ValueError("push_distance must exceed the pushed object's half size + pusher_radius (the pusher "
+                             "starts clear)")
+        if self.has_box and not 0 < self.max_contact_offset < self.box_half_size:
+            raise ValueError(f"max_contact_offset must be in (0, box_half_size = {self.box_half_size}) m (the push "
+                             f"line must meet the face), got {self.max_contact_offset}")
         if not 0 < self.time_step <= 0.01:
             raise ValueError(f"time_step must be in (0, 0.01] s, got {self.time_step}")
 

@@ -50,6 +50,8 @@ class PushWorld:
         gui: open pybullet's window (needs a display) instead of DIRECT.
     """
 
+    history_dependent = True  # rarely, a push depends on earlier ones (module docstring): resumes rehearse the log
+
     def __init__(self, config: WorldConfig = WorldConfig(), gui: bool = False):
         self.config = config
         self.task_space = config.task_space()
@@ -117,7 +119,7 @@ class PushWorld:
                                            positionGains=[c.position_gain] * n, physicsClientId=s.client)
 
     def ik_errors(self, raw: np.ndarray) -> np.ndarray:
-        """N x 3 raw inputs -> N x 2 tip position errors [m] of the IK solutions at p_start and p_end."""
+        """N raw input rows -> N x 2 tip position errors [m] of the IK solutions at p_start and p_end."""
         raw = self.task_space.validate(raw)
         errors = np.empty((len(raw), 2))
         for i, row in enumerate(raw):
@@ -140,7 +142,7 @@ class PushWorld:
         return self._push(alpha, x, y)
 
     def push_batch(self, raw: np.ndarray) -> list[PushOutcome]:
-        """Execute every row of an N x 3 raw input array; all rows are validated before the first push."""
+        """Execute every row of a raw input array; all rows are validated before the first push."""
         return [self._push(*row) for row in self.task_space.validate(raw)]
 
     def stage(self, alpha: float, x: float, y: float, offset: float = 0.0) -> tuple[np.ndarray, np.ndarray]:

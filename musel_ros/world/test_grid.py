@@ -63,7 +63,7 @@ def _push_chunk(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def simulate(config: WorldConfig, inputs: np.ndarray, workers: int = 2, progress: bool = True,
              desc: str = "pushes") -> tuple[np.ndarray, np.ndarray]:
-    """Push every row of inputs (N x 3) with `workers` processes; returns effects (N x 2) and settled (N,)."""
+    """Push every row of inputs (N rows) with `workers` processes; returns effects (N rows) and settled (N,)."""
     chunks = [inputs[i:i + CHUNK_ROWS] for i in range(0, len(inputs), CHUNK_ROWS)]
     bar = tqdm(total=len(inputs), desc=desc, unit="push", disable=not progress, smoothing=0.05)
     results = []
@@ -99,7 +99,11 @@ def load_for(task_ref, shape=None, workers: int = 2, progress: bool = True) -> T
     executed here (its test_grid shape by default)."""
     if hasattr(task_ref, "world"):
         return load_or_create(task_ref.world, shape, workers=workers, progress=progress)
-    return load_or_execute(task_ref.task, shape or task_ref.task.test_grid, progress=progress)
+    shape = shape or getattr(task_ref.task, "test_grid", None)
+    if not shape:
+        raise ValueError(f"task {task_ref.name} names no test grid of its own (test_grid): give --grid, a count per "
+                         f"input {task_ref.task.task_space.columns}")
+    return load_or_execute(task_ref.task, shape, progress=progress)
 
 
 def load_or_execute(task, shape, cache_dir: Path | None = None, progress: bool = True) -> TestGrid:
@@ -108,7 +112,9 @@ def load_or_execute(task, shape, cache_dir: Path | None = None, progress: bool =
     path = grid_path(task.name, task.config_hash(), shape, cache_dir)
     if path.exists():
         return _load(path)
-    inputs = task.task_space.grid(shape)
+    inputs = task.task_space.grid(shape)  # ValueError for a shape of another length
+    if not len(inputs):
+        raise ValueError(f"the test grid {'x'.join(map(str, shape))} of task {task.name} has no point in its input space")
     effects, settled = [], []
     for start in tqdm(range(0, len(inputs), CHUNK_ROWS), desc=f"test grid {'x'.join(map(str, shape))}",
                       unit="chunk", disable=not progress):
