@@ -93,3 +93,6 @@ LEGACY_TOPICS = {"/musel/training_status": TRAINING_STATUS_TOPIC,
 # Starts the message of a response that failed because a node behind the answering one is gone (not because the
 # request was bad), so that callers know that waiting for the graph and retrying can help.
 UNAVAILABLE = "unavailable:"
+# Starts the message of a response that failed on the node's side (an exception no handler expected), not because
+# the request was bad: another node of the same kind may answer it (musel_ros.ros.node_support.serve).
+INTERNAL_ERROR = "internal error:"

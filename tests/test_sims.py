@@ -47,9 +47,26 @@ class Sink(list):
         self.append(record)
 
 
-def test_two_sims_in_one_process_push_what_one_world_pushes(ros_context, tmp_path):
-    """N=2, k=2 on the graph gives bitwise the experiences of the in-process run (one world, as N=1), and each sim
-    served half of the pushes."""
+CONFIG = RunConfig(task="two_sphere", n_iter=6, k=2, eval_every=6, grid=(2, 3, 3), seed=4)
+
+
+class DriverCrash(Exception):
+    """An exception type no handler of any node knows."""
+
+
+class Broken:
+    """A task whose execute raises what no handler expects: its node answers "internal error: ..."."""
+
+    def __init__(self, task):
+        self.task_space = task.task_space
+
+    def execute(self, raw):
+        raise DriverCrash("the robot's driver crashed")
+
+
+def on_two_sims(context, break_second: bool = False):
+    """CONFIG on a graph of two sims, learner, selector and orchestrator in one process: (records, pushes served
+    by each sim)."""
     import rclpy
 
     from learner_node.node import LearnerNode
@@ -57,45 +74,68 @@ def test_two_sims_in_one_process_push_what_one_world_pushes(ros_context, tmp_pat
     from selector_node.node import SelectorNode
     from sim_node.node import SimNode
 
-    config = RunConfig(task="two_sphere", n_iter=6, k=2, eval_every=6, grid=(2, 3, 3), seed=4)
-    grid = test_grids.load_or_create(config.world_config(), config.grid, workers=1, progress=False)
+    grid = test_grids.load_or_create(CONFIG.world_config(), CONFIG.grid, workers=1, progress=False)
     world = {"task": "two_sphere"}
-    sims = [SimNode(world, context=ros_context), SimNode(world, node_name="sim_1", context=ros_context)]
-    nodes = [*sims, LearnerNode(context=ros_context), SelectorNode(context=ros_context),
-             rclpy.create_node("orchestrator", namespace="musel", context=ros_context)]
-    executor = MultiThreadedExecutor(context=ros_context)
+    sims = [SimNode(world, context=context), SimNode(world, node_name="sim_1", context=context)]
+    if break_second:
+        sims[1].task_server.task = Broken(sims[1].world)
+    nodes = [*sims, LearnerNode(context=context), SelectorNode(context=context),
+             rclpy.create_node("orchestrator", namespace="musel", context=context)]
+    executor = MultiThreadedExecutor(context=context)
     for node in nodes:
         executor.add_node(node)
-    graph_records = Sink()
+    records = Sink()
     try:
         backend = GraphBackend(nodes[-1], executor, sims=2)
         assert backend.configuration()["sim_nodes"] == ["/musel/sim", "/musel/sim_1"]
         backend.acquire("test-sims", "tests/test_sims.py")
-        run_loop(backend, config, grid, graph_records, progress=False)
+        run_loop(backend, CONFIG, grid, records, progress=False)
     finally:
         executor.shutdown()
+        served = [s.pushes_served for s in sims]
         for node in nodes:
             node.destroy_node()
-    assert [s.pushes_served for s in sims] == [1 + config.n_iter, config.n_iter]  # m_init = 1 went to the first
+    return records, served
 
-    alone_records = Sink()
-    alone = InProcessBackend(open_task(config.task_ref()), config.model_config(), config.progress_config(),
-                             sink=alone_records)
+
+@pytest.fixture(scope="module")
+def alone_records():
+    """CONFIG in-process: one world, as one sim."""
+    grid = test_grids.load_or_create(CONFIG.world_config(), CONFIG.grid, workers=1, progress=False)
+    records = Sink()
+    alone = InProcessBackend(open_task(CONFIG.task_ref()), CONFIG.model_config(), CONFIG.progress_config(),
+                             sink=records)
     try:
-        run_loop(alone, config, grid, alone_records, progress=False)
+        run_loop(alone, CONFIG, grid, records, progress=False)
     finally:
         alone.close()
+    return records
 
-    def experiences(records):
-        return np.array([[r.iteration, *r.input_raw, *r.effect, r.sigma, r.utility] for r in records
-                         if type(r).__name__ == "ExperienceRecord"])
 
-    def second_sphere(records):
-        return np.concatenate([r.outcomes.extras for r in records if type(r).__name__ == "IterationRecord"])
+def experiences(records):
+    return np.array([[r.iteration, *r.input_raw, *r.effect, r.sigma, r.utility] for r in records
+                     if type(r).__name__ == "ExperienceRecord"])
 
-    assert len(experiences(graph_records)) == 1 + config.n_iter * config.k
-    assert np.array_equal(experiences(graph_records), experiences(alone_records), equal_nan=True)
-    assert np.array_equal(second_sphere(graph_records), second_sphere(alone_records))
+
+def second_sphere(records):
+    return np.concatenate([r.outcomes.extras for r in records if type(r).__name__ == "IterationRecord"])
+
+
+def test_two_sims_in_one_process_push_what_one_world_pushes(ros_context, alone_records):
+    """N=2, k=2 on the graph gives bitwise the experiences of the in-process run (one world, as N=1), and each sim
+    served half of the pushes."""
+    records, served = on_two_sims(ros_context)
+    assert served == [1 + CONFIG.n_iter, CONFIG.n_iter]  # m_init = 1 went to the first
+    assert len(experiences(records)) == 1 + CONFIG.n_iter * CONFIG.k
+    assert np.array_equal(experiences(records), experiences(alone_records), equal_nan=True)
+    assert np.array_equal(second_sphere(records), second_sphere(alone_records))
+
+
+def test_a_sim_that_answers_with_an_internal_error_leaves_the_rotation_and_nothing_is_lost(ros_context,
+                                                                                            alone_records):
+    records, served = on_two_sims(ros_context, break_second=True)
+    assert served == [1 + CONFIG.n_iter * CONFIG.k, 0], "the first sim pushed everything"
+    assert np.array_equal(experiences(records), experiences(alone_records), equal_nan=True)
 
 
 def test_a_sim_killed_mid_run_has_its_pushes_redone_on_the_other(tmp_path):

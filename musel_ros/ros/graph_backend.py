@@ -5,8 +5,8 @@ while a call is pending (never from inside a callback). Every call has a timeout
 ServiceError with the node's message, so the CLI can report it in one line.
 
 With several sim nodes (/musel/sim, /musel/sim_1, ...: `sims`), the k pushes of an iteration are spread over them
-round-robin and run concurrently; the effects come back in the order of the inputs. A sim that goes away or does
-not answer in time has its rows pushed again on the others (nothing lost, nothing logged twice; a sim that was
+round-robin and run concurrently; the effects come back in the order of the inputs. A sim that goes away, does
+not answer in time or answers with an internal error has its rows pushed again on the others (nothing lost, nothing logged twice; a sim that was
 only slow may still run its rows, which matters on hardware, not in a simulation) and leaves the rotation;
 when none is left, the push raises ServiceError(unavailable), and the rebuild that follows takes back every sim
 that is there again.
@@ -161,7 +161,8 @@ class GraphBackend:
         response = future.result()
         if not response.success:
             raise ServiceError(f"{client.srv_name} refused: {response.message}",
-                               unavailable=response.message.startswith(names.UNAVAILABLE))
+                               unavailable=response.message.startswith(names.UNAVAILABLE),
+                               node_fault=response.message.startswith(names.INTERNAL_ERROR))
         return response
 
     def acquire(self, run_id: str, holder: str) -> None:
@@ -233,7 +234,7 @@ class GraphBackend:
                         raise ServiceError(f"{self.sim_clients[sim].srv_name} is not available")
                     response = self._answer(self.sim_clients[sim], future, deadline)
                 except ServiceError as exc:
-                    if not exc.unavailable:  # refused: every sim would refuse these rows
+                    if not (exc.unavailable or exc.node_fault):  # refused: every sim would refuse these rows
                         for other, pending_call in calls.items():
                             if pending_call is not None and not pending_call.done():
                                 self.sim_clients[other].remove_pending_request(pending_call)
@@ -252,8 +253,9 @@ class GraphBackend:
                 extras[rows] = np.reshape(response.extras, (len(rows), -1))
             for sim in failed:
                 self.node.get_logger().warning(
-                    f"{names.node_path(self.sim_names[sim])} failed mid-batch; its {len(share[sim])} input(s) go to "
-                    "the other sims, and it leaves the rotation until the graph is rebuilt")
+                    f"{names.node_path(self.sim_names[sim])} failed mid-batch (gone, too slow or an internal error); its "
+                    f"{len(share[sim])} input(s) go to the other sims, and it leaves the rotation until the graph is "
+                    "rebuilt")
             self.rotation = [sim for sim in self.rotation if sim not in failed]
             pending = np.sort(np.concatenate([share[sim] for sim in failed])) if failed else pending[:0]
         return ExecutionRecord(effects, settled, extra_names, extras)

@@ -17,7 +17,7 @@ from rclpy.exceptions import ParameterException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 
-from musel_ros import numerics
+from musel_ros import names, numerics
 from musel_ros.settings import DOC_KEY, from_dict
 
 
@@ -50,7 +50,7 @@ def serve(node: Node, srv_type, name: str, callback, **kwargs):
             response.success, response.message = False, str(exc)
         else:
             node.get_logger().error(f"internal error in {name}: {traceback.format_exc()}")
-            response.success, response.message = False, f"internal error: {type(exc).__name__}: {exc}"
+            response.success, response.message = False, f"{names.INTERNAL_ERROR} {type(exc).__name__}: {exc}"
         return response
 
     if inspect.iscoroutinefunction(callback):

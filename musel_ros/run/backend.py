@@ -23,11 +23,12 @@ class ServiceError(RuntimeError):
     """A backend step whose service is missing, did not answer in time, or answered success=false.
 
     unavailable: the node is gone or silent (waiting for it and rebuilding can help), not a refused request.
+    node_fault: the node answered with an internal error of its own (another node of its kind may succeed).
     Defined here, without ROS, so that callers of the loop can catch it whatever the backend."""
 
-    def __init__(self, message: str, unavailable: bool = True):
+    def __init__(self, message: str, unavailable: bool = True, node_fault: bool = False):
         super().__init__(message)
-        self.unavailable = unavailable
+        self.unavailable, self.node_fault = unavailable, node_fault
 
 
 class Backend(Protocol):
