@@ -63,11 +63,11 @@ class GraphBackend:
         self.clients = {key: node.create_client(srv, name) for key, (srv, name) in SERVICES.items()}
         self.sim_names = [names.sim_node(i) for i in range(sims)]
         self.sim_clients = [node.create_client(Execute, names.task_node_services(i)[1]) for i in range(sims)]
-        describe = [node.create_client(DescribeTask, names.task_node_services(i)[0]) for i in range(sims)]
-        self.clients.update({f"describe_{name}": client for name, client in zip(self.sim_names, describe)})
+        self.describe_clients = [node.create_client(DescribeTask, names.task_node_services(i)[0]) for i in range(sims)]
         self.rotation = list(range(sims))  # the sims that take pushes; a failed one leaves until the next rebuild
         self.wait_until_ready(wait_timeout, every_sim=True)
-        descriptions = [self._call(f"describe_{name}", DescribeTask.Request()).description for name in self.sim_names]
+        descriptions = [self._answer(client, self._send(client, DescribeTask.Request())).description
+                        for client in self.describe_clients]
         for name, other in zip(self.sim_names[1:], descriptions[1:]):
             if other.config_hash != descriptions[0].config_hash:
                 raise ServiceError(f"{names.node_path(name)} runs world {other.config_hash}, "
@@ -126,10 +126,9 @@ class GraphBackend:
         ServiceError naming the missing. A run starts with every sim (every_sim); a rebuild goes on with the sims
         that are there once one is (the others rejoin at the next rebuild)."""
         deadline = time.monotonic() + timeout
-        describe = [self.clients[f"describe_{name}"] for name in self.sim_names]
-        clients = {**{SERVICES[key][1]: client for key, client in self.clients.items() if key in SERVICES},
-                   **{client.srv_name: client for client in self.sim_clients + describe}}
-        sims = {client.srv_name for client in self.sim_clients + describe}
+        sim_clients = self.sim_clients + self.describe_clients
+        clients = {client.srv_name: client for client in [*self.clients.values(), *sim_clients]}
+        sims = {client.srv_name for client in sim_clients}
         while True:
             self.executor.spin_once(timeout_sec=WAIT_STEP)
             missing = [name for name, client in clients.items() if not client.service_is_ready()]
@@ -210,47 +209,14 @@ class GraphBackend:
         """The rows of raw spread round-robin over the sims in the rotation, executed concurrently; a sim that
         fails leaves the rotation and its rows go to the others."""
         raw = np.asarray(raw, dtype=float)
-        effects = np.empty((len(raw), self.task_space.effect_dim))
-        settled = np.empty(len(raw), dtype=bool)
-        extra_names, extras = (), np.empty((len(raw), 0))
-        pending = np.arange(len(raw))
+        parts, pending = [], np.arange(len(raw))  # parts: (rows, response) of every answered share
         while len(pending):
             if not self.rotation:
                 raise ServiceError(f"no sim node is left to push ({', '.join(map(names.node_path, self.sim_names))} "
                                    "went away or did not answer)")
             share = {sim: pending[j::len(self.rotation)] for j, sim in enumerate(self.rotation)}
-            calls = {}
-            for sim, rows in share.items():
-                if len(rows):
-                    client = self.sim_clients[sim]
-                    try:
-                        calls[sim] = self._send(client, Execute.Request(rows=len(rows), inputs=flat(raw[rows])))
-                    except ServiceError:
-                        calls[sim] = None
-            deadline, failed = time.monotonic() + self.call_timeout, []
-            for sim, future in calls.items():
-                try:
-                    if future is None:
-                        raise ServiceError(f"{self.sim_clients[sim].srv_name} is not available")
-                    response = self._answer(self.sim_clients[sim], future, deadline)
-                except ServiceError as exc:
-                    if not (exc.unavailable or exc.node_fault):  # refused: every sim would refuse these rows
-                        for other, pending_call in calls.items():
-                            if pending_call is not None and not pending_call.done():
-                                self.sim_clients[other].remove_pending_request(pending_call)
-                        raise
-                    failed.append(sim)
-                    continue
-                rows = share[sim]
-                effects[rows] = np.reshape(response.effects, (len(rows), -1))
-                settled[rows] = response.settled
-                if not extra_names and response.extra_names:  # the first answer says which extras there are
-                    extra_names, extras = tuple(response.extra_names), np.empty((len(raw), len(response.extra_names)))
-                elif tuple(response.extra_names) != extra_names:
-                    raise ServiceError(f"{self.sim_clients[sim].srv_name} answers extras {list(response.extra_names)}, "
-                                       f"another sim {list(extra_names)}: the sims run different tasks",
-                                       unavailable=False)
-                extras[rows] = np.reshape(response.extras, (len(rows), -1))
+            answered, failed = self._execute_shares(raw, share)
+            parts += answered
             for sim in failed:
                 self.node.get_logger().warning(
                     f"{names.node_path(self.sim_names[sim])} failed mid-batch (gone, too slow or an internal error); its "
@@ -258,6 +224,47 @@ class GraphBackend:
                     "rebuilt")
             self.rotation = [sim for sim in self.rotation if sim not in failed]
             pending = np.sort(np.concatenate([share[sim] for sim in failed])) if failed else pending[:0]
+        return self._assemble(len(raw), parts)
+
+    def _execute_shares(self, raw, share: dict) -> tuple[list, list]:
+        """Send every sim its rows at once and wait for all: ([(rows, response)], the sims that failed). A refusal
+        of the rows (every sim would refuse them) drops the other calls and raises."""
+        calls, failed = {}, []
+        for sim, rows in share.items():
+            if len(rows):
+                try:
+                    calls[sim] = self._send(self.sim_clients[sim], Execute.Request(rows=len(rows),
+                                                                                   inputs=flat(raw[rows])))
+                except ServiceError:  # not there now
+                    failed.append(sim)
+        deadline, answered = time.monotonic() + self.call_timeout, []
+        for sim, future in calls.items():
+            try:
+                answered.append((share[sim], self._answer(self.sim_clients[sim], future, deadline)))
+            except ServiceError as exc:
+                if not (exc.unavailable or exc.node_fault):
+                    for other, call in calls.items():
+                        if not call.done():
+                            self.sim_clients[other].remove_pending_request(call)
+                    raise
+                failed.append(sim)
+        return answered, failed
+
+    def _assemble(self, n_rows: int, parts: list) -> ExecutionRecord:
+        """One ExecutionRecord in input order from the sims' answers; sims that report other extras run other
+        tasks (refused)."""
+        extra_names = {tuple(response.extra_names) for _, response in parts}
+        if len(extra_names) > 1:
+            raise ServiceError(f"the sims answer different extras {sorted(map(list, extra_names))}: they run different "
+                               "tasks", unavailable=False)
+        extra_names = extra_names.pop() if extra_names else ()
+        effects = np.empty((n_rows, self.task_space.effect_dim))
+        settled = np.empty(n_rows, dtype=bool)
+        extras = np.empty((n_rows, len(extra_names)))
+        for rows, response in parts:
+            effects[rows] = np.reshape(response.effects, (len(rows), -1))
+            settled[rows] = response.settled
+            extras[rows] = np.reshape(response.extras, (len(rows), -1))
         return ExecutionRecord(effects, settled, extra_names, extras)
 
     def add(self, raw, effects):

@@ -14,6 +14,8 @@ Every array of the per-iteration topics starts with DELETEALL, so nothing of an 
 """
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
@@ -21,7 +23,6 @@ from std_msgs.msg import ColorRGBA, Header
 from visualization_msgs.msg import Marker, MarkerArray
 
 from musel_ros.records import IterationRecord, LearningProgressRecord, SceneRecord
-from musel_ros.world.config import push_task_space
 
 FRAME = "world"
 CANDIDATE_LINE = 0.025        # [m] length of a candidate's direction line
@@ -46,11 +47,16 @@ def color(rgba) -> ColorRGBA:
     return ColorRGBA(r=r, g=g, b=b, a=a)
 
 
-def viridis(values: np.ndarray) -> list[ColorRGBA]:
-    """Colours for values in [0, 1]."""
+@functools.cache
+def _viridis():
     from matplotlib import colormaps
 
-    return [color(c) for c in colormaps["viridis"](np.clip(values, 0.0, 1.0))]
+    return colormaps["viridis"]  # the registry hands out a copy per lookup: once per process
+
+
+def viridis(values: np.ndarray) -> list[ColorRGBA]:
+    """Colours for values in [0, 1]."""
+    return [color(c) for c in _viridis()(np.clip(values, 0.0, 1.0))]
 
 
 def ranks(values: np.ndarray) -> np.ndarray:
@@ -146,8 +152,9 @@ def learning_progress_markers(snapshot: LearningProgressRecord, scene: SceneReco
     bins = np.asarray(snapshot.bins)
     if len(bins) != 3:  # the lattice is drawn over (alpha, x, y); the box task's has a fourth dimension
         return MarkerArray(markers=[delete_all(header)])
-    space = push_task_space(scene.alpha_range, scene.region_polygon, scene.excluded_disks)
-    lower, upper = space.lower, space.upper
+    # The LP regions split the input box: alpha's range x the region's bounding box (TaskSpace.lower/upper).
+    lower = np.array([scene.alpha_range[0], *scene.region_polygon.min(axis=0)])
+    upper = np.array([scene.alpha_range[1], *scene.region_polygon.max(axis=0)])
     size = (upper - lower) / bins
     held = np.flatnonzero(np.asarray(snapshot.history_length) > 0)
     index = np.stack(np.unravel_index(held, bins), axis=1)  # (alpha, x, y) bin of each region (C order)

@@ -110,7 +110,8 @@ class RunConfig:
             raise ValueError(f"grid must be {space.input_dim} positive point counts ({' x '.join(space.input_names)}), "
                              f"got {list(self.grid)}")
         object.__setattr__(self, "settings", tuple(sorted(self.settings)))
-        progress = (self.model_config(), self.progress_config())[1]  # the overrides make valid settings
+        self.model_config()  # the overrides make valid settings
+        progress = self.progress_config()
         if space is not None:
             progress.bins_for(space.input_dim)  # lp_bins fit the task's inputs
 

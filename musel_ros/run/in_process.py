@@ -12,6 +12,7 @@ from musel_ros.run.backend import Sink
 from musel_ros.selection import LearningProgressConfig, Selector, learning_progress_record
 from musel_ros.settings import to_dict
 from musel_ros.task import Task
+from musel_ros.tasks import PushTaskRef
 
 
 REHEARSAL_ROWS = 100  # inputs per call while rehearsing
@@ -19,7 +20,7 @@ REHEARSAL_ROWS = 100  # inputs per call while rehearsing
 
 def open_task(task_ref) -> Task:
     """The task a run executes (musel_ros.tasks): a push world, or the loaded task of your own."""
-    if hasattr(task_ref, "world"):
+    if isinstance(task_ref, PushTaskRef):
         from musel_ros.world.push import PushWorld
 
         return PushWorld(task_ref.world)

@@ -17,6 +17,7 @@ from tqdm import tqdm
 
 from musel_ros import numerics
 from musel_ros.settings import to_dict
+from musel_ros.tasks import PushTaskRef
 from musel_ros.world.config import WorldConfig
 
 PAPER_GRID_SHAPES = {"one_sphere": (25, 20, 20), "two_sphere": (20, 25, 25),  # alpha x pos_x x pos_y (paper)
@@ -97,7 +98,7 @@ def load_or_create(config: WorldConfig, shape: tuple[int, int, int] | None = Non
 def load_for(task_ref, shape=None, workers: int = 2, progress: bool = True) -> TestGrid:
     """The test grid of a run's task (musel_ros.tasks): a push world's simulated by workers, a task of your own's
     executed here (its test_grid shape by default)."""
-    if hasattr(task_ref, "world"):
+    if isinstance(task_ref, PushTaskRef):
         return load_or_create(task_ref.world, shape, workers=workers, progress=progress)
     shape = shape or getattr(task_ref.task, "test_grid", None)
     if not shape:
