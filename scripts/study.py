@@ -48,7 +48,7 @@ def build_parser() -> OneLineParser:
         sub.add_argument("--group-size", type=int, default=DEFAULT_GROUP_SIZE,
                          help="runs per lockstep group (one process, models trained as one batched computation)")
         sub.add_argument("--ray", metavar="ADDRESS",
-                         help="run each group as a Ray task on the cluster at ADDRESS (e.g. ray://head:10001 or "
+                         help="run each group as a Ray task on the cluster at ADDRESS (e.g. HEAD_IP:6379 or "
                               "auto), or 'local' for a Ray instance on this machine (docs/STUDIES.md)")
         sub.add_argument("--tasks", nargs="+", metavar="TASK", help=f"only these tasks ({', '.join(TASKS)})")
         sub.add_argument("--strategies", nargs="+", metavar="STRATEGY",

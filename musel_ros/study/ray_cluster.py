@@ -7,9 +7,16 @@ them into the study's runs folder. So the cluster needs no shared filesystem, on
 way on every node (the same venv, or a runtime_env that builds it). Each node simulates a test grid it has not
 cached yet once (minutes; the grids are deterministic, so every node gets the same). docs/STUDIES.md says how to
 start a cluster.
+
+Token authentication (ray >= 2.52): `ray start --head` turns it on whenever a token is at hand (RAY_AUTH_TOKEN, the
+file RAY_AUTH_TOKEN_PATH names, or ~/.ray/auth_token, which a local `ray.init()` such as `--ray local` writes), but
+ray.init does the same only for the address 'auto'; given the head's address, a driver came without the token and
+was refused. connect() applies ray start's rule to every address (a driver with a token also works with a cluster
+without authentication) and says in one line why a cluster refused it.
 """
 from __future__ import annotations
 
+import contextlib
 import io
 import os
 import shutil
@@ -22,6 +29,12 @@ from pathlib import Path
 from typing import Sequence
 
 import ray
+from ray._private.authentication.authentication_token_setup import (
+    AUTH_MODE_ENV_VAR, _enable_token_auth, _get_default_token_path, ensure_token_if_auth_enabled)
+from ray._private.authentication.authentication_utils import is_token_auth_enabled
+from ray._private.services import canonicalize_bootstrap_address_or_die
+from ray._raylet import AuthenticationTokenLoader, GcsClient
+from ray.exceptions import AuthenticationError, RpcError
 
 from musel_ros.run.config import RunConfig
 from musel_ros.study import StudyError
@@ -30,6 +43,9 @@ from musel_ros.study.presets import run_id
 LOCAL = "local"
 RUNS = "runs"
 FORWARDED_ENV = ("MUSEL_CACHE_DIR",)  # to the tasks of a local instance: the driver's test-grid cache
+TOKEN_ENV, TOKEN_PATH_ENV = "RAY_AUTH_TOKEN", "RAY_AUTH_TOKEN_PATH"  # ray's token sources, in its order of precedence
+TOKEN_HOW = (f"put the head node's token (`ray get-auth-token` there) in {TOKEN_ENV}, in a file named by "
+             f"{TOKEN_PATH_ENV}, or in ~/.ray/auth_token")
 
 
 @ray.remote(num_cpus=1, max_retries=0)
@@ -49,6 +65,54 @@ def run_group_task(spec: str, env: dict) -> tuple[int, bytes, str]:
         return proc.returncode, archive.getvalue(), proc.stdout + proc.stderr
 
 
+def connect(address: str) -> None:
+    """ray.init on a cluster started apart, with the token `ray start --head` would use here, if there is one.
+
+    One GCS call first: ray.init retries a refused token for 20 s and then says only 'Failed to connect', and an
+    unreachable address for minutes."""
+    try:
+        if AUTH_MODE_ENV_VAR not in os.environ and AuthenticationTokenLoader.instance().has_token(
+                ignore_auth_mode=True):
+            _enable_token_auth()  # ray start's rule (maybe_enable_token_auth_if_token_available), without its warning
+        ensure_token_if_auth_enabled(create_token_if_missing=False)
+    except AuthenticationError as exc:  # RAY_AUTH_MODE=token with no token, or RAY_AUTH_TOKEN_PATH unreadable
+        raise StudyError(f"no Ray authentication token: {exc.message}; {TOKEN_HOW}") from None
+    gcs_address = canonicalize_bootstrap_address_or_die(address)
+    try:
+        with _stderr_to_devnull():
+            GcsClient(address=gcs_address)
+    except AuthenticationError:
+        raise StudyError(_refusal(address)) from None
+    except RpcError as exc:
+        raise StudyError(f"cannot reach the Ray cluster at {address!r}: {exc}") from None
+    ray.init(address=address, log_to_driver=False)
+
+
+def _refusal(address: str) -> str:
+    """Why the cluster at address refused this driver: no token, token auth turned off here, or a wrong token."""
+    mode = os.environ.get(AUTH_MODE_ENV_VAR)
+    if is_token_auth_enabled():
+        source = TOKEN_ENV if os.environ.get(TOKEN_ENV) else os.environ.get(TOKEN_PATH_ENV) or _get_default_token_path()
+        return f"the Ray cluster at {address!r} refused this driver's authentication token (from {source}): {TOKEN_HOW}"
+    if mode is not None:
+        return (f"the Ray cluster at {address!r} requires an authentication token and {AUTH_MODE_ENV_VAR}={mode} "
+                f"turns it off in this driver: unset {AUTH_MODE_ENV_VAR}")
+    return f"the Ray cluster at {address!r} requires an authentication token and this driver has none: {TOKEN_HOW}"
+
+
+@contextlib.contextmanager
+def _stderr_to_devnull():
+    """Ray's C++ client logs each refused call on file descriptor 2; the CLI reports the refusal once, itself."""
+    saved = os.dup(2)
+    with open(os.devnull, "w") as devnull:
+        os.dup2(devnull.fileno(), 2)
+    try:
+        yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
 class RayGroups:
     """The study runner's group executor on Ray (the same interface as runner.LocalGroups)."""
 
@@ -62,7 +126,7 @@ class RayGroups:
                 if self._started_here:
                     ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False)
             elif self._started_here:
-                ray.init(address=address, log_to_driver=False)
+                connect(address)
         except (ConnectionError, RuntimeError, ValueError) as exc:
             raise StudyError(f"cannot reach the Ray cluster at {address!r}: {exc}") from None
 
