@@ -18,7 +18,7 @@ from musel_ros.settings import setting, settings_hash
 from musel_ros.task import ANGLE, LINEAR, EffectDimension, InputDimension, Region, TaskSpace
 
 TABLE_HALF_Z = 0.02   # half thickness of the table box [m]; its top is z = 0
-SIM_VERSION = 1  # bump when a code change alters effects: it is part of the config hash that keys cached grids
+SIM_VERSION = 2  # bump when a code change alters effects: it is part of the config hash that keys cached grids
 TASKS = ("one_sphere", "two_sphere", "box")
 BOX_ONLY = ("box_half_size", "box_mass", "max_contact_offset")  # settings that shape only the box task's effects
 DIAGONAL_NOTE = "minus the corner cut off by the diagonal wall"

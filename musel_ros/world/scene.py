@@ -1,6 +1,6 @@
 """One pybullet client holding the push task's bodies: the table, the walls, the pushed object (a sphere, or the
 box task's cube), the second sphere and (optionally) the 7-DOF arm with its capsule pusher, with a history-free
-restore of one saved state (see `_Scene.restore`)."""
+restore of one saved state (see `Scene.restore`) and one constraint solve per step (see `ONE_SOLVE_PER_STEP`)."""
 from __future__ import annotations
 
 import math
@@ -17,6 +17,12 @@ ARM_URDF = "kuka_iiwa/model.urdf"
 ARM_FLANGE_LINK = "lbr_iiwa_link_7"
 ARM_HOME = (0.0, 0.5, 0.0, -1.6, 0.0, 1.0, 0.0)  # joint angles [rad]: tool above the table, clear of it
 PARKING_DISTANCE = 50.0  # [m]: far beyond every other body's bounding box
+# pybullet's minimumSolverIslandSize: islands go into one constraint solve until it holds more constraints and contact
+# manifolds than this. With pybullet's 0 each island is solved alone and stops iterating at its own residual; but
+# islands come from broadphase pairs, which Bullet drops lazily, a history-dependent number of steps after two bodies
+# part, so a sphere iterated with the arm's island or alone depending on earlier pushes (docs/SIMULATION.md,
+# Determinism). No solve ever holds this many: every step is one solve of all islands, however they are grouped.
+ONE_SOLVE_PER_STEP = 2**31 - 1
 
 
 def pusher_urdf(config: WorldConfig) -> str:
@@ -65,7 +71,8 @@ class Scene:
         self._call(pybullet.setAdditionalSearchPath, pybullet_data.getDataPath())
         self._call(pybullet.setGravity, 0, 0, -9.81)
         self._call(pybullet.setPhysicsEngineParameter, fixedTimeStep=c.time_step,
-                   numSolverIterations=c.solver_iterations, deterministicOverlappingPairs=1)
+                   numSolverIterations=c.solver_iterations, deterministicOverlappingPairs=1,
+                   minimumSolverIslandSize=ONE_SOLVE_PER_STEP)
         self.table = self._add_table()
         self.walls = [self._add_wall(*w) for w in c.wall_boxes()]
         self.pushed = self._add_box((0.9, 0.25, 0.1, 1)) if c.has_box else self._add_sphere((0.9, 0.25, 0.1, 1))
