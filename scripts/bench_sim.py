@@ -2,8 +2,10 @@
 """Benchmark the push world and sim_node; prints a table and writes JSON.
 
 Measures: ms per push (each task and arm mode), how far fast-mode effects are from full-mode ones, the effect
-map's sensitivity to a 0.1 mm / 0.1 mrad input change (the noise floor any model faces), test-grid throughput with
-1 and 2 workers, and the ROS service overhead (sim_node in its own process vs. a direct call).
+map's sensitivity to a 0.1 mm / 0.1 mrad input change (the noise floor any model faces), what one constraint solve
+per step costs against pybullet's island-by-island solves (the push before SIM_VERSION 2, which depended on earlier
+pushes), test-grid throughput with 1 and 2 workers, and the ROS service overhead (sim_node in its own process vs. a
+direct call).
 
 Usage: .venv/bin/python scripts/bench_sim.py [--quick] [--paper-grid] [--out results/bench_sim.json]
 """
@@ -20,6 +22,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import pybullet
 
 from musel_ros import names
 
@@ -28,7 +31,8 @@ from musel_ros.world.config import ARM_MODES, TASKS, WorldConfig
 from musel_ros.world.push import PushWorld
 
 SEED = 0
-PERTURBATION = np.array([1e-4, 1e-4, 1e-4])  # rad, m, m
+PERTURBATION = 1e-4  # added to every input: rad or m
+ISLANDS_ONE_BY_ONE = 0  # pybullet's default minimumSolverIslandSize: each island solved alone (before SIM_VERSION 2)
 
 
 def stats_ms(seconds) -> dict:
@@ -45,7 +49,7 @@ def timed_pushes(world: PushWorld, inputs: np.ndarray):
     times, effects = [], []
     for row in inputs:
         start = time.perf_counter()
-        effects.append(world.push(*row).effect)
+        effects.append(world.execute(row[None]).effects[0])
         times.append(time.perf_counter() - start)
     return np.array(times), np.array(effects)
 
@@ -57,14 +61,49 @@ def bench_push_latency(n: int) -> dict:
         by_mode = {}
         for mode in ARM_MODES:
             with PushWorld(WorldConfig(task=task, arm_mode=mode)) as world:
-                world.push(*inputs[0])  # warm-up
+                world.execute(inputs[:1])  # warm-up
                 times, effects = timed_pushes(world, inputs)
                 by_mode[mode] = effects
                 results[f"{task}/{mode}"] = stats_ms(times)
                 if mode == "full":
-                    shifted = np.array([world.push(*(row + PERTURBATION)).effect for row in inputs])
+                    shifted = world.execute(inputs + PERTURBATION).effects
                     results[f"{task}/sensitivity_0.1mm"] = stats_mm(np.linalg.norm(shifted - effects, axis=1))
         results[f"{task}/fast_vs_full"] = stats_mm(np.linalg.norm(by_mode["fast"] - by_mode["full"], axis=1))
+    return results
+
+
+def solve_islands_one_by_one(world: PushWorld) -> PushWorld:
+    """Turn world back into the push before SIM_VERSION 2 (bitwise: same effects as that code)."""
+    for scene in (world.scene, world.settle_scene):
+        if scene is not None:
+            pybullet.setPhysicsEngineParameter(minimumSolverIslandSize=ISLANDS_ONE_BY_ONE,
+                                               physicsClientId=scene.client)
+    return world
+
+
+def bench_one_solve_per_step(n: int) -> dict:
+    """ms per push with one solve per step (now) and with islands solved one by one (before), the same inputs pushed
+    alternately in the two worlds, which comes first alternating too, so that load on the machine hits both alike."""
+    results = {}
+    for task in TASKS:
+        inputs = WorldConfig(task=task).task_space().sample(n, np.random.default_rng(SEED))
+        for mode in ARM_MODES:
+            config = WorldConfig(task=task, arm_mode=mode)
+            with PushWorld(config) as now, solve_islands_one_by_one(PushWorld(config)) as before:
+                now.execute(inputs[:1])  # warm-up
+                before.execute(inputs[:1])
+                times = {"now": [], "before": []}
+                for i, row in enumerate(inputs):
+                    pair = [("now", now), ("before", before)]
+                    for name, world in pair if i % 2 else pair[::-1]:
+                        start = time.perf_counter()
+                        world.execute(row[None])
+                        times[name].append(time.perf_counter() - start)
+            now_ms, before_ms = stats_ms(times["now"]), stats_ms(times["before"])
+            results[f"{task}/{mode}"] = {
+                "before_median_ms": before_ms["median_ms"], "now_median_ms": now_ms["median_ms"],
+                "ratio_median": now_ms["median_ms"] / before_ms["median_ms"],
+                "ratio_total": sum(times["now"]) / sum(times["before"]), "n": n}
     return results
 
 
@@ -146,13 +185,14 @@ def main(argv=None):
     report = {
         "machine": {"cpus": os.cpu_count(), "python": platform.python_version(), "platform": platform.platform()},
         "push": bench_push_latency(n),
+        "one_solve_per_step": bench_one_solve_per_step(n),
         "grid": bench_grid_throughput((3, 5, 5) if args.quick else (8, 12, 12)),
         "ros": bench_service_overhead(n),
     }
     if args.paper_grid:
         report["paper_grid"] = bench_paper_grid()
     print(f"{'measure':40s} value")
-    for section in ("push", "grid", "ros", "paper_grid"):
+    for section in ("push", "one_solve_per_step", "grid", "ros", "paper_grid"):
         for key, value in report.get(section, {}).items():
             text = ", ".join(f"{k}={v:.2f}" if isinstance(v, float) else f"{k}={v}" for k, v in value.items()) \
                 if isinstance(value, dict) else (f"{value:.2f}" if isinstance(value, float) else str(value))
