@@ -9,11 +9,11 @@ the same line shifted by a contact offset o along the face (p -/+ r d + o n, n t
 (alpha, x, y, o), three effects (dx, dy, turn), since an off-centre push turns the box; turn = box_half_size * dyaw
 [m], the arc the face centres move (WorldConfig.task_space says why in metres).
 
-Determinism: the same (alpha, x, y) gives a bitwise-identical effect whatever was pushed before and in any process.
-That needs deterministicOverlappingPairs, restoring one saved state before every push, a collision pass after the
-restore and re-issued motor targets (measured: without them 1-2 of 40 pushes depended on earlier pushes). A rare
-dependence on earlier motion remains (about 1 in 400 pushes, usually in the last bit, more at chaotic inputs):
-docs/SIMULATION.md, "Known limit".
+Determinism: the same input gives a bitwise-identical effect whatever was pushed before and in any process. That
+needs deterministicOverlappingPairs, restoring one saved state before every push (the moving bodies parked apart
+first), a collision pass after the restore, re-issued motor targets, and one constraint solve per step for all
+islands (scene.ONE_SOLVE_PER_STEP; without it about 1 push in 1000 depended on earlier ones, and chaotic inputs most
+of the time): docs/SIMULATION.md, Determinism.
 """
 from __future__ import annotations
 
@@ -50,7 +50,7 @@ class PushWorld:
         gui: open pybullet's window (needs a display) instead of DIRECT.
     """
 
-    history_dependent = True  # rarely, a push depends on earlier ones (module docstring): resumes rehearse the log
+    history_dependent = False  # a push's effect depends on its input alone (module docstring): nothing to rehearse
 
     def __init__(self, config: WorldConfig = WorldConfig(), gui: bool = False):
         self.config = config
