@@ -13,7 +13,7 @@ import torch
 
 from musel_ros.model.checkpoints import MAGIC
 from musel_ros.model.config import ModelConfig
-from musel_ros.model.gp import DTYPE, EffectGP, build_feature_extractor, build_likelihood
+from musel_ros.model.gp import DTYPE, EffectGP, build_feature_extractor, build_likelihood, set_task_noises
 from musel_ros.model.group import ModelGroup, RoundResult  # noqa: F401 (RoundResult: part of this API)
 from musel_ros.task import TaskSpace, as_rows
 from musel_ros.world.config import push_task_space
@@ -100,8 +100,7 @@ class EffectModel:
             initial_inducing = self._features(spread).expand(task_space.effect_dim, -1, -1).contiguous()
         self._gp = EffectGP(initial_inducing).to(DTYPE)
         self._likelihood = build_likelihood(task_space.effect_dim).to(DTYPE)
-        self._likelihood.task_noises = torch.full((task_space.effect_dim,),
-                                                  (config.initial_noise_std / config.effect_scale) ** 2)
+        set_task_noises(self._likelihood, (config.initial_noise_std / config.effect_scale) ** 2)
         self._data = _TrainingSet(task_space, config.effect_scale)
         self._mean_initialised = False
         self.group: ModelGroup | None = None

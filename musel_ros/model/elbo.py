@@ -13,6 +13,7 @@ import gpytorch
 import torch
 from linear_operator.utils.errors import NotPSDError
 
+from musel_ros.model import elementwise
 from musel_ros.model.gp import DTYPE, EffectGP
 
 CHOLESKY_DTYPE = torch.float64        # K_zz is factorised and inverted in double precision (gpytorch factorises
@@ -106,7 +107,7 @@ def _posterior(features, params: _Parameters, inv_lengthscale, outputscale, jitt
     # <= 0 as gpytorch clamps d^2 >= 0: rounding can only lift k a hair above its scale at coinciding points.)
     exponent = torch.baddbmm(sq_norms[:, :n_inducing, None] + sq_norms[:, None, :], points[:, :n_inducing],
                              points.mT, beta=-0.5)
-    kernel = exponent.exp_().mul_(outputscale.view(-1, 1, 1))
+    kernel = elementwise.exp_(exponent).mul_(outputscale.view(-1, 1, 1))
     jitter_double, jitter_single = _jitter_tensors(jitters, n_outputs)
     kzz = kernel[:, :, :n_inducing].to(CHOLESKY_DTYPE)
     kzz.diagonal(dim1=-2, dim2=-1).add_(jitter_double)
@@ -213,8 +214,9 @@ class FusedObjective:
         weight = noise.reciprocal().div_(batch)                   # 1 / (B noise): d loss / d var_gb = weight_g / 2
         scaled_error = sq_error * weight
         nll_sums, coefficients_sq, log_dets = torch.stack([
-            (scaled_error + noise.log()).view(runs, -1).sum(-1), coefficients.reshape(runs, -1).square().sum(-1),
-            chol_s_diag.abs().log().view(runs, -1).sum(-1)]).tolist()
+            (scaled_error + elementwise.log(noise)).view(runs, -1).sum(-1),
+            coefficients.reshape(runs, -1).square().sum(-1),
+            elementwise.log(chol_s_diag.abs()).view(runs, -1).sum(-1)]).tolist()
         losses = [0.5 * (nll + n_outputs * LOG_2PI) + (0.5 * (sq - n_outputs * n_inducing) - log_det) / num_data
                   for nll, sq, log_det in zip(nll_sums, coefficients_sq, log_dets)]
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import gpytorch
 import torch
 
+from musel_ros.model import elementwise
 from musel_ros.model.config import NOISE_FLOOR
 
 DTYPE = torch.float32                 # parameters and activations (gpytorch's default)
@@ -70,3 +71,12 @@ def build_likelihood(effect_dim: int) -> gpytorch.likelihoods.MultitaskGaussianL
     return gpytorch.likelihoods.MultitaskGaussianLikelihood(
         num_tasks=effect_dim, rank=0, has_global_noise=False,
         noise_constraint=gpytorch.constraints.GreaterThan(NOISE_FLOOR))
+
+
+def set_task_noises(likelihood: gpytorch.likelihoods.MultitaskGaussianLikelihood, variance: float) -> None:
+    """Every output's noise variance := variance, as gpytorch's setter does (raw = inverse softplus of the excess
+    over the floor, x + log(-expm1(-x))) but with its log off VML (musel_ros.model.elementwise)."""
+    constraint = likelihood.raw_task_noises_constraint
+    excess = torch.full_like(likelihood.raw_task_noises, variance) - constraint.lower_bound
+    with torch.no_grad():
+        likelihood.raw_task_noises.copy_(excess + elementwise.log(-torch.expm1(-excess)))

@@ -5,12 +5,15 @@ from typing import Sequence
 
 import torch
 
+from musel_ros.model import elementwise
+
 
 class FlatAdam:
     """Adam (Kingma & Ba 2015) on an R x P tensor, one independent Adam per row (per model): torch.optim.Adam's
     update with its default betas and eps and no weight decay, written out because torch.optim's per-step bookkeeping
-    (~130 us) is a tenth of a fused step. Each row counts its own steps (a model of a group may skip one), so the bias
-    corrections are R x 1 columns; a row that does not step this time is left exactly as it was."""
+    (~130 us) is a tenth of a fused step; its square roots are IEEE's (musel_ros.model.elementwise). Each row counts
+    its own steps (a model of a group may skip one), so the bias corrections are R x 1 columns; a row that does not
+    step this time is left exactly as it was."""
 
     BETA1, BETA2, EPS = 0.9, 0.999, 1e-8
 
@@ -29,7 +32,7 @@ class FlatAdam:
         for r in rows:
             self.steps[r] += 1
         steps = torch.tensor([self.steps[r] for r in rows], dtype=torch.float64).unsqueeze(-1)
-        root_correction = torch.sqrt(1.0 - self.BETA2 ** steps).to(self.parameter.dtype)
+        root_correction = elementwise.sqrt(1.0 - self.BETA2 ** steps).to(self.parameter.dtype)
         step_size = (-self.lr / (1.0 - self.BETA1 ** steps)).to(self.parameter.dtype)
         if len(rows) == len(self.steps):
             self._update(self.parameter, self.exp_avg, self.exp_avg_sq, grad, root_correction, step_size)
@@ -42,7 +45,7 @@ class FlatAdam:
     def _update(self, parameter, exp_avg, exp_avg_sq, grad, root_correction, step_size) -> None:
         exp_avg.lerp_(grad, 1.0 - self.BETA1)
         exp_avg_sq.mul_(self.BETA2).addcmul_(grad, grad, value=1.0 - self.BETA2)
-        denom = exp_avg_sq.sqrt().div_(root_correction).add_(self.EPS)
+        denom = elementwise.sqrt(exp_avg_sq).div_(root_correction).add_(self.EPS)
         parameter.add_(exp_avg.div(denom).mul_(step_size))
 
     def state_dict(self, row: int = 0) -> dict:
