@@ -6,7 +6,7 @@ so that the environment it is given (and the numerics settings the entry point a
 the fingerprint as JSON. tests/test_fingerprint.py compares it with tests/fingerprint.json: the same commit must
 give the same bits on any x86-64 Linux machine (docs/REPRODUCIBILITY.md).
 
-  scripts/fingerprint.py [--write]    --write: store the result as tests/fingerprint.json
+  scripts/fingerprint.py [--write] [--wrapper CMD]    --write: store the result as tests/fingerprint.json
 """
 from __future__ import annotations
 
@@ -14,6 +14,7 @@ import argparse
 import hashlib
 import json
 import os
+import platform
 import subprocess
 import sys
 import tempfile
@@ -30,20 +31,29 @@ EXPERIENCE_FIELDS = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effec
                      "learning_progress", "utility")
 
 
+def platform_tag() -> str:
+    """What the bits hold for: the architecture and the C library (libm's code differs between glibc versions)."""
+    libc, version = platform.libc_ver()
+    return f"{platform.machine()}-{libc}{version}"
+
+
 def digest(values) -> str:
     """sha256 of an array's float64 bytes (NaN included bit for bit), first 16 hex digits."""
     return hashlib.sha256(np.ascontiguousarray(values, dtype="<f8").tobytes()).hexdigest()[:16]
 
 
-def fingerprint(env: dict | None = None) -> dict[str, str]:
-    """Run the default short run in a subprocess with `env` and hash what it recorded."""
+def fingerprint(env: dict | None = None, wrapper: tuple[str, ...] = ()) -> dict[str, str]:
+    """Run the default short run in a subprocess with `env` (under the command `wrapper`, e.g. an emulator of
+    another CPU) and hash what it recorded."""
     from musel_ros.run.folder import RunFolder
 
     with tempfile.TemporaryDirectory(prefix="musel-fingerprint-") as tmp:
-        command = [sys.executable, "-m", "musel_ros.orchestrator", "--in-process", *RUN_ARGS, "--no-progress",
-                   "--runs-dir", tmp, "--run-id", "fingerprint"]
+        command = [*wrapper, sys.executable, "-m", "musel_ros.orchestrator", "--in-process", *RUN_ARGS,
+                   "--no-progress", "--runs-dir", tmp, "--run-id", "fingerprint"]
         # A cache of its own: the test grid is simulated in this run's environment too.
         env = {**(os.environ if env is None else env), "MUSEL_CACHE_DIR": str(Path(tmp) / "cache")}
+        if wrapper:  # ros-wheels-bootstrapper's re-exec of the interpreter would leave the emulator
+            env["_ROS_WHEELS_BOOTSTRAP_COMPLETE"] = "1"
         done = subprocess.run(command, env=env, capture_output=True, text=True)
         if done.returncode:
             raise RuntimeError(f"musel-run failed ({done.returncode}): {done.stderr.strip()[-2000:]}")
@@ -60,8 +70,10 @@ def fingerprint(env: dict | None = None) -> dict[str, str]:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--write", action="store_true", help=f"store the fingerprint in {EXPECTED}")
+    parser.add_argument("--wrapper", default="", help="a command to run the run under, e.g. 'qemu-x86_64 -cpu "
+                        "Haswell' (an emulated CPU of another vendor; docs/REPRODUCIBILITY.md)")
     args = parser.parse_args(argv)
-    result = fingerprint()
+    result = {"platform": platform_tag(), **fingerprint(wrapper=tuple(args.wrapper.split()))}
     print(json.dumps(result, indent=2))
     if args.write:
         EXPECTED.write_text(json.dumps(result, indent=2) + "\n")

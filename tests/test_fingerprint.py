@@ -1,38 +1,94 @@
 """The same seed gives the same run: a short default run hashes to the fingerprint committed in the repo, and the
-pinned numerics (musel_ros/numerics.py) make that hash independent of the instruction sets the libraries may use.
+pinned numerics (musel_ros/numerics.py, musel_ros/model/elementwise.py) make that hash independent of the CPU.
 
 scripts/fingerprint.py runs it (one sphere, musel, seed 0, 40 iterations, in-process, a 3 x 4 x 4 test grid) in a
 fresh process and hashes the test grid's effects, every experience and the RMSE checkpoints bit for bit. A change
 that alters any of them (on purpose or not) fails here; regenerate with `scripts/fingerprint.py --write` only for a
-change that is meant to alter results, and say so in its commit.
+change that is meant to alter results, and say so in its commit. The fingerprint holds on the platform it names
+(x86-64 Linux with Debian 12's glibc, docs/REPRODUCIBILITY.md); elsewhere these tests say so and skip.
 """
 import json
 import os
+import shutil
+import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
 from conftest import REPO
 
 sys.path.insert(0, str(REPO / "scripts"))
-from fingerprint import EXPECTED, fingerprint  # noqa: E402
+from fingerprint import EXPECTED, fingerprint, platform_tag  # noqa: E402
 
 from musel_ros.numerics import OPT_OUT, PINNED_ENV  # noqa: E402
 
+NATIVE_SHIMS = REPO / "tests" / "native"
+COMMITTED = json.loads(EXPECTED.read_text())
+
+pytestmark = pytest.mark.skipif(platform_tag() != COMMITTED["platform"],
+                                reason=f"the fingerprint is of {COMMITTED['platform']}, this is {platform_tag()}")
+
+
+def expected() -> dict:
+    return {k: v for k, v in COMMITTED.items() if k != "platform"}
+
+
+@pytest.fixture(scope="module")
+def shims(tmp_path_factory) -> dict[str, Path]:
+    """tests/native/*.c built into LD_PRELOAD libraries (the bootstrap needs a C compiler anyway)."""
+    compiler = shutil.which("cc") or shutil.which("gcc")
+    if compiler is None:
+        pytest.skip("no C compiler for the LD_PRELOAD shims")
+    out = tmp_path_factory.mktemp("shims")
+    built = {}
+    for source in NATIVE_SHIMS.glob("*.c"):
+        built[source.stem] = out / f"lib{source.stem}.so"
+        subprocess.run([compiler, "-shared", "-fPIC", "-O2", "-o", str(built[source.stem]), str(source), "-ldl"],
+                       check=True)
+    return built
+
+
+def cpu_flags() -> set[str]:
+    for line in Path("/proc/cpuinfo").read_text().splitlines():
+        if line.startswith("flags"):
+            return set(line.split(":", 1)[1].split())
+    return set()
+
 
 def test_short_default_run_matches_the_committed_fingerprint():
-    assert fingerprint() == json.loads(EXPECTED.read_text())
+    assert fingerprint() == expected()
 
 
-# What another x86-64 CPU would make each library do, told to it on this one: MKL limited to AVX2 (a CPU without
-# AVX-512) or SSE4.2 (one without AVX), OpenBLAS (numpy) on an old core type, oneDNN limited to SSE4.1.
-OTHER_CPUS = {"mkl-avx2": {"MKL_ENABLE_INSTRUCTIONS": "AVX2"}, "mkl-sse4_2": {"MKL_ENABLE_INSTRUCTIONS": "SSE4_2"},
-              "openblas-prescott": {"OPENBLAS_CORETYPE": "Prescott"}, "onednn-sse41": {"ONEDNN_MAX_CPU_ISA": "SSE41"}}
+def other_cpu(name: str, shims: dict[str, Path], vml_calls: Path) -> dict[str, str]:
+    """What another x86-64 CPU would make each library do, told to it on this one (VML's calls counted):
+    - intel-avx2: an Intel CPU without AVX-512 (MKL told it runs on an Intel CPU and limited to AVX2; ATen's AVX2
+      kernels instead of its baseline ones, where this CPU has them);
+    - pre-avx: an older CPU (MKL limited to SSE4.2, OpenBLAS (numpy) on an old core type, oneDNN limited to
+      SSE4.1, glibc's libm without SSE4)."""
+    count_vml = {"LD_PRELOAD": str(shims["vml_calls"]), "VML_CALLS_OUT": str(vml_calls)}
+    if name == "intel-avx2":
+        aten = {"ATEN_CPU_CAPABILITY": "avx2"} if {"avx2", "fma"} <= cpu_flags() else {}
+        return {**count_vml, "LD_PRELOAD": f"{shims['mkl_intel_cpu']} {shims['vml_calls']}",
+                "MKL_ENABLE_INSTRUCTIONS": "AVX2", **aten}
+    return {**count_vml, "MKL_ENABLE_INSTRUCTIONS": "SSE4_2", "OPENBLAS_CORETYPE": "Prescott",
+            "ONEDNN_MAX_CPU_ISA": "SSE41", "GLIBC_TUNABLES": PINNED_ENV["GLIBC_TUNABLES"] + ",-SSE4_1,-SSE4_2"}
 
 
-@pytest.mark.parametrize("cpu", OTHER_CPUS)
-def test_pinned_fingerprint_does_not_depend_on_the_instruction_set(cpu):
-    assert fingerprint({**os.environ, **OTHER_CPUS[cpu]}) == json.loads(EXPECTED.read_text())
+@pytest.mark.parametrize("cpu", ["intel-avx2", "pre-avx"])
+def test_pinned_fingerprint_does_not_depend_on_the_cpu(cpu, shims, tmp_path):
+    """MKL takes other branches on Intel CPUs than on others (under MKL_CBWR=COMPATIBLE: 'SSE2 enabled processors'
+    against 'Architecture processors' in MKL_VERBOSE); MKL's vector math (VML: torch's exp, log, sqrt of float
+    tensors) picks kernels by the CPU and is not IEEE-exact, so the run must never call it (it goes through
+    musel_ros.model.elementwise). The VML counter is checked to count first."""
+    vml_calls = tmp_path / "vml_calls.txt"
+    env = {**os.environ, **other_cpu(cpu, shims, vml_calls)}
+    subprocess.run([sys.executable, "-c", "import torch; torch.ones(100).exp(); torch.ones(100).log()"], env=env,
+                   check=True)
+    assert vml_calls.read_text().split() == ["vmsExp", "1", "vmsLn", "1"]
+    vml_calls.unlink()
+    assert fingerprint(env) == expected()
+    assert not vml_calls.exists() or vml_calls.read_text() == ""
 
 
 def test_without_the_pins_the_instruction_set_changes_the_run():
