@@ -4,7 +4,9 @@ Libraries pick kernels by the CPU they find, and each pick changes the last bits
 iterations of active learning turn into another run (docs/REPRODUCIBILITY.md has the measurements):
   - MKL (torch's BLAS/LAPACK) picks AVX-512/AVX2/SSE kernels. Pinned to its COMPATIBLE branch (MKL_CBWR).
   - numpy's own SIMD loops (exp, log, arctan, ...) give other values on other ISAs. Pinned to the baseline.
-  - torch's ATen picks AVX-512, AVX2 or baseline kernels (cpuinfo). Pinned to the baseline ("default").
+  - torch's ATen picks AVX-512, AVX2 or baseline kernels (cpuinfo). Pinned to AVX2 on CPUs that have AVX2 and FMA
+    (an AVX-512 CPU runs the same code as an AVX2 one), to the baseline elsewhere; the two give the same runs
+    (tests/test_fingerprint.py; 300 iterations compared), and the baseline kernels cost 1.5x a lockstep round.
   - glibc's libm (numpy's float64 sin/cos, torch's baseline exp, pybullet) picks FMA/AVX2 variants (ifunc).
     Pinned to the baseline variants by hiding AVX, AVX2, FMA and FMA4 from glibc (GLIBC_TUNABLES).
   - MKL's vector math (VML: torch's exp, log and sqrt of float tensors) ignores all of these and is not IEEE-exact:
@@ -24,13 +26,25 @@ from __future__ import annotations
 
 import os
 import sys
-import sysconfig
 from pathlib import Path
+
+ATEN_FEATURES = {"avx2", "fma"}  # what ATen's avx2 kernels need (/proc/cpuinfo flags)
+
+
+def aten_capability() -> str:
+    """ATen's kernels for this CPU: its AVX2 ones where it has AVX2 and FMA, its baseline ones elsewhere."""
+    try:
+        flags = next((line.split(":", 1)[1].split() for line in Path("/proc/cpuinfo").read_text().splitlines()
+                      if line.startswith("flags")), [])
+    except OSError:
+        flags = []
+    return "avx2" if ATEN_FEATURES <= set(flags) else "default"
+
 
 PINNED_ENV = {
     "MKL_CBWR": "COMPATIBLE",
     "NPY_DISABLE_CPU_FEATURES": "X86_V3 X86_V4 AVX512_ICL AVX512_SPR",
-    "ATEN_CPU_CAPABILITY": "default",
+    "ATEN_CPU_CAPABILITY": aten_capability(),
     "GLIBC_TUNABLES": "glibc.cpu.hwcaps=-AVX,-AVX2,-FMA,-FMA4",
 }
 READ_AT_EXEC = ("GLIBC_TUNABLES",)  # read by the dynamic loader before any Python runs: must be there at exec
@@ -43,13 +57,12 @@ def native() -> bool:
 
 
 def pinned() -> bool:
-    """This process's environment holds every pinned value (or the opt-out), and those of READ_AT_EXEC were there
-    when the process started."""
+    """Every pinned variable is in this process's environment (the pinned value, or one set on purpose, which
+    record() then shows) or the opt-out is; those of READ_AT_EXEC were there, the same, when it started."""
     if native():
         return True
     at_exec = _environment_at_exec()
-    return all(os.environ.get(k) == v and (k not in READ_AT_EXEC or at_exec.get(k) == v)
-               for k, v in PINNED_ENV.items())
+    return all(k in os.environ and (k not in READ_AT_EXEC or at_exec.get(k) == os.environ[k]) for k in PINNED_ENV)
 
 
 def _environment_at_exec() -> dict[str, str]:
@@ -63,26 +76,37 @@ def _environment_at_exec() -> dict[str, str]:
 
 
 def pin_process() -> None:
-    """For entry points: unless pinned already, set PINNED_ENV and re-execute this interpreter with it (a value
-    read at process start cannot be set later). Never call it from library code."""
+    """For entry points: unless pinned already, put PINNED_ENV into the environment as the site hook does and
+    re-execute this interpreter with it (a value read at process start cannot be set later). Never call it from
+    library code."""
     if pinned():
         return
-    os.environ.update(PINNED_ENV)
+    put_pins_in_environment()
     os.execv(sys.executable, sys.orig_argv)
 
 
 def record() -> dict:
-    """The numerics this run ran under, for its config.yaml."""
-    return {"pinned": not native(), **{k: os.environ.get(k, "") for k in (*PINNED_ENV, OPT_OUT)}}
+    """The numerics this run ran under, for its config.yaml (pinned: exactly PINNED_ENV)."""
+    exact = not native() and all(os.environ.get(k) == v for k, v in PINNED_ENV.items())
+    return {"pinned": exact, **{k: os.environ.get(k, "") for k in (*PINNED_ENV, OPT_OUT)}}
+
+
+def put_pins_in_environment() -> None:
+    """PINNED_ENV into os.environ, keeping values already there (the site hook's work)."""
+    for key, value in PINNED_ENV.items():
+        os.environ.setdefault(key, value)
 
 
 def site_hook_line() -> str:
-    """One .pth line: put PINNED_ENV into the environment (keeping values already there) unless opted out."""
+    """One .pth line: put PINNED_ENV into the environment (keeping values already there) unless opted out. It
+    imports this module (light: the standard library only) so that ATen's pin is this CPU's."""
     return (f"import os; os.environ.get({OPT_OUT!r}) == '1' or "
-            f"[os.environ.setdefault(k, v) for k, v in {PINNED_ENV!r}.items()]\n")
+            f"__import__('musel_ros.numerics', fromlist=['numerics']).put_pins_in_environment()\n")
 
 
 def write_site_hook(site_packages: Path | None = None) -> Path:
+    import sysconfig  # here, not at the top: every venv process imports this module through the site hook
+
     path = Path(site_packages or sysconfig.get_paths()["purelib"]) / SITE_HOOK
     path.write_text(site_hook_line())
     return path

@@ -32,9 +32,12 @@ EXPERIENCE_FIELDS = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effec
 
 
 def platform_tag() -> str:
-    """What the bits hold for: the architecture and the C library (libm's code differs between glibc versions)."""
+    """What the bits hold for: the architecture, the C library (libm's code differs between glibc versions) and
+    the ATen kernels pinned for this CPU (musel_ros.numerics: avx2 on x86-64-v3 CPUs, default before them)."""
+    from musel_ros.numerics import PINNED_ENV
+
     libc, version = platform.libc_ver()
-    return f"{platform.machine()}-{libc}{version}"
+    return f"{platform.machine()}-{libc}{version}-aten_{PINNED_ENV['ATEN_CPU_CAPABILITY']}"
 
 
 def digest(values) -> str:

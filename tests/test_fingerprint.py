@@ -49,33 +49,25 @@ def shims(tmp_path_factory) -> dict[str, Path]:
     return built
 
 
-def cpu_flags() -> set[str]:
-    for line in Path("/proc/cpuinfo").read_text().splitlines():
-        if line.startswith("flags"):
-            return set(line.split(":", 1)[1].split())
-    return set()
-
-
 def test_short_default_run_matches_the_committed_fingerprint():
     assert fingerprint() == expected()
 
 
 def other_cpu(name: str, shims: dict[str, Path], vml_calls: Path) -> dict[str, str]:
     """What another x86-64 CPU would make each library do, told to it on this one (VML's calls counted):
-    - intel-avx2: an Intel CPU without AVX-512 (MKL told it runs on an Intel CPU and limited to AVX2; ATen's AVX2
-      kernels instead of its baseline ones, where this CPU has them);
-    - pre-avx: an older CPU (MKL limited to SSE4.2, OpenBLAS (numpy) on an old core type, oneDNN limited to
-      SSE4.1, glibc's libm without SSE4)."""
+    - intel-avx2: an Intel CPU without AVX-512 (MKL told it runs on an Intel CPU and limited to AVX2);
+    - older-isa: an older CPU's libraries (MKL limited to SSE4.2, OpenBLAS (numpy) on an old core type, oneDNN
+      limited to SSE4.1, glibc's libm without SSE4; ATen keeps its pin, whose kernels are named by the platform)."""
     count_vml = {"LD_PRELOAD": str(shims["vml_calls"]), "VML_CALLS_OUT": str(vml_calls)}
     if name == "intel-avx2":
-        aten = {"ATEN_CPU_CAPABILITY": "avx2"} if {"avx2", "fma"} <= cpu_flags() else {}
         return {**count_vml, "LD_PRELOAD": f"{shims['mkl_intel_cpu']} {shims['vml_calls']}",
-                "MKL_ENABLE_INSTRUCTIONS": "AVX2", **aten}
-    return {**count_vml, "MKL_ENABLE_INSTRUCTIONS": "SSE4_2", "OPENBLAS_CORETYPE": "Prescott",
-            "ONEDNN_MAX_CPU_ISA": "SSE41", "GLIBC_TUNABLES": PINNED_ENV["GLIBC_TUNABLES"] + ",-SSE4_1,-SSE4_2"}
+                "MKL_ENABLE_INSTRUCTIONS": "AVX2"}
+    return {**count_vml, "MKL_ENABLE_INSTRUCTIONS": "SSE4_2",
+            "OPENBLAS_CORETYPE": "Prescott", "ONEDNN_MAX_CPU_ISA": "SSE41",
+            "GLIBC_TUNABLES": PINNED_ENV["GLIBC_TUNABLES"] + ",-SSE4_1,-SSE4_2"}
 
 
-@pytest.mark.parametrize("cpu", ["intel-avx2", "pre-avx"])
+@pytest.mark.parametrize("cpu", ["intel-avx2", "older-isa"])
 def test_pinned_fingerprint_does_not_depend_on_the_cpu(cpu, shims, tmp_path):
     """MKL takes other branches on Intel CPUs than on others (under MKL_CBWR=COMPATIBLE: 'SSE2 enabled processors'
     against 'Architecture processors' in MKL_VERBOSE); MKL's vector math (VML: torch's exp, log, sqrt of float
@@ -99,3 +91,10 @@ def test_without_the_pins_the_instruction_set_changes_the_run():
     sse2, avx2 = fingerprint({**native, "MKL_CBWR": "COMPATIBLE"}), fingerprint({**native, "MKL_CBWR": "AVX2"})
     assert sse2["test_grid_effects"] == avx2["test_grid_effects"]  # MKL does not touch the pushes
     assert sse2["experiences"] != avx2["experiences"]
+
+
+@pytest.mark.skipif(PINNED_ENV["ATEN_CPU_CAPABILITY"] != "avx2", reason="ATen's avx2 kernels are not pinned here")
+def test_atens_baseline_kernels_give_another_run():
+    """Why ATen is pinned, and why the fingerprint names its kernels: its baseline kernels (a CPU without AVX2 and
+    FMA) give another run than its AVX2 ones, which every AVX2 CPU (AVX-512 ones included) runs under the pin."""
+    assert fingerprint({**os.environ, "ATEN_CPU_CAPABILITY": "default"})["experiences"] != expected()["experiences"]
