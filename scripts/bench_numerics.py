@@ -3,7 +3,8 @@
 kernels, side by side.
 
 Modes: `pinned` (musel_ros/numerics.py's PINNED_ENV), `previous` (PREVIOUS_PINS: MKL and numpy only, as pinned
-before ATen and glibc's libm were) and `native` (the opt-out). Each mode runs `musel-run --in-process` (one
+before ATen and glibc's libm were; with --baseline-tree, that checkout's code too, e.g. aca2c48's, whose model
+used torch's VML functions) and `native` (the opt-out). Each mode runs `musel-run --in-process` (one
 sphere, musel, seed 0, --n-iter iterations, a 3 x 4 x 4 test grid) --repeats times, interleaved, in fresh
 processes, and reports the median train / select / push time per iteration (from the logged experiences) and
 their sum per iteration. Then, in each mode, scripts/bench_loop.py --in-process-only (one iteration at n = 100,
@@ -50,8 +51,13 @@ def modes() -> dict[str, dict]:
             "native": {OPT_OUT: "1"}}
 
 
+BASELINE_TREE: Path | None = None  # --baseline-tree: the previous mode runs that checkout's code
+
+
 def environment(mode: str) -> dict:
     env = {k: v for k, v in os.environ.items() if k not in PINNED_ENV and k != OPT_OUT}
+    if mode == "previous" and BASELINE_TREE is not None:
+        env["PYTHONPATH"] = str(BASELINE_TREE)
     return {**env, **modes()[mode]}
 
 
@@ -108,8 +114,12 @@ def main(argv=None) -> int:
     parser.add_argument("--repeats", type=int, default=2)
     parser.add_argument("--quick", action="store_true", help="60 iterations, one repeat")
     parser.add_argument("--out", type=Path, default=Path("results/bench_numerics.json"))
+    parser.add_argument("--baseline-tree", type=Path, help="a checkout of the commit to compare with (git worktree "
+                        "add DIR aca2c48): the previous mode runs its code, not only its pins")
     parser.add_argument("--lockstep-round-only", action="store_true", help=argparse.SUPPRESS)  # one mode's process
     args = parser.parse_args(argv)
+    global BASELINE_TREE
+    BASELINE_TREE = args.baseline_tree.resolve() if args.baseline_tree else None
     if args.lockstep_round_only:
         print(json.dumps(lockstep_round(args.quick)))
         return 0
@@ -142,7 +152,7 @@ def main(argv=None) -> int:
         print(f"{mode:8s} lockstep round (R = {LOCKSTEP_RUNS}): " + "  ".join(
             f"n={n}: {r['round_ms']:.1f} ms" for n, r in rounds[mode].items()), flush=True)
     round_ratios = ratios_over(rounds, "round_ms")
-    report = {"n_iter": n_iter, "repeats": repeats, "cpus": os.cpu_count(), "processor": processor_name(),
+    report = {"n_iter": n_iter, "repeats": repeats, "baseline_tree": str(BASELINE_TREE or ""), "cpus": os.cpu_count(), "processor": processor_name(),
               "modes": modes(), "median_per_iteration": medians, "ratios": ratios,
               "bench_loop": {**loop, "ratios": loop_ratios},
               "lockstep_round": {"runs": LOCKSTEP_RUNS, **rounds, "ratios": round_ratios}}
