@@ -147,8 +147,10 @@ if [ $# -gt 0 ]; then
 fi
 if [ -n "$supervisor" ]; then
   wait "$supervisor"
-else
-  wait -n "${pids[@]}" || true
+else  # the nodes are not this shell's jobs (launch runs in a command substitution): poll them
+  while sleep 0.5; do
+    for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null || break 2; done
+  done
 fi
 echo "start_nodes: a node exited; see $log_dir" >&2
 exit 1
