@@ -71,9 +71,8 @@ def test_a_group_gives_bitwise_the_runs_each_gives_alone(alone, tmp_path):
 
 def test_a_stopped_group_leaves_runs_that_resume_alone_to_the_uninterrupted_runs(tmp_path):
     """Ctrl-C after the first evaluation of a 100-iteration group: each run's log up to the stop is bitwise that of
-    the run done alone, and each resumes alone to a complete run. (After the resume the pushes come from a fresh
-    world; the world's rare dependence on earlier pushes, docs/SIMULATION.md "Known limit", can then move an effect,
-    so the rest is not compared bitwise.)"""
+    the run done alone, and each resumes alone to bitwise the run done alone (its pushes after the resume come from a
+    fresh world, which keeps no memory of earlier pushes: docs/SIMULATION.md, "Determinism")."""
     common, members = {"n_iter": 100, "eval_every": 25, "grid": [2, 3, 3]}, MEMBERS[:2]
     for name, run in members:
         assert musel_run(*solo_args({**common, **run}), "--runs-dir", str(tmp_path / "alone"),
@@ -97,7 +96,7 @@ def test_a_stopped_group_leaves_runs_that_resume_alone_to_the_uninterrupted_runs
         result = musel_run("--resume", str(stopped), "--no-progress")
         assert result.returncode == 0, result.stderr
         resumed, evaluations = recorded(stopped)
-        assert len(resumed) == len(alone) and resumed[:len(before)] == before and len(evaluations) == 4
+        assert resumed == alone and len(evaluations) == 4
         assert RunFolder(stopped).summary()["completed"]
 
 

@@ -1,4 +1,6 @@
-"""--resume: a run killed mid-way continues from its log and ends with the dataset of an uninterrupted run."""
+"""--resume: a run killed mid-way continues from its log and ends with the dataset of an uninterrupted run, in-process
+and on the graph."""
+import os
 import signal
 import subprocess
 import time
@@ -7,7 +9,7 @@ import numpy as np
 import pytest
 import yaml
 
-from conftest import VENV_BIN
+from conftest import REPO, VENV_BIN
 from musel_ros.log.reader import read_log
 from musel_ros.run.folder import RunFolder
 
@@ -15,6 +17,7 @@ N_ITER = 150
 RUN = ["--in-process", "--n-iter", str(N_ITER), "--grid", "2", "3", "3", "--eval-every", "50", "--seed", "4",
        "--no-progress"]
 COLUMNS = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effect_dy")
+LOGGED_BEFORE_KILL = 12  # experiences a run has logged when it is SIGKILLed
 
 
 def musel_run(*args, **kwargs):
@@ -33,22 +36,26 @@ def uninterrupted(tmp_path_factory):
     return runs / "ref"
 
 
-@pytest.fixture(scope="module")
-def killed(tmp_path_factory):
-    """A run SIGKILLed after it logged some experiences: its log has no summary, only recoverable chunks."""
-    runs = tmp_path_factory.mktemp("killed")
-    process = subprocess.Popen([str(VENV_BIN / "musel-run"), *RUN, "--runs-dir", str(runs), "--run-id", "run"],
-                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    log = runs / "run" / "experiences.mcap"
+def sigkill_mid_run(command: list[str], run_dir, env=None):
+    """Start a run and SIGKILL it once it has logged LOGGED_BEFORE_KILL experiences: its log has no summary, only
+    recoverable chunks."""
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    log = run_dir / "experiences.mcap"
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline:
-        if log.exists() and len(read_log(log).on("/musel/experience")) >= 12:
+        if log.exists() and len(read_log(log).on("/musel/experience")) >= LOGGED_BEFORE_KILL:
             break
         time.sleep(0.05)
     process.send_signal(signal.SIGKILL)
     process.wait()
     contents = read_log(log)
-    assert not contents.complete and 12 <= len(contents.on("/musel/experience")) < N_ITER + 1
+    assert not contents.complete and LOGGED_BEFORE_KILL <= len(contents.on("/musel/experience")) < N_ITER + 1
+
+
+@pytest.fixture(scope="module")
+def killed(tmp_path_factory):
+    runs = tmp_path_factory.mktemp("killed")
+    sigkill_mid_run([str(VENV_BIN / "musel-run"), *RUN, "--runs-dir", str(runs), "--run-id", "run"], runs / "run")
     return runs / "run"
 
 
@@ -122,3 +129,25 @@ def test_an_evaluation_lost_to_the_interruption_is_redone(tmp_path):
     cut, reference = (RunFolder(runs / name).evaluations() for name in ("cut", "reference"))
     assert [e.iteration for e in cut] == [10, 20]
     assert cut[-1].rmse == reference[-1].rmse  # the same model, evaluated after the replay
+
+
+def test_a_graph_run_sigkilled_and_resumed_on_the_same_graph_gives_the_uninterrupted_dataset(uninterrupted, tmp_path):
+    """The same run on the graph (start_nodes.sh), SIGKILLed mid-run and resumed with --resume on the same nodes:
+    every row equals the uninterrupted in-process run, the ones after the stop too, although the sim has pushed
+    other inputs (the killed run's) in between: a push's effect depends on its input alone."""
+    env = {**os.environ, "ROS_DOMAIN_ID": str(1 + (os.getpid() + 37) % 100)}
+    graph = subprocess.Popen(["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", env["ROS_DOMAIN_ID"],
+                              "--log-dir", str(tmp_path / "nodes")], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL, env=env)
+    on_graph = [arg for arg in RUN if arg != "--in-process"]
+    try:
+        sigkill_mid_run([str(VENV_BIN / "musel-run"), *on_graph, "--runs-dir", str(tmp_path), "--run-id", "graph"],
+                        tmp_path / "graph", env=env)
+        result = musel_run("--resume", str(tmp_path / "graph"), env=env)
+    finally:
+        graph.terminate()
+        graph.wait(timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert "resumed after iteration" in result.stderr
+    assert RunFolder(tmp_path / "graph").config()["mode"] == "graph"
+    assert np.array_equal(dataset(tmp_path / "graph"), dataset(uninterrupted))

@@ -186,11 +186,6 @@ class GraphBackend:
     def config_hash(self) -> str:
         return self.world_hash
 
-    def rehearse(self, raw, effects) -> int:
-        """Nothing: the sims' histories are theirs (they may serve other runs, or have restarted); a resumed graph
-        run can differ from the uninterrupted one where a push depends on earlier ones (docs/SIMULATION.md)."""
-        return 0
-
     def reset(self, seed: int) -> None:
         if self.run_id:
             self.acquire(self.run_id, self._holder)

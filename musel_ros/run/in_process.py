@@ -15,7 +15,6 @@ from musel_ros.task import Task
 from musel_ros.tasks import PushTaskRef
 
 
-REHEARSAL_ROWS = 100  # inputs per call while rehearsing
 
 
 def open_task(task_ref) -> Task:
@@ -72,18 +71,6 @@ class InProcessBackend:
 
     def execute(self, raw):
         return self.world.execute(raw)
-
-    def rehearse(self, raw, effects) -> int:
-        """Execute a resumed run's logged inputs again, in their order, so that this world has the history the
-        run's world had (a push can depend on earlier ones in its last bits: docs/SIMULATION.md, "Known limit");
-        returns how many effects differ from the logged ones (0 when the world is the one that made the log).
-        Only for tasks that say their executions have a history (history_dependent): a task of your own, perhaps
-        a robot, is not run again."""
-        if not getattr(self.world, "history_dependent", False):
-            return 0
-        again = np.concatenate([self.world.execute(raw[i:i + REHEARSAL_ROWS]).effects
-                                for i in range(0, len(raw), REHEARSAL_ROWS)])
-        return int(np.sum(np.any(again != effects, axis=1)))
 
     def add(self, raw, effects):
         self.model.add(raw, effects)

@@ -5,7 +5,6 @@ Used by `musel-run --resume` (a stopped or killed run) and after a node of the g
 from __future__ import annotations
 
 import dataclasses
-import sys
 import time
 from dataclasses import dataclass
 
@@ -65,15 +64,9 @@ def replay(backend: Backend, config: RunConfig, logged: dict[int, tuple[np.ndarr
     logged maps iteration -> (inputs, effects: k rows each) for iterations 0..J (0: the m_init random ones). Every
     training round and selection is repeated in the original order (training and selection are deterministic), so
     the state after the replay equals the one the interrupted run had; each replayed selection is checked against
-    the logged inputs. The effects come from the log; the backend rehearses the logged inputs first (an
-    in-process push world executes them again, so that its history, and with it every later push, is the
-    uninterrupted run's), and a line says when rehearsed effects differ from the log."""
+    the logged inputs. The effects come from the log and nothing is executed again: a push's effect depends on its
+    input alone (docs/SIMULATION.md, "Determinism"), so the pushes after the resume are the uninterrupted run's."""
     backend.reset(config.seed)
-    every_input = np.concatenate([logged[i][0] for i in sorted(logged)])
-    differing = backend.rehearse(every_input, np.concatenate([logged[i][1] for i in sorted(logged)]))
-    if differing:
-        print(f"resume: {differing} of {len(every_input)} logged inputs gave other effects when executed again: "
-              "this world is not the one that made the log (other settings, code or machine)", file=sys.stderr)
     inputs, effects = logged[0]
     backend.add(inputs, effects)
     count = len(inputs)

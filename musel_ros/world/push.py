@@ -50,8 +50,6 @@ class PushWorld:
         gui: open pybullet's window (needs a display) instead of DIRECT.
     """
 
-    history_dependent = False  # a push's effect depends on its input alone (module docstring): nothing to rehearse
-
     def __init__(self, config: WorldConfig = WorldConfig(), gui: bool = False):
         self.config = config
         self.task_space = config.task_space()
