@@ -99,8 +99,10 @@ def put_pins_in_environment() -> None:
 
 def site_hook_line() -> str:
     """One .pth line: put PINNED_ENV into the environment (keeping values already there) unless opted out. It
-    imports this module (light: the standard library only) so that ATen's pin is this CPU's."""
-    return (f"import os; os.environ.get({OPT_OUT!r}) == '1' or "
+    imports this module (light: the standard library only) so that ATen's pin is this CPU's, and does nothing
+    where the project is not importable (a venv whose checkout moved)."""
+    return (f"import os, importlib.util; os.environ.get({OPT_OUT!r}) == '1' or "
+            f"importlib.util.find_spec('musel_ros') is None or "
             f"__import__('musel_ros.numerics', fromlist=['numerics']).put_pins_in_environment()\n")
 
 
@@ -110,7 +112,3 @@ def write_site_hook(site_packages: Path | None = None) -> Path:
     path = Path(site_packages or sysconfig.get_paths()["purelib"]) / SITE_HOOK
     path.write_text(site_hook_line())
     return path
-
-
-if __name__ == "__main__":  # python -m musel_ros.numerics: install the site hook into this interpreter's venv
-    print(write_site_hook())

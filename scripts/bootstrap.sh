@@ -63,7 +63,7 @@ fi
 numerics_hash=$(digest "$ROOT/musel_ros/numerics.py")
 if ! fresh numerics "$numerics_hash" || [ ! -f "$("$VPY" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')/musel_numerics.pth" ]; then
   say "pinning the numerics of every venv process (site hook, musel_ros/numerics.py)"
-  "$VPY" -m musel_ros.numerics >/dev/null
+  "$VPY" -c 'from musel_ros.numerics import write_site_hook; write_site_hook()'
   stamp numerics "$numerics_hash"
 fi
 
