@@ -1,13 +1,42 @@
-"""Test isolation: a ROS domain of our own on loopback, and a private cache directory for test grids."""
+"""Test isolation: ROS domains of our own on loopback, and a private cache directory for test grids.
+
+The suite runs in pytest-xdist workers (gw0, gw1, ...; pyproject.toml), each a process with its own block of
+DOMAINS_PER_WORKER domain ids: the first for the nodes a test spins in this process, the others, in turn, for the
+graphs tests start in subprocesses (`graph_domain()`), so that no two workers' graphs ever meet. A session's blocks
+start at an offset drawn from its run id, so two sessions on one host most likely differ too.
+"""
+import hashlib
+import itertools
 import os
 import sys
 from pathlib import Path
 
 import pytest
 
-# Before rclpy loads: a session-unique domain (0..101 are valid for FastDDS on one host) and loopback discovery,
-# so concurrent test sessions and other graphs on this machine never see each other.
-os.environ.setdefault("ROS_DOMAIN_ID", str(1 + os.getpid() % 100))
+DOMAINS_PER_WORKER = 8
+MAX_WORKERS = 4            # workers of one session with blocks of their own (-n 2 in pyproject.toml)
+SESSION_OFFSETS = 3        # x MAX_WORKERS x DOMAINS_PER_WORKER + 1 <= 101, FastDDS's limit for one host
+
+
+def _first_domain() -> int:
+    worker = int(os.environ.get("PYTEST_XDIST_WORKER", "gw0").removeprefix("gw")) % MAX_WORKERS
+    session = os.environ.get("PYTEST_XDIST_TESTRUNUID") or str(os.getpid())
+    offset = int(hashlib.sha256(session.encode()).hexdigest(), 16) % SESSION_OFFSETS
+    return 1 + (offset * MAX_WORKERS + worker) * DOMAINS_PER_WORKER
+
+
+FIRST_DOMAIN = _first_domain()
+_graph_domains = itertools.cycle(range(FIRST_DOMAIN + 1, FIRST_DOMAIN + DOMAINS_PER_WORKER))
+
+
+def graph_domain() -> str:
+    """A ROS domain id of this worker's block for a graph a test starts in subprocesses (start_nodes.sh)."""
+    return str(next(_graph_domains))
+
+
+# Before rclpy loads: this process's domain and loopback discovery, so that concurrent workers, test sessions and
+# other graphs on this machine never see each other.
+os.environ.setdefault("ROS_DOMAIN_ID", str(FIRST_DOMAIN))
 os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
 
 REPO = Path(__file__).resolve().parents[1]

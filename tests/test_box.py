@@ -6,7 +6,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import REPO, VENV_BIN
+from conftest import REPO, VENV_BIN, graph_domain
 from musel_ros.run.folder import RunFolder
 from musel_ros.world.config import WorldConfig
 from musel_ros.world.push import PushWorld
@@ -64,7 +64,7 @@ def dataset(run_dir):
 
 
 def test_the_box_task_runs_on_the_graph_and_in_process_with_the_same_experiences(tmp_path):
-    domain = str(1 + (os.getpid() + 67) % 100)
+    domain = graph_domain()
     graph = subprocess.run(["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", domain, "--sim-args",
                             "-p task:=box", "--", str(VENV_BIN / "musel-run"), *RUN, "--runs-dir", str(tmp_path),
                             "--run-id", "graph"], capture_output=True, text=True, timeout=300)

@@ -1,12 +1,11 @@
 """Node faults mid-run: with start_nodes.sh --supervise, killed nodes come back, musel-run reconnects, rebuilds the
 learner's and selector's state from the log, and the run ends with the dataset of an uninterrupted run."""
-import os
 import subprocess
 import threading
 
 import numpy as np
 
-from conftest import REPO, VENV_BIN
+from conftest import REPO, VENV_BIN, graph_domain
 from rosutil import kill_when
 from musel_ros.run.folder import RunFolder
 
@@ -21,7 +20,7 @@ def dataset(run_dir):
 
 def test_killed_learner_and_sim_are_restarted_and_the_run_loses_nothing(tmp_path):
     logs, runs = tmp_path / "nodes", tmp_path / "runs"
-    domain = str(1 + (os.getpid() + 71) % 100)
+    domain = graph_domain()
     process = subprocess.Popen(
         ["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", domain, "--supervise", "2",
          "--log-dir", str(logs), "--", str(VENV_BIN / "musel-run"), *RUN, "--runs-dir", str(runs),

@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 
-from conftest import REPO, VENV_BIN
+from conftest import REPO, VENV_BIN, graph_domain
 from musel_ros.log.reader import read_log
 from musel_ros.run.folder import RunFolder
 
@@ -34,7 +34,7 @@ def stop_learner(log, pid_file, resume_after: float | None, done: list):
 
 def run_with_a_stopped_learner(tmp_path, resume_after, reconnect_timeout):
     logs, runs = tmp_path / "nodes", tmp_path / "runs"
-    domain = str(1 + (os.getpid() + 53 + int(10 * (resume_after or 0))) % 100)
+    domain = graph_domain()
     process = subprocess.Popen(
         ["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", domain, "--log-dir", str(logs), "--",
          str(VENV_BIN / "musel-run"), *RUN, "--runs-dir", str(runs), "--run-id", "stopped",

@@ -9,7 +9,7 @@ import pytest
 import yaml
 from rclpy.executors import MultiThreadedExecutor
 
-from conftest import REPO, VENV_BIN
+from conftest import REPO, VENV_BIN, graph_domain
 from musel_ros.world import test_grid as test_grids
 from musel_ros.run.config import RunConfig
 from musel_ros.run.in_process import InProcessBackend, open_task
@@ -129,7 +129,7 @@ def error_lines(stderr):
 
 
 def test_start_nodes_script_runs_a_short_experiment_across_processes(tmp_path):
-    domain = str(1 + (os.getpid() + 37) % 100)
+    domain = graph_domain()
     # First a run whose settings the nodes do not run with (refused in one line, no folder), then a real one.
     both = ('"$0" --n-iter 1 --grid 2 3 3 --runs-dir "$1/refused" --no-progress --settings lp_normalization=window_mean;'
             ' echo "refused run exited $?" >&2;'
@@ -184,7 +184,7 @@ def test_bad_options_exit_non_zero_with_one_line(args, words):
 
 
 def test_missing_nodes_are_named_in_one_line(tmp_path):
-    env = dict(os.environ, ROS_DOMAIN_ID=str(101 + os.getpid() % 100))
+    env = dict(os.environ, ROS_DOMAIN_ID=graph_domain())
     result = run_cli("--n-iter", "1", "--grid", "2", "3", "3", "--wait-timeout", "1", "--runs-dir", str(tmp_path),
                      "--no-progress", env=env)
     lines = error_lines(result.stderr)

@@ -9,7 +9,7 @@ import time
 
 import pytest
 
-from conftest import REPO, VENV_BIN
+from conftest import REPO, VENV_BIN, graph_domain
 from musel_ros.log.reader import read_log
 from musel_ros.run.folder import RunFolder
 
@@ -23,7 +23,7 @@ def graph(tmp_path_factory):
     """The three nodes (the learner's lease lapses LEASE_S after the holder's last call); yields the environment
     of a caller on their domain."""
     logs = tmp_path_factory.mktemp("nodes")
-    domain = str(1 + (os.getpid() + 71) % 100)
+    domain = graph_domain()
     env = {**os.environ, "ROS_DOMAIN_ID": domain, "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}
     nodes = subprocess.Popen(["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", domain, "--log-dir",
                               str(logs), "--learner-args", f"-p lease_timeout:={LEASE_S}", "--", "sleep", "900"],

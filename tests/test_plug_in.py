@@ -7,7 +7,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import REPO, VENV_BIN
+from conftest import REPO, VENV_BIN, graph_domain
 from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import RunFolder
 from musel_ros.task import EffectDimension, InputDimension, TaskSpace
@@ -59,7 +59,7 @@ def test_in_process_the_run_learns_the_example_and_logs_its_dimensions(in_proces
 def test_on_the_graph_the_example_node_serves_the_task_and_the_run_equals_in_process(in_process, tmp_path):
     """Named by its file (musel-run loads it for the hash and the grid) and as `served` (known only from the graph,
     its test grid executed through the example node, as a robot's would be): both equal the in-process run."""
-    domain = str(1 + (os.getpid() + 61) % 100)
+    domain = graph_domain()
     env = dict(os.environ, ROS_DOMAIN_ID=domain)
     served = [str(VENV_BIN / "musel-run"), *RUN, "--task", "served", "--runs-dir", str(tmp_path), "--run-id", "served"]
     both = f'"$@" --runs-dir {tmp_path} --run-id arm && MUSEL_CACHE_DIR={tmp_path / "cache"} {" ".join(served)}'

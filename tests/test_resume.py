@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import yaml
 
-from conftest import REPO, VENV_BIN
+from conftest import REPO, VENV_BIN, graph_domain
 from musel_ros.log.reader import read_log
 from musel_ros.run.folder import RunFolder
 
@@ -135,7 +135,7 @@ def test_a_graph_run_sigkilled_and_resumed_on_the_same_graph_gives_the_uninterru
     """The same run on the graph (start_nodes.sh), SIGKILLed mid-run and resumed with --resume on the same nodes:
     every row equals the uninterrupted in-process run, the ones after the stop too, although the sim has pushed
     other inputs (the killed run's) in between: a push's effect depends on its input alone."""
-    env = {**os.environ, "ROS_DOMAIN_ID": str(1 + (os.getpid() + 37) % 100)}
+    env = {**os.environ, "ROS_DOMAIN_ID": graph_domain()}
     graph = subprocess.Popen(["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", env["ROS_DOMAIN_ID"],
                               "--log-dir", str(tmp_path / "nodes")], stdout=subprocess.DEVNULL,
                              stderr=subprocess.DEVNULL, env=env)

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from conftest import REPO, VENV_BIN
+from conftest import REPO, VENV_BIN, graph_domain
 from musel_ros import names
 
 CONFIGS = sorted((REPO / "config").glob("*.yaml"))
@@ -95,7 +95,7 @@ def test_a_colcon_workspace_builds_both_packages_and_ros2_run_finds_the_sim_node
                               capture_output=True, text=True, check=True)
     assert resolved.stdout.split() == [str(install / "musel_ros" / "lib" / "musel_ros" / "learner_node")]
     assert "from the ament index" in resolved.stderr
-    domain = str(1 + (os.getpid() + 83) % 100)
+    domain = graph_domain()
     node_env = {**run_env, "ROS_DOMAIN_ID": domain, "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}
     node = subprocess.Popen([str(install / "musel_ros" / "lib" / "musel_ros" / "sim_node")], env=node_env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from rclpy.executors import MultiThreadedExecutor
 
-from conftest import REPO, VENV_BIN
+from conftest import REPO, VENV_BIN, graph_domain
 from rosutil import kill_when
 from musel_ros import names
 from musel_ros.ros.params_file import renamed_sections
@@ -145,7 +145,7 @@ def test_a_sim_killed_mid_run_has_its_pushes_redone_on_the_other(tmp_path):
     run = ["--n-iter", str(n_iter), "--k", str(k), "--grid", "2", "3", "3", "--eval-every", "20", "--seed", "6",
            "--no-progress"]
     logs, runs = tmp_path / "nodes", tmp_path / "runs"
-    domain = str(1 + (os.getpid() + 53) % 100)
+    domain = graph_domain()
     process = subprocess.Popen(
         ["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", domain, "--sims", "2", "--log-dir",
          str(logs), "--", str(VENV_BIN / "musel-run"), "--sims", "2", *run, "--runs-dir", str(runs), "--run-id",

@@ -4,12 +4,12 @@ import os
 import subprocess
 import sys
 
-from conftest import REPO
+from conftest import REPO, graph_domain
 
 
 def test_short_soak_has_no_failed_call_and_bounded_memory(tmp_path):
     out = tmp_path / "soak.json"
-    env = dict(os.environ, ROS_DOMAIN_ID=str(1 + (os.getpid() + 53) % 100))
+    env = dict(os.environ, ROS_DOMAIN_ID=graph_domain())
     result = subprocess.run([sys.executable, str(REPO / "scripts" / "soak.py"), "--pushes", "150",
                              "--predicts", "600", "--out", str(out)], capture_output=True, text=True, timeout=300,
                             env=env)
