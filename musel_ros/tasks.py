@@ -90,7 +90,7 @@ class PushTaskRef:
         return self.world.scene_record()
 
     def record(self) -> dict:
-        return {"world": to_dict(self.world), "world_hash": self.config_hash()}
+        return {"task_name": self.name, "world": to_dict(self.world), "world_hash": self.config_hash()}
 
 
 
@@ -134,7 +134,7 @@ class ServedTaskRef:
         return None
 
     def record(self) -> dict:
-        return {"task_served": self.name, "world_hash": self._hash}
+        return {"task_served": self.name, "task_name": self.name, "world_hash": self._hash}
 
 
 def task_ref(task: str, arm_mode: str = "full") -> PushTaskRef | PluginTaskRef | ServedTaskRef:

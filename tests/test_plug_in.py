@@ -2,6 +2,7 @@
 (examples/planar_arm.py, two angles in, three effects out) runs in-process and on the graph, with the same
 experiences, and its log names the example's dimensions."""
 import os
+import re
 import subprocess
 
 import numpy as np
@@ -113,3 +114,19 @@ def test_a_task_without_a_test_grid_needs_grid_in_one_line(tmp_path):
                              str(tmp_path)], capture_output=True, text=True, timeout=120)
     lines = [line for line in result.stderr.splitlines() if "pybullet build time" not in line]
     assert result.returncode == 1 and len(lines) == 1 and "names no test grid of its own" in lines[0], lines
+
+
+def test_a_run_of_a_task_given_by_a_path_is_named_after_the_task(tmp_path):
+    """The spec is a path with a colon; the folder is <time>-<task's name>-<strategy>-s<seed>, one level deep."""
+    weird = tmp_path / "my tasks: v2" / "arm.py"
+    weird.parent.mkdir()
+    weird.write_text((REPO / "examples" / "planar_arm.py").read_text().replace('name = "planar_arm"',
+                                                                               'name = "planar arm/v2"'))
+    runs = tmp_path / "runs"
+    result = subprocess.run([str(VENV_BIN / "musel-run"), "--in-process", "--task", f"{weird}:TASK", "--n-iter", "2",
+                             "--grid", "3", "3", "--no-progress", "--runs-dir", str(runs)],
+                            capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    (folder,) = runs.iterdir()
+    assert re.fullmatch(r"\d{8}-\d{6}-planar_arm_v2-musel-s0", folder.name), folder.name
+    assert RunFolder(folder).summary()["completed"]

@@ -61,8 +61,8 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
     # nothing: no folder, no call that changes state. A resumed run takes its own lease back with its run_uuid.
     resumed = RunFolder(options.resume) if options.resume is not None else None
     run_uuid = (resumed.config().get("run_uuid") if resumed is not None else None) or uuid.uuid4().hex
-    name = resumed.name if resumed is not None else (options.run_id or default_run_id(config.task, config.strategy,
-                                                                                        config.seed))
+    name = resumed.name if resumed is not None else (options.run_id or default_run_id(record["task_name"],
+                                                                                        config.strategy, config.seed))
     try:
         backend.acquire(run_uuid, f"musel-run {name} (pid {os.getpid()} on {socket.gethostname()})")
     except ServiceError as exc:

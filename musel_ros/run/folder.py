@@ -13,6 +13,7 @@ means reading every segment and letting later ones supersede the unfinished tail
 from __future__ import annotations
 
 import csv
+import re
 import time
 from pathlib import Path
 from typing import Any
@@ -152,5 +153,11 @@ class RunFolder:
                 np.array([e.rmse for e in evaluations], dtype=float))
 
 
-def default_run_id(task: str, strategy: str, seed: int) -> str:
-    return f"{time.strftime('%Y%m%d-%H%M%S')}-{task}-{strategy}-s{seed}"
+UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")  # what a folder name of a run keeps: no separators, colons or spaces
+
+
+def default_run_id(task_name: str, strategy: str, seed: int) -> str:
+    """<time>-<task>-<strategy>-s<seed> from the task's name (never its spec: a path with a colon), every run of
+    unsafe characters replaced by one '_'."""
+    task = UNSAFE.sub("_", task_name).strip("._") or "task"
+    return f"{time.strftime('%Y%m%d-%H%M%S')}-{task}-{UNSAFE.sub('_', strategy)}-s{seed}"
