@@ -8,6 +8,7 @@ start at an offset drawn from its run id, so two sessions on one host most likel
 import hashlib
 import itertools
 import os
+import signal
 import sys
 from pathlib import Path
 
@@ -33,6 +34,11 @@ def graph_domain() -> str:
     """A ROS domain id of this worker's block for a graph a test starts in subprocesses (start_nodes.sh)."""
     return str(next(_graph_domains))
 
+
+# A test process started with SIGINT ignored (a background job of a non-interactive shell) would hand that on to
+# every run and node it starts, and the tests that stop them with SIGINT (Ctrl-C) would wait in vain.
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 # Before rclpy loads: this process's domain and loopback discovery, so that concurrent workers, test sessions and
 # other graphs on this machine never see each other.
