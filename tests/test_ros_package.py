@@ -63,9 +63,11 @@ def test_a_misspelt_key_in_a_parameter_file_stops_the_node(tmp_path):
         node_with_params_file(path, names.node_path(names.LEARNER_NODE))
 
 
-def test_a_colcon_workspace_builds_both_packages_and_ros2_run_finds_the_sim_node(tmp_path):
-    """colcon (the venv's) builds musel_msgs and musel_ros from a copy of this repository; with that install's
-    environment the ament index lists musel_ros and lib/musel_ros/sim_node starts a node that serves push."""
+def test_a_colcon_workspace_builds_musel_ros_and_ros2_run_finds_the_sim_node(tmp_path):
+    """colcon (the venv's) builds musel_ros from a copy of this repository over the venv as its underlay (which holds
+    musel_msgs: scripts/bootstrap.sh builds that package with the same colcon on every machine, so it is not built
+    a second time here, two minutes of the suite); with that install's environment the ament index lists musel_ros
+    and lib/musel_ros/sim_node starts a node that serves push."""
     source = tmp_path / "ws" / "src" / "musel_ros"
     files = subprocess.run(["git", "ls-files", "--cached", "--others", "--exclude-standard"], cwd=REPO,
                            capture_output=True, text=True, check=True).stdout.split()
@@ -76,16 +78,15 @@ def test_a_colcon_workspace_builds_both_packages_and_ros2_run_finds_the_sim_node
     ws, venv = tmp_path / "ws", Path(sys.prefix)
     env = {**os.environ, "AMENT_PREFIX_PATH": str(venv), "CMAKE_PREFIX_PATH": str(venv),
            "PATH": f"{VENV_BIN}:{os.environ['PATH']}"}
-    build = subprocess.run([str(VENV_BIN / "colcon"), "build", "--base-paths", str(source), str(source / "musel_msgs_py"),
-                            "--cmake-args", "-DBUILD_TESTING=OFF", f"-DPython3_EXECUTABLE={sys.executable}"],
+    build = subprocess.run([str(VENV_BIN / "colcon"), "build", "--base-paths", str(source)],
                            cwd=ws, env=env, capture_output=True, text=True, timeout=600)
     assert build.returncode == 0, build.stdout[-3000:] + build.stderr[-3000:]
     install = ws / "install"
     assert (install / "musel_ros" / "lib" / "musel_ros" / "sim_node").exists()
     assert (install / "musel_ros" / "share" / "musel_ros" / "config" / "one_sphere.yaml").exists()
     site = f"lib/python{sys.version_info.major}.{sys.version_info.minor}/site-packages"
-    run_env = {**env, "AMENT_PREFIX_PATH": f"{install / 'musel_ros'}:{install / 'musel_msgs'}:{venv}",
-               "PYTHONPATH": f"{install / 'musel_ros' / site}:{install / 'musel_msgs' / site}"}
+    assert not (install / "musel_msgs").exists(), "musel_msgs comes from the underlay"
+    run_env = {**env, "AMENT_PREFIX_PATH": f"{install / 'musel_ros'}:{venv}", "PYTHONPATH": str(install / "musel_ros" / site)}
     lookup = subprocess.run([sys.executable, "-c", "from ament_index_python.packages import get_package_prefix, "
                              "get_packages_with_prefixes as p; print('musel_ros' in p(), get_package_prefix('musel_ros'))"],
                             env=run_env, capture_output=True, text=True, check=True)
