@@ -1,12 +1,14 @@
-"""Same seed, same bits on any x86-64 CPU: the numerics settings every process of the project runs under.
+"""Same seed, same bits on any x86-64-v3 CPU (AVX2 and FMA): the numerics settings every process of the project
+runs under.
 
 Libraries pick kernels by the CPU they find, and each pick changes the last bits of a run, which a few hundred
 iterations of active learning turn into another run (docs/REPRODUCIBILITY.md has the measurements):
   - MKL (torch's BLAS/LAPACK) picks AVX-512/AVX2/SSE kernels. Pinned to its COMPATIBLE branch (MKL_CBWR).
   - numpy's own SIMD loops (exp, log, arctan, ...) give other values on other ISAs. Pinned to the baseline.
   - torch's ATen picks AVX-512, AVX2 or baseline kernels (cpuinfo). Pinned to AVX2 on CPUs that have AVX2 and FMA
-    (an AVX-512 CPU runs the same code as an AVX2 one), to the baseline elsewhere; the two give the same runs
-    (tests/test_fingerprint.py; 300 iterations compared), and the baseline kernels cost 1.5x a lockstep round.
+    (an AVX-512 CPU runs the same code as an AVX2 one), to the baseline elsewhere. The baseline kernels give
+    another run (tests/test_fingerprint.py), so a CPU without AVX2 has bits of its own; pinning the baseline
+    everywhere would cost 1.5x a lockstep training round.
   - glibc's libm (numpy's float64 sin/cos, torch's baseline exp, pybullet) picks FMA/AVX2 variants (ifunc).
     Pinned to the baseline variants by hiding AVX, AVX2, FMA and FMA4 from glibc (GLIBC_TUNABLES).
   - MKL's vector math (VML: torch's exp, log and sqrt of float tensors) ignores all of these and is not IEEE-exact:
