@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Summarize a MUSEL run log (MCAP), complete or recovered from a killed run, and optionally export its experiences.
 
-Usage: .venv/bin/python scripts/inspect_log.py RUN_DIR_OR_MCAP [--csv OUT.csv]
-A run folder's log segments are all summarized (--csv exports the run's experiences over all of them); another
+Usage: .venv/bin/python scripts/inspect_log.py RUN_DIR_OR_MCAP [--csv OUT.csv] [--reindex]
+A run folder's log segments are all summarized (--csv exports the run's experiences over all of them; --reindex
+repairs the segments a killed run left without their summary and rewrites the folder's rosbag2 metadata.yaml, as
+`ros2 bag reindex` does, so that bag tools open it without a --resume); another
 directory is searched for *.mcap files (--csv then needs exactly one). Needs no ROS: rclpy is never
 imported. A missing or unreadable file exits with status 1 and one line on stderr.
 """
@@ -100,10 +102,18 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("target", metavar="RUN_DIR_OR_MCAP", type=Path)
     parser.add_argument("--csv", metavar="OUT.csv", type=Path, help="export the experiences table")
+    parser.add_argument("--reindex", action="store_true",
+                        help="make a run folder a complete rosbag2 bag again: repair killed segments, metadata.yaml")
     args = parser.parse_args(argv)
     try:
         logs = find_logs(args.target)
         run = RunFolder(args.target) if args.target.is_dir() and RunFolder(args.target).log_segments() else None
+        if args.reindex:
+            if run is None:
+                raise InspectError(f"{args.target}: --reindex needs a run folder (one with experiences.mcap)")
+            repaired = run.reindex()
+            print(f"reindexed {run.path}: {len(logs)} segment(s), {len(repaired)} repaired"
+                  + "".join(f"\n  repaired {p.name}" for p in repaired))
         if args.csv and run is None and len(logs) != 1:
             raise InspectError(f"{args.target}: {len(logs)} .mcap files; --csv needs exactly one (name the file)")
         rows = []

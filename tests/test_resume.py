@@ -4,6 +4,7 @@ import os
 import signal
 import subprocess
 import time
+from collections import Counter
 
 import numpy as np
 import pytest
@@ -72,6 +73,22 @@ def test_resume_after_sigkill_gives_the_uninterrupted_dataset(uninterrupted, kil
     reference_metrics = (uninterrupted / "metrics.csv").read_text().splitlines()
     resumed_metrics = (killed / "metrics.csv").read_text().splitlines()
     assert [line.split(",")[:4] for line in resumed_metrics] == [line.split(",")[:4] for line in reference_metrics]
+    assert_a_bag_of_every_segment(killed)
+
+
+def assert_a_bag_of_every_segment(run_dir):
+    """rosbags' rosbag2 Reader opens the folder through its metadata.yaml and reads, from both segments (the killed
+    one repaired), every message that reading the files by scanning finds."""
+    from rosbags.rosbag2 import Reader
+
+    segments = RunFolder(run_dir).log_segments()
+    scanned = Counter(topic for path in segments for topic, _, _ in read_log(path).messages)
+    with Reader(run_dir) as bag:
+        assert Counter(c.topic for c, _, _ in bag.messages()) == scanned
+        assert {c.topic: c.msgcount for c in bag.connections} == scanned
+        assert bag.message_count == sum(scanned.values())
+    info = yaml.safe_load((run_dir / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    assert info["relative_file_paths"] == [p.name for p in segments]
 
 
 def test_resume_refuses_a_log_that_does_not_match_its_configuration(uninterrupted, tmp_path):

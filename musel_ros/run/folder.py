@@ -6,6 +6,7 @@
     <run>/metrics.csv                 test RMSE per evaluation
     <run>/rmse.png                    RMSE vs. iteration
     <run>/summary.yaml                experiences, final RMSE, completed or not
+    <run>/metadata.yaml               rosbag2's description of the segments: the folder is a bag (musel_ros.log.bag)
 
 A resumed segment starts over at the iteration after the last complete one of the log before it, so reading a run
 means reading every segment and letting later ones supersede the unfinished tail of earlier ones (`experiences`).
@@ -21,6 +22,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from musel_ros.log import bag
 from musel_ros.log.reader import experiences_table, read_log
 from musel_ros.names import EXPERIENCE_TOPIC
 from musel_ros.records import EvaluationRecord
@@ -105,6 +107,11 @@ class RunFolder:
         """Where a (resumed) run writes its log next."""
         segments = self.log_segments()
         return self.path / (f"{LOG_STEM}-{len(segments) + 1}.mcap" if segments else f"{LOG_STEM}.mcap")
+
+    def reindex(self) -> list[Path]:
+        """metadata.yaml over every segment, so that rosbag2 tools open the folder as a bag; segments a killed run
+        left without their summary are repaired first (returned)."""
+        return bag.reindex(self.path, self.log_segments())
 
     def experiences(self) -> list[dict[str, Any]]:
         """Every experience of the run over all its log segments, as musel_ros.log.reader rows; rows of an earlier

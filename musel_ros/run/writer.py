@@ -1,6 +1,6 @@
 """RunWriter: the loop's sink. Every record goes into the run's MCAP log (and onto its live topics, where the
-backend has live topics) as its messages and viewer markers, every evaluation into metrics.csv; closing draws
-rmse.png.
+backend has live topics) as its messages and viewer markers, every evaluation into metrics.csv; closing writes the
+folder's rosbag2 metadata.yaml and draws rmse.png.
 
 Records become ROS messages through a codec the caller passes (musel_ros.ros.convert.RecordCodec), so this module
 needs no ROS. The first SceneRecord the writer receives (musel_ros.run.execute sends one first) is the scene
@@ -38,6 +38,8 @@ class RunWriter:
 
     def __init__(self, folder: RunFolder, record: dict, codec: Codec, lp_log_every: int = 1, resumed: bool = False):
         self.folder, self.codec, self.started = folder, codec, time.monotonic()
+        if resumed:
+            folder.reindex()  # a killed segment gets its summary back before the next one starts
         self.log = McapWriter(folder.next_log_segment(), record, serialize=codec.serialize, qos=LATCHED)
         if resumed:
             self.evaluations: list[EvaluationRecord] = folder.evaluations()
@@ -68,6 +70,7 @@ class RunWriter:
 
     def close(self):
         self.log.close()
+        self.folder.reindex()
         if self.evaluations:
             plot_rmse(self.evaluations, self.folder.name, self.folder.rmse_plot)
 
