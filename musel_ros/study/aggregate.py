@@ -155,14 +155,19 @@ def completed_runs(study_dir: Path, out: Callable[[str], None], who: str) -> lis
 
 
 def aggregate(study_dir: Path, out: Callable[[str], None] = print) -> tuple[Path, Path, Path]:
-    """Write summary.csv, auc.csv and paired.csv (musel_ros.study.paired) of a study folder; returns their paths."""
+    """Write summary.csv, auc.csv and paired.csv (musel_ros.study.paired) of a study folder, and its leaderboard
+    (musel_ros.study.leaderboard) where a task has MUSEL and another strategy; returns the three CSV paths."""
     study_dir = require_study(study_dir)
     runs = completed_runs(study_dir, out, "aggregate")
+    from musel_ros.study.leaderboard import write_leaderboard
     from musel_ros.study.paired import PAIRED_COLUMNS, PAIRED_CSV, paired_rows
 
     summary, aucs = summarize(runs)
+    paired = paired_rows(runs)
     paths = (write_csv(study_dir / SUMMARY_CSV, summary, SUMMARY_COLUMNS),
              write_csv(study_dir / AUC_CSV, aucs, AUC_COLUMNS),
-             write_csv(study_dir / PAIRED_CSV, paired_rows(runs), PAIRED_COLUMNS))
-    out(f"aggregate: {len(runs)} runs in {len(aucs)} task x strategy groups -> {', '.join(map(str, paths))}")
+             write_csv(study_dir / PAIRED_CSV, paired, PAIRED_COLUMNS))
+    board = write_leaderboard(study_dir, summary, aucs, paired)
+    out(f"aggregate: {len(runs)} runs in {len(aucs)} task x strategy groups -> "
+        f"{', '.join(map(str, (*paths, *board)))}")
     return paths

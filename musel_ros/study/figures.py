@@ -1,5 +1,6 @@
 """The paper's figures from a study folder: RMSE curves (Fig. 3 left/right, Fig. 5), sampling histograms
-(Fig. 4), boundary counts (Table 1) and LP profiles (Fig. 2), each PNG with the CSV of its numbers next to it."""
+(Fig. 4), boundary counts (Table 1) and LP profiles (Fig. 2), and the field's RMSE curves of each task with peer
+strategies (docs/FIELD.md), each PNG with the CSV of its numbers next to it."""
 from __future__ import annotations
 
 import math
@@ -9,6 +10,7 @@ from typing import Callable, Sequence
 import numpy as np
 
 from musel_ros.run.config import parse_label
+from musel_ros.strategies import PEER_STRATEGIES
 from musel_ros.study import StudyError
 from musel_ros.study.aggregate import RunInfo, completed_runs, require_study, summarize, write_csv
 from musel_ros.study.analysis import (BOUNDARY_BAND_M, BOUNDARY_COLUMNS, BOUNDARY_PAIRED_COLUMNS,
@@ -23,10 +25,12 @@ ABLATIONS = ("musel-no-sigma", "musel-no-lp", "musel-no-md", "musel")  # Fig. 3 
 TWO_SPHERE_COMPARISON = ("random", "md", "musel")                    # Fig. 5
 HISTOGRAM_STRATEGIES = ("random", "musel")                           # Fig. 4
 LP_PROFILE_STRATEGY = "lp"
+FIELD = ("random", "md", "musel", *PEER_STRATEGIES)                 # docs/FIELD.md (issue 21)
 VARIANT_STYLES = ("-", "--", ":", "-.")   # a strategy's variants: same colour, another line and marker
 VARIANT_MARKERS = ("o", "s", "^", "v", "D")
 COLORS = {"musel": "black", "random": "tab:gray", "sigma": "tab:red", "lp": "tab:green", "md": "tab:blue",
-          "musel-no-sigma": "tab:orange", "musel-no-lp": "tab:purple", "musel-no-md": "tab:cyan"}
+          "musel-no-sigma": "tab:orange", "musel-no-lp": "tab:purple", "musel-no-md": "tab:cyan",
+          "gsy": "tab:olive", "igs": "tab:brown", "lcmd": "tab:pink", "bait": "gold"}
 
 
 def _pyplot():
@@ -278,6 +282,10 @@ def make_figures(study_dir: Path, out: Callable[[str], None] = print, band: floa
                     "two spheres: MUSEL vs MD and random (Fig. 5)", out),
         _rmse_panel(study_dir, summary, "box", TWO_SPHERE_COMPARISON, "rmse_box",
                     "box, 4 inputs, 3 effects (beyond the paper): MUSEL vs MD and random", out),
+        *(_rmse_panel(study_dir, summary, task, FIELD, f"rmse_{task}_field",
+                      f"{task}: MUSEL against the field (GSy, iGS, LCMD, BAIT; docs/FIELD.md)", out)
+          for task in TASKS if any(r["task"] == task and parse_label(r["strategy"])[0] in PEER_STRATEGIES
+                                   for r in summary)),
         _histogram_figure(study_dir, runs, out),
         _boundary_figure(study_dir, runs, out, band),
         *_lp_figures(study_dir, runs, out),
