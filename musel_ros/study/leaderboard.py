@@ -74,8 +74,8 @@ def leaderboard_rows(summary: Sequence[dict], aucs: Sequence[dict], paired: Sequ
     return rows
 
 
-def _pm(mean: float, sem: float, scale: float = 1.0, digits: int = 2) -> str:
-    return f"{scale * mean:.{digits}f} ± {scale * sem:.{digits}f}" if not math.isnan(sem) else f"{scale * mean:.{digits}f}"
+def _pm(mean: float, sem: float, scale: float = 1.0) -> str:
+    return f"{scale * mean:.2f}" + ("" if math.isnan(sem) else f" ± {scale * sem:.2f}")
 
 
 def _p(p: float) -> str:
@@ -89,8 +89,8 @@ def leaderboard_markdown(rows: Sequence[dict]) -> str:
         mine = [r for r in rows if r["task"] == task]
         final = mine[0]["final_iteration"]
         lines += [f"### {task}", "",
-                  f"RMSE-AUC [m x iterations] and RMSE at iteration {final} [mm], mean ± SEM over seeds; Δ = strategy "
-                  "− musel paired by seed (positive: worse than MUSEL), bootstrap 95 % CI, paired t-test p, Wilcoxon "
+                  f"RMSE-AUC [m x iterations] and RMSE at iteration {final} [mm], mean ± SEM over seeds; "
+                  "Δ = strategy − musel paired by seed (positive: worse than MUSEL), bootstrap 95 % CI, paired t-test p, Wilcoxon "
                   "p, Holm-adjusted t p over the comparisons with MUSEL on this task.", "",
                   "| rank | strategy | n | AUC | Δ AUC [95 % CI] | t p | W p | Holm p | RMSE@end [mm] | Δ RMSE@end "
                   "[mm] [95 % CI] | t p | Holm p |",
