@@ -90,8 +90,8 @@ def leaderboard_markdown(rows: Sequence[dict]) -> str:
         final = mine[0]["final_iteration"]
         lines += [f"### {task}", "",
                   f"RMSE-AUC [m x iterations] and RMSE at iteration {final} [mm], mean ± SEM over seeds; "
-                  "Δ = strategy − musel paired by seed (positive: worse than MUSEL), bootstrap 95 % CI, paired t-test p, Wilcoxon "
-                  "p, Holm-adjusted t p over the comparisons with MUSEL on this task.", "",
+                  "Δ = strategy − musel paired by seed (positive: worse than MUSEL), bootstrap 95 % CI, paired "
+                  "t-test p, Wilcoxon p, Holm-adjusted t p over the comparisons with MUSEL on this task.", "",
                   "| rank | strategy | n | AUC | Δ AUC [95 % CI] | t p | W p | Holm p | RMSE@end [mm] | Δ RMSE@end "
                   "[mm] [95 % CI] | t p | Holm p |",
                   "|---|---|---|---|---|---|---|---|---|---|---|---|"]
