@@ -1,0 +1,71 @@
+preset:
+  name: field-box
+  description: 'The field on the box (4 inputs, 3 effects): random, md, musel, igs,
+    lcmd x 10 seeds, 1000 iterations, eval'
+  n_iter: 1000
+  eval_every: 50
+  grid: []
+  lp_log_every: 10
+  k: 1
+  plan:
+    box:
+      random: 10
+      md: 10
+      musel: 10
+      igs: 10
+      lcmd: 10
+workers: 2
+group_size: 10
+ray: null
+started: 2026-12-17T11:58:49+0000
+runs:
+- box-random-s0
+- box-random-s1
+- box-random-s2
+- box-random-s3
+- box-random-s4
+- box-random-s5
+- box-random-s6
+- box-random-s7
+- box-random-s8
+- box-random-s9
+- box-md-s0
+- box-md-s1
+- box-md-s2
+- box-md-s3
+- box-md-s4
+- box-md-s5
+- box-md-s6
+- box-md-s7
+- box-md-s8
+- box-md-s9
+- box-musel-s0
+- box-musel-s1
+- box-musel-s2
+- box-musel-s3
+- box-musel-s4
+- box-musel-s5
+- box-musel-s6
+- box-musel-s7
+- box-musel-s8
+- box-musel-s9
+- box-igs-s0
+- box-igs-s1
+- box-igs-s2
+- box-igs-s3
+- box-igs-s4
+- box-igs-s5
+- box-igs-s6
+- box-igs-s7
+- box-igs-s8
+- box-igs-s9
+- box-lcmd-s0
+- box-lcmd-s1
+- box-lcmd-s2
+- box-lcmd-s3
+- box-lcmd-s4
+- box-lcmd-s5
+- box-lcmd-s6
+- box-lcmd-s7
+- box-lcmd-s8
+- box-lcmd-s9
