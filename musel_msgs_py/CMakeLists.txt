@@ -26,6 +26,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "srv/Checkpoint.srv"
   "srv/Select.srv"
   "srv/Lease.srv"
+  "action/RunExperiment.action"
 )
 
 ament_export_dependencies(rosidl_default_runtime)

@@ -3,12 +3,13 @@
 <package format="3">
   <name>musel_msgs</name>
   <version>0.1.0</version>
-  <description>Messages and services of the MUSEL active-learning node graph (sim, learner, selector, experience log).</description>
+  <description>Messages and services of the MUSEL active-learning node graph (sim, learner, selector, experience log) and the experiment action.</description>
   <maintainer email="maintainers@musel-ros.org">MUSEL maintainers</maintainer>
   <license>Apache-2.0</license>
 
   <buildtool_depend>ament_cmake</buildtool_depend>
   <buildtool_depend>rosidl_default_generators</buildtool_depend>
+  <depend>action_msgs</depend>
   <exec_depend>rosidl_default_runtime</exec_depend>
   <member_of_group>rosidl_interface_packages</member_of_group>
 

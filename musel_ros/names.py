@@ -10,6 +10,8 @@ NAMESPACE = "musel"
 
 SIM_NODE, LEARNER_NODE, SELECTOR_NODE, ORCHESTRATOR_NODE = "sim", "learner", "selector", "orchestrator"
 NODES = (SIM_NODE, LEARNER_NODE, SELECTOR_NODE)
+EXPERIMENT_NODE = "experiment"          # serves the experiment action (musel_ros.experiment_node)
+EXPERIMENT_RUN_NODE = "experiment_run"  # the client node of the run an experiment goal runs
 
 
 def node_path(node: str) -> str:
@@ -44,7 +46,8 @@ ACQUIRE_GRAPH_SERVICE = _under(LEARNER_NODE, ACQUIRE_GRAPH)   # the graph's leas
 RELEASE_GRAPH_SERVICE = _under(LEARNER_NODE, RELEASE_GRAPH)
 SELECT_SERVICE = _under(SELECTOR_NODE, SELECT)
 
-
+RUN_EXPERIMENT_ACTION = f"/{NAMESPACE}/run_experiment"   # musel_msgs/action/RunExperiment
+ACTION_SEND_GOAL = f"{RUN_EXPERIMENT_ACTION}/_action/send_goal"  # the service an action server offers first
 
 def sim_node(index: int) -> str:
     """Graph name of the index-th of several sim nodes (the k pushes of an iteration are spread over them):
@@ -61,13 +64,14 @@ def task_node_services(index: int) -> tuple[str, str]:
 
 
 def services_of_node(node: str) -> tuple[str, ...]:
-    """Every service a graph node serves: sim, sim_<i>, learner or selector; ValueError for another name."""
+    """Every service a graph node serves: sim, sim_<i>, learner, selector or experiment (its action's goal
+    service); ValueError for another name."""
     if node in SERVICES_OF_NODE:
         return SERVICES_OF_NODE[node]
     prefix, _, index = node.partition("_")
     if prefix == SIM_NODE and index.isdigit() and int(index) > 0:
         return task_node_services(int(index))
-    raise ValueError(f"no graph node {node!r}: sim, sim_<i> (i >= 1), learner or selector")
+    raise ValueError(f"no graph node {node!r}: sim, sim_<i> (i >= 1), learner, selector or experiment")
 
 
 SERVICES_OF_NODE = {
@@ -75,6 +79,7 @@ SERVICES_OF_NODE = {
     LEARNER_NODE: (ADD_EXPERIENCES_SERVICE, TRAIN_SERVICE, PREDICT_SERVICE, FEATURES_SERVICE, TRAINING_ERRORS_SERVICE,
                    RESET_SERVICE, SAVE_CHECKPOINT_SERVICE, LOAD_CHECKPOINT_SERVICE, ACQUIRE_GRAPH_SERVICE, RELEASE_GRAPH_SERVICE),
     SELECTOR_NODE: (SELECT_SERVICE,),
+    EXPERIMENT_NODE: (ACTION_SEND_GOAL,),
 }
 
 # Topics, live and logged under the same names.

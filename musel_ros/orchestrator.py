@@ -27,6 +27,7 @@ from musel_ros.settings import describe, to_dict
 from musel_ros.tasks import SERVED
 
 EXIT_USAGE = 2
+CALL_TIMEOUT_S, WAIT_TIMEOUT_S = 60.0, 30.0  # per service call; for the graph's services to appear
 
 
 class OneLineParser(argparse.ArgumentParser):
@@ -54,14 +55,15 @@ def build_parser() -> OneLineParser:
                         help="continue a stopped run with its recorded settings (other run options are ignored)")
     parser.add_argument("--runs-dir", type=Path, default=Path("runs"), help="where run folders are created")
     parser.add_argument("--run-id", help="name of the run folder (default: time-task-strategy-seed)")
-    parser.add_argument("--wait-timeout", type=float, default=30.0, help="seconds to wait for the graph's services")
-    parser.add_argument("--call-timeout", type=float, default=60.0, help="seconds per service call")
+    parser.add_argument("--wait-timeout", type=float, default=WAIT_TIMEOUT_S,
+                        help="seconds to wait for the graph's services")
+    parser.add_argument("--call-timeout", type=float, default=CALL_TIMEOUT_S, help="seconds per service call")
     parser.add_argument("--sims", type=int, default=1,
                         help="sim nodes that push (/musel/sim, /musel/sim_1, ...: scripts/start_nodes.sh --sims N); "
                              "an iteration's k pushes are spread over them and run at once")
-    parser.add_argument("--max-reconnects", type=int, default=3,
+    parser.add_argument("--max-reconnects", type=int, default=RunOptions.max_reconnects,
                         help="times a run waits for a node that went away, rebuilds the state and goes on")
-    parser.add_argument("--reconnect-timeout", type=float, default=120.0,
+    parser.add_argument("--reconnect-timeout", type=float, default=RunOptions.reconnect_timeout,
                         help="seconds to wait for the graph to come back after a node went away")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--torch-threads", type=int, default=1,
@@ -81,14 +83,11 @@ def parse(argv=None) -> tuple[argparse.Namespace, RunConfig]:
         parser.error(f"--sims must be at least 1, got {args.sims}")
     fields = {f.name for f in dataclasses.fields(RunConfig)}
     values = {k: v for k, v in vars(args).items() if k in fields and v is not None}
-    if args.resume is not None:
-        try:
-            recorded = RunFolder(args.resume).config()
-            values, args.in_process = recorded["run"], recorded["mode"] == "in-process"
-        except (OSError, yaml.YAMLError, ValueError, KeyError, TypeError) as exc:
-            parser.error(f"cannot resume {args.resume}: no readable config.yaml of a run ({exc})")
     try:
-        config = RunConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in values.items()})
+        if args.resume is not None:
+            values, mode = recorded_run(args.resume)
+            args.in_process = mode == "in-process"
+        config = RunConfig.from_values(values)
     except ValueError as exc:
         parser.error(str(exc))
     if config.task == SERVED and (args.in_process or args.group is not None):
@@ -96,12 +95,21 @@ def parse(argv=None) -> tuple[argparse.Namespace, RunConfig]:
     return args, config
 
 
+def recorded_run(run_dir: Path) -> tuple[dict, str]:
+    """(the run's recorded settings, its mode) from a run folder's config.yaml, for a resume; ValueError when it
+    holds none."""
+    try:
+        recorded = RunFolder(run_dir).config()
+        return dict(recorded["run"]), str(recorded["mode"])
+    except (OSError, yaml.YAMLError, ValueError, KeyError, TypeError) as exc:
+        raise ValueError(f"cannot resume {run_dir}: no readable config.yaml of a run ({exc})") from None
+
+
 def group_spec(args) -> list[tuple[str, RunConfig]]:
     """(run id, RunConfig) of every run of a --group SPEC file; a bad file exits 2 with one line."""
     try:
         runs = yaml.safe_load(args.group.read_text())["runs"]
-        spec = [(str(run["run_id"]), RunConfig(**{k: tuple(v) if isinstance(v, list) else v
-                                                  for k, v in run["run"].items()})) for run in runs]
+        spec = [(str(run["run_id"]), RunConfig.from_values(run["run"])) for run in runs]
     except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as exc:
         build_parser().error(f"--group {args.group}: not a group spec ({type(exc).__name__}: {exc})")
     if not spec:
@@ -114,10 +122,12 @@ def group_spec(args) -> list[tuple[str, RunConfig]]:
     return spec
 
 
-def run_record(config: RunConfig, task_ref, grid, mode: str) -> dict:
-    """The configuration record of a run (config.yaml) before the backend adds its own part."""
-    return {"run": to_dict(config), "mode": mode, **task_ref.record(), "test_grid": str(grid.path), "test_points": len(grid.inputs), "numerics": numerics.record(),
-            "command": sys.argv, "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+def run_record(config: RunConfig, task_ref, grid, mode: str, command: list | None = None) -> dict:
+    """The configuration record of a run (config.yaml) before the backend adds its own part; command: what started
+    it (default: this process's command line)."""
+    return {"run": to_dict(config), "mode": mode, **task_ref.record(), "test_grid": str(grid.path),
+            "test_points": len(grid.inputs), "numerics": numerics.record(), "command": command or sys.argv,
+            "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
 
 
 def main(argv=None) -> int:
@@ -187,38 +197,48 @@ def run_on_graph(args, config, codec, options) -> int:
     import rclpy
     from rclpy.signals import SignalHandlerOptions
 
-    from musel_ros.ros.graph_backend import GraphBackend
-    from musel_ros.run.backend import ServiceError
-    from musel_ros.world import test_grid
-
     # Keep Python's SIGINT -> KeyboardInterrupt, so Ctrl-C finishes the log instead of killing the context.
     rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
     try:
         node = rclpy.create_node(ORCHESTRATOR_NODE, namespace=NAMESPACE)
         executor = rclpy.executors.SingleThreadedExecutor()
         executor.add_node(node)
-        try:
-            backend = GraphBackend(node, executor, args.call_timeout, args.wait_timeout, args.sims)
-            task = config.task_ref()
-            progress = not args.no_progress
-            if config.task == SERVED:  # known from the graph: its test grid is executed there
-                task.bind(backend.name, backend.task_space, backend.world_hash)
-                shape = tuple(config.grid or backend.description.test_grid)
-                if len(shape) != backend.task_space.input_dim:
-                    say(f"error: the served task {backend.name} has inputs {backend.task_space.columns}: give "
-                        f"--grid {backend.task_space.input_dim} point counts (it names no test grid of its own)"
-                        if not shape else f"error: --grid has {len(shape)} counts, the served task {backend.name} "
-                        f"has {backend.task_space.input_dim} inputs {backend.task_space.columns}")
-                    return EXIT_FAILED
-                grid = test_grid.load_or_execute(backend, shape, progress=progress)
-            else:
-                grid = test_grid.load_for(task, config.grid or None, config.grid_workers, progress=progress)
-        except (ServiceError, ValueError) as exc:  # a graph that is not there, or serves a task that cannot be
-            say(f"error: {exc}")  # (an invalid description, a grid it cannot have)
-            return EXIT_FAILED
-        return execute(backend, config, grid, run_record(config, task, grid, "graph"), codec, options)
+        return run_graph(node, executor, config, codec, options, call_timeout=args.call_timeout,
+                         wait_timeout=args.wait_timeout, sims=args.sims)
     finally:
         rclpy.try_shutdown()
+
+
+def run_graph(node, executor, config, codec, options, *, call_timeout: float, wait_timeout: float, sims: int,
+              wrap=None) -> int:
+    """One run on the graph through `node` (its clients; `executor` spins it): the backend, the test grid, then
+    musel_ros.run.execute. wrap: backend -> the backend the run uses (the experiment action's, which stops on a
+    cancel). Returns the exit status; errors are one line to options.report."""
+    from musel_ros.ros.graph_backend import GraphBackend
+    from musel_ros.run.backend import ServiceError
+    from musel_ros.world import test_grid
+
+    report = options.report or say
+    try:
+        backend = GraphBackend(node, executor, call_timeout, wait_timeout, sims)
+        task = config.task_ref()
+        if config.task == SERVED:  # known from the graph: its test grid is executed there
+            task.bind(backend.name, backend.task_space, backend.world_hash)
+            shape = tuple(config.grid or backend.description.test_grid)
+            if len(shape) != backend.task_space.input_dim:
+                report(f"error: the served task {backend.name} has inputs {backend.task_space.columns}: give "
+                       f"--grid {backend.task_space.input_dim} point counts (it names no test grid of its own)"
+                       if not shape else f"error: --grid has {len(shape)} counts, the served task {backend.name} "
+                       f"has {backend.task_space.input_dim} inputs {backend.task_space.columns}")
+                return EXIT_FAILED
+            grid = test_grid.load_or_execute(backend, shape, progress=options.progress)
+        else:
+            grid = test_grid.load_for(task, config.grid or None, config.grid_workers, progress=options.progress)
+    except (ServiceError, ValueError) as exc:  # a graph that is not there, or serves a task that cannot be
+        report(f"error: {exc}")  # (an invalid description, a grid it cannot have)
+        return EXIT_FAILED
+    record = run_record(config, task, grid, "graph", options.command)
+    return execute(backend if wrap is None else wrap(backend), config, grid, record, codec, options)
 
 
 def entry_point():

@@ -38,8 +38,8 @@ if ! fresh requirements "$req_hash"; then
   rm -f "$STAMPS/interfaces"  # rebuild against the new packages
 fi
 
-msgs_hash=$(cd "$ROOT/musel_msgs_py" && digest CMakeLists.txt package.xml msg/*.msg srv/*.srv)
-if ! fresh interfaces "$msgs_hash" || ! "$VPY" -c 'import musel_msgs.srv' 2>/dev/null; then
+msgs_hash=$(cd "$ROOT/musel_msgs_py" && digest CMakeLists.txt package.xml msg/*.msg srv/*.srv action/*.action)
+if ! fresh interfaces "$msgs_hash" || ! "$VPY" -c 'import musel_msgs.srv, musel_msgs.action' 2>/dev/null; then
   say "building musel_msgs with rosidl into the venv"
   build_dir=$VENV/.musel-build
   rm -rf "$build_dir"

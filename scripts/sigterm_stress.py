@@ -3,14 +3,17 @@
 DEADLINE_S after its SIGTERM (and what it was doing). A ROS 2 node must end on the first SIGTERM (start_nodes.sh,
 systemd and launch send one, then wait).
 
-The three nodes' tries run side by side, each node's in turn, alternating two kinds. Alone, in a ROS domain of its
+The nodes' tries run side by side, each node's in turn, alternating two kinds. Alone, in a ROS domain of its
 own: the learner and the selector then wait for a task description, the sim idles. Busy, in a domain where the
 nodes it needs run (the learner: a sim; the selector: a sim and a learner), with a client that keeps calling it
 (the sim: push; the learner: predict 500 rows; the selector: select from 500 candidates), so that the SIGTERM lands
 mid-request. The SIGTERM comes a random 0.3 .. 4 s after the node's start (alone: during its imports and set-up,
 the wait for its task, or idle) or after the client is first served (busy).
 
-Usage: .venv/bin/python scripts/sigterm_stress.py [--tries 20] [--nodes sim learner selector]
+The experiment node (`--nodes experiment`, not in the default set) is busy with a run in progress: a client's goal,
+the SIGTERM after its first feedback; alone, it has no graph to run on.
+
+Usage: .venv/bin/python scripts/sigterm_stress.py [--tries 20] [--nodes sim learner selector [experiment]]
        [--latest 4.0] [--domains ID ...] [--out results/sigterm_stress.json]. Exits 1 if a node outlived its
        SIGTERM.
 """
@@ -24,13 +27,16 @@ import random
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
 DEADLINE_S = 2.0                      # what the issue asks: ended within 2 s of the first SIGTERM
 SIGTERM_AFTER_S = (0.3, 4.0)          # the spread of SIGTERM times after the node's start
 FIRST_DOMAIN = 98                     # default domains: 98 + 2 i (alone) and 99 + 2 i (busy) for the i-th node
-EXECUTABLES = {"sim": "sim_node", "learner": "learner_node", "selector": "selector_node"}
+EXECUTABLES = {"sim": "sim_node", "learner": "learner_node", "selector": "selector_node",
+               "experiment": "experiment_node"}
+DEFAULT_NODES = ("sim", "learner", "selector")
 CLIENT = r"""
 import sys, time
 import numpy as np
@@ -40,6 +46,22 @@ from musel_ros.world.config import WorldConfig
 node_name = sys.argv[1]
 rclpy.init()
 node = rclpy.create_node("sigterm_client")
+if node_name == "experiment":  # a run in progress: a goal far too long to end, served once its feedback comes
+    from rclpy.action import ActionClient
+    from musel_msgs.action import RunExperiment
+    action = ActionClient(node, RunExperiment, "/musel/run_experiment")
+    action.wait_for_server()
+    fed = []
+    while not fed:  # refused while the graph is still coming up (no learner yet)
+        sent = action.send_goal_async(RunExperiment.Goal(n_iter=100000, grid=[2, 3, 3], eval_every=1000,
+                                                         run_id=sys.argv[2]), feedback_callback=fed.append)
+        rclpy.spin_until_future_complete(node, sent)
+        while sent.result().accepted and not fed:
+            rclpy.spin_once(node, timeout_sec=0.1)
+        if not fed:
+            time.sleep(1.0)
+    print("ready", flush=True)
+    rclpy.spin(node)
 def call(srv, name, request, timeout=5.0):
     client = node.create_client(srv, name)
     if not client.wait_for_service(timeout_sec=30):
@@ -67,15 +89,20 @@ while True:
 """
 
 
-NEEDS = {"sim": (), "learner": ("sim",), "selector": ("sim", "learner")}  # what a busy node's client needs up
+NEEDS = {"sim": (), "learner": ("sim",), "selector": ("sim", "learner"),  # what a busy node's client needs up
+         "experiment": ("sim", "learner", "selector")}
+
+
+RUNS_DIR_ARGS = ("--ros-args", "-p", f"runs_dir:={Path(tempfile.gettempdir()) / 'musel-sigterm-runs'}")
 
 
 def node_env(domain: int) -> dict:
     return dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
 
 
-def start(executable: Path, env: dict, **kwargs) -> subprocess.Popen:
-    return subprocess.Popen([str(executable)], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, **kwargs)
+def start(executable: Path, env: dict, args=(), **kwargs) -> subprocess.Popen:
+    return subprocess.Popen([str(executable), *args], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            **kwargs)
 
 
 def stop(processes) -> None:
@@ -87,11 +114,12 @@ def stop(processes) -> None:
 def one_try(node: str, busy: bool, env: dict, bin_dir: Path, rng: random.Random, latest: float) -> dict:
     """Start the node (busy: and a client calling it, once the client is served), SIGTERM it after a random delay,
     and watch it end."""
-    target = start(bin_dir / EXECUTABLES[node], env)
+    run_id = f"sigterm-{os.getpid()}-{rng.randrange(1 << 30)}"
+    target = start(bin_dir / EXECUTABLES[node], env, RUNS_DIR_ARGS if node == "experiment" else ())
     client = None
     started = time.monotonic()
     if busy:
-        client = subprocess.Popen([sys.executable, "-c", CLIENT, node], env=env, stdout=subprocess.PIPE,
+        client = subprocess.Popen([sys.executable, "-c", CLIENT, node, run_id], env=env, stdout=subprocess.PIPE,
                                   stderr=subprocess.DEVNULL, text=True)
         client.stdout.readline()  # "ready": the graph serves; the client now calls the node in a loop
         started = time.monotonic()
@@ -135,7 +163,8 @@ def tries_of(node: str, tries: int, index: int, domains: list[int], bin_dir: Pat
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tries", type=int, default=20, help="tries per node")
-    parser.add_argument("--nodes", nargs="+", default=list(EXECUTABLES), choices=list(EXECUTABLES))
+    parser.add_argument("--nodes", nargs="+", default=list(DEFAULT_NODES), choices=list(EXECUTABLES),
+                        help="experiment: busy means a run in progress (its log must then be closed)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--latest", type=float, default=SIGTERM_AFTER_S[1],
                         help=f"latest SIGTERM after the start [s] (earliest {SIGTERM_AFTER_S[0]})")

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Start sim_node, learner_node and selector_node as separate processes (ros2-run style), wait until they serve,
+# Start sim_node, learner_node and selector_node (and, with --experiment, experiment_node: runs as a ROS 2 action)
+# as separate processes (ros2-run style), wait until they serve,
 # and stop exactly the processes started here (by PID) on exit, Ctrl-C or TERM. Each executable comes from
 # `ros2 run musel_ros` (a ros2 CLI and a sourced colcon install), else the ament index, else this venv
 # (musel_ros.ros.executables decides and the start line says which).
@@ -15,7 +16,9 @@
 #   --sim-args "ARGS"      extra --ros-args for every sim_node (e.g. "-p task:=two_sphere")
 #   --learner-args "ARGS"  extra --ros-args for learner_node
 #   --selector-args "ARGS" extra --ros-args for selector_node
-#   --only NAMES           start only these nodes (comma-separated: sim,learner,selector), e.g. for two hosts
+#   --experiment           also start experiment_node: /musel/run_experiment, a run as an action (docs/ROS2.md)
+#   --experiment-args "ARGS" extra --ros-args for experiment_node (e.g. "-p runs_dir:=/data/runs")
+#   --only NAMES           start only these nodes (comma-separated: sim,learner,selector,experiment)
 #   --wait-timeout S       seconds to wait for the services (default 60)
 #   --log-dir DIR          node logs (default: a temporary folder, printed)
 #   --supervise N          restart a node that exits, up to N times per node (musel-run reconnects and goes on)
@@ -23,7 +26,8 @@ set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BIN=${MUSEL_VENV:-$ROOT/.venv}/bin
-domain="" params="" sim_args="" learner_args="" selector_args="" only="sim,learner,selector" wait_timeout=60
+domain="" params="" sim_args="" learner_args="" selector_args="" experiment_args="" only="sim,learner,selector"
+wait_timeout=60
 log_dir="" supervise=0 sims=1
 die() { echo "start_nodes: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
@@ -34,12 +38,14 @@ while [ $# -gt 0 ]; do
     --sim-args) sim_args=${2:?}; shift 2 ;;
     --learner-args) learner_args=${2:?}; shift 2 ;;
     --selector-args) selector_args=${2:?}; shift 2 ;;
+    --experiment) only="$only,experiment"; shift ;;
+    --experiment-args) experiment_args=${2:?}; shift 2 ;;
     --only) only=${2:?}; shift 2 ;;
     --wait-timeout) wait_timeout=${2:?}; shift 2 ;;
     --log-dir) log_dir=${2:?}; shift 2 ;;
     --supervise) supervise=${2:?}; [[ "$supervise" =~ ^[0-9]+$ ]] || die "--supervise takes a count"; shift 2 ;;
     --) shift; break ;;
-    -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) die "unknown option $1 (see --help)" ;;
   esac
 done
@@ -123,7 +129,8 @@ if [[ ",$only," == *",sim,"* ]]; then
 fi
 [[ ",$only," == *",learner,"* ]] && start learner_node learner_node "$learner_args" learner
 [[ ",$only," == *",selector,"* ]] && start selector_node selector_node "$selector_args" selector
-[ ${#pids[@]} -gt 0 ] || die "--only names none of sim, learner, selector"
+[[ ",$only," == *",experiment,"* ]] && start experiment_node experiment_node "$experiment_args" experiment
+[ ${#pids[@]} -gt 0 ] || die "--only names none of sim, learner, selector, experiment"
 
 # Ready = every started node's services are visible (the learner and selector serve only once they have the task).
 if ! "$BIN/python" -m musel_ros.ros.wait_for_services --timeout "$wait_timeout" --nodes "${nodes[@]}"; then

@@ -16,7 +16,8 @@ from musel_ros import names
 CONFIGS = sorted((REPO / "config").glob("*.yaml"))
 NODE_SECTIONS = {names.node_path(names.SIM_NODE): "sim_node.node:SimNode",
                  names.node_path(names.LEARNER_NODE): "learner_node.node:LearnerNode",
-                 names.node_path(names.SELECTOR_NODE): "selector_node.node:SelectorNode"}
+                 names.node_path(names.SELECTOR_NODE): "selector_node.node:SelectorNode",
+                 names.node_path(names.EXPERIMENT_NODE): "musel_ros.experiment_node:ExperimentNode"}
 
 
 def node_with_params_file(path: Path, section: str):

@@ -51,3 +51,20 @@ class Backend(Protocol):
     def acquire(self, run_id: str, holder: str) -> None: ...  # take the graph for one run, or ServiceError (lease)
     def release(self) -> None: ...            # give it back at the end
     def close(self) -> None: ...
+
+
+class Stoppable:
+    """A Backend whose run stops at its next training round once `stop()` returns True, as Ctrl-C stops it: the
+    KeyboardInterrupt raised there leaves a complete, resumable log (musel_ros.run.execute). The round in
+    progress, its selection, execution and log records finish first."""
+
+    def __init__(self, backend: Backend, stop: Callable[[], bool]):
+        self._backend, self._stop = backend, stop
+
+    def train(self) -> TrainingRecord:
+        if self._stop():
+            raise KeyboardInterrupt
+        return self._backend.train()
+
+    def __getattr__(self, name: str):
+        return getattr(self._backend, name)

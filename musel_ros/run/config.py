@@ -115,6 +115,12 @@ class RunConfig:
         if space is not None:
             progress.bins_for(space.input_dim)  # lp_bins fit the task's inputs
 
+    @classmethod
+    def from_values(cls, values: dict[str, Any]) -> RunConfig:
+        """From plain values (parsed options, a recorded config.yaml's `run`, a goal): lists become tuples.
+        ValueError says what is wrong."""
+        return cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in values.items()})
+
     def evaluates_at(self, iteration: int) -> bool:
         """Algorithm 1 evaluates the test RMSE after this iteration (every eval_every, and after the last)."""
         return iteration % self.eval_every == 0 or iteration == self.n_iter

@@ -1,7 +1,8 @@
 """One whole run on any Backend: write its folder, run (or resume) Algorithm 1, survive a node that goes away, and
 close everything whatever happens. The CLI (musel_ros.orchestrator) only parses options and builds the backend.
 
-Exit statuses: 0 done, 1 failed (one line on stderr says why), 130 stopped by Ctrl-C (the log stays complete).
+Exit statuses: 0 done, 1 failed (one line on stderr, or to RunOptions.report, says why), 130 stopped by Ctrl-C
+(the log stays complete).
 """
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ import sys
 import uuid
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Callable
 
 from musel_ros.run.backend import Backend, ServiceError
 from musel_ros.run.config import RunConfig
@@ -27,7 +29,12 @@ PROGRAM = "musel-run"
 
 @dataclass(frozen=True)
 class RunOptions:
-    """How a run is carried out, beyond its RunConfig: where it goes, resume, reconnects, progress."""
+    """How a run is carried out, beyond its RunConfig: where it goes, resume, reconnects, progress.
+
+    report: where the run's lines go (default: stderr as `musel-run: ...`). watch: called with the RunWriter once
+    it exists (the experiment action follows the run's records through it). client: who runs it, in the lease's
+    holder line that a refused run sees. command: what started the run, for config.yaml (default: the process's
+    command line)."""
 
     runs_dir: Path = Path("runs")
     run_id: str | None = None
@@ -35,6 +42,10 @@ class RunOptions:
     max_reconnects: int = 3
     reconnect_timeout: float = 120.0
     progress: bool = True
+    report: Callable[[str], None] | None = None
+    watch: Callable[[RunWriter], None] | None = None
+    client: str = PROGRAM
+    command: list | None = None
 
 
 def say(line: str) -> None:
@@ -45,8 +56,9 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
             options: RunOptions) -> int:
     """Run (or resume) `config` on `backend` into a run folder; `record` is the configuration to write there.
     Returns the exit status."""
+    report = options.report or say
     if backend.world_hash != record["world_hash"]:
-        say(f"error: the backend's world has configuration {backend.world_hash}, this run expects "
+        report(f"error: the backend's world has configuration {backend.world_hash}, this run expects "
             f"{record['world_hash']} (task {config.task}, arm_mode {config.arm_mode}); start sim_node with the "
             "same settings")
         return EXIT_FAILED
@@ -54,7 +66,7 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
     record["task_space"] = backend.task_space.description()  # what the log's rows mean (musel_ros.log.reader)
     mismatch = settings_mismatch(config, backend.settings())
     if mismatch:
-        say(f"error: the graph's nodes run {mismatch}; start them with these settings (-p NAME:=VALUE) or "
+        report(f"error: the graph's nodes run {mismatch}; start them with these settings (-p NAME:=VALUE) or "
             "run without the overrides")
         return EXIT_FAILED
     # The graph's lease first (musel_ros.lease), so that a run refused because another run holds the graph touches
@@ -64,20 +76,22 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
     name = resumed.name if resumed is not None else (options.run_id or default_run_id(record["task_name"],
                                                                                         config.strategy, config.seed))
     try:
-        backend.acquire(run_uuid, f"musel-run {name} (pid {os.getpid()} on {socket.gethostname()})")
+        backend.acquire(run_uuid, f"{options.client} {name} (pid {os.getpid()} on {socket.gethostname()})")
     except ServiceError as exc:
-        say(f"error: {exc}")
+        report(f"error: {exc}")
         return EXIT_FAILED
     record["run_uuid"] = run_uuid
-    status, folder, writer = EXIT_DONE, None, None
+    # Whatever ends the run, an exception nobody expected too (the context shut down under a node's run), the log
+    # is closed and the summary written; until the loop returns, the status is "failed".
+    status, folder, writer = EXIT_FAILED, None, None
     try:
         resumption = None
         if resumed is not None:
-            folder = resumed
-            logged = logged_iterations(folder.experiences(), config.m_init, config.k)
+            logged = logged_iterations(resumed.experiences(), config.m_init, config.k)
             if not logged:
-                say(f"error: {folder.path} holds no complete experience to resume from")
+                report(f"error: {resumed.path} holds no complete experience to resume from")
                 return EXIT_FAILED
+            folder = resumed
             resumption = with_lost_evaluation(replay(backend, config, logged, progress=options.progress), config,
                                               {e.iteration for e in folder.evaluations()})
             record["resumed"] = record.pop("started")
@@ -88,24 +102,26 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
         writer = RunWriter(folder, record, codec, config.lp_log_every, resumed=resumption is not None)
         if resumption is not None:
             writer.experiences = resumption.experiences
+        if options.watch is not None:
+            options.watch(writer)
         backend.attach(writer)
         scene = config.task_ref().scene()
         if scene is not None:
             writer(scene)  # the static world, for viewers (each log segment has it)
         what = f"resumed after iteration {resumption.iteration}" if resumption else f"{config.n_iter} iterations"
-        say(f"{record['mode']} run {folder.name}, {what}, test grid of {len(grid.inputs)} points")
-        _run_with_reconnects(backend, config, grid, writer, folder, resumption, options)
+        report(f"{record['mode']} run {folder.name}, {what}, test grid of {len(grid.inputs)} points")
+        _run_with_reconnects(backend, config, grid, writer, folder, resumption, options, report)
+        status = EXIT_DONE
     except KeyboardInterrupt:
         status = EXIT_INTERRUPTED
     except (ServiceError, ReplayMismatch) as exc:  # one line; the log is still closed below
-        say(f"error: {exc}")
-        status = EXIT_FAILED
+        report(f"error: {exc}")
     finally:
         if writer is not None:
             writer.close()
+        if folder is not None:
+            _summarize(folder, writer, status)
         backend.release()
-    if folder is not None:
-        _summarize(folder, writer, status)
     return status
 
 
@@ -118,7 +134,7 @@ def settings_mismatch(config: RunConfig, effective: dict) -> str:
     return ", ".join(wrong)
 
 
-def _run_with_reconnects(backend, config, grid, writer, folder, resumption, options):
+def _run_with_reconnects(backend, config, grid, writer, folder, resumption, options, report):
     """The loop; a node of the graph that went away is waited for, the state rebuilt from the log, and the loop
     goes on, at most options.max_reconnects times."""
     reconnects = 0
@@ -130,7 +146,7 @@ def _run_with_reconnects(backend, config, grid, writer, folder, resumption, opti
             if not exc.unavailable or reconnects >= options.max_reconnects:
                 raise
             reconnects += 1
-            say(f"{exc}; waiting up to {options.reconnect_timeout:g} s for the graph "
+            report(f"{exc}; waiting up to {options.reconnect_timeout:g} s for the graph "
                 f"(reconnect {reconnects} of {options.max_reconnects})")
             writer.log.flush()
             logged = logged_iterations(folder.experiences(), config.m_init, config.k)
@@ -138,7 +154,7 @@ def _run_with_reconnects(backend, config, grid, writer, folder, resumption, opti
                 rebuild(backend, config, logged, options.reconnect_timeout, options.progress), config,
                 {e.iteration for e in writer.evaluations})
             where = f"after iteration {resumption.iteration}" if resumption else "from the start"
-            say(f"reconnected, state rebuilt from the log; continuing {where}")
+            report(f"reconnected, state rebuilt from the log; continuing {where}")
 
 
 def _summarize(folder: RunFolder, writer: RunWriter | None, status: int) -> None:

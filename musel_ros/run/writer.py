@@ -50,6 +50,7 @@ class RunWriter:
         self.experiences = 0
         self.lp_log_every = lp_log_every
         self.scene: SceneRecord | None = None
+        self.observers: list[Callable[[Any], None]] = []  # called with every record once it is written
 
     def __call__(self, record):
         if isinstance(record, LearningProgressRecord) and record.round % self.lp_log_every:
@@ -67,6 +68,8 @@ class RunWriter:
             self.evaluations.append(record)
             self.folder.append_metrics(record, time.monotonic() - self.started)
             self.log.flush()
+        for observer in self.observers:
+            observer(record)
 
     def close(self):
         self.log.close()
