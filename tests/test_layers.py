@@ -27,7 +27,8 @@ def test_every_import_contract_is_kept():
     ("musel_ros/selection.py", "import rclpy", "The core imports neither ROS"),
     ("musel_ros/run/config.py", "from musel_ros.model.effect_model import EffectModel",
      "Configuration and vocabulary modules load neither torch nor pybullet"),
-    ("musel_ros/ros/node_support.py", "import sim_node.node", "Orchestrator above the nodes"),
+    ("musel_ros/ros/node_support.py", "import sim_node.node", "The experiment node above the orchestrator"),
+    ("musel_ros/orchestrator.py", "import musel_ros.experiment_node", "The experiment node above the orchestrator"),
 ])
 def test_a_forbidden_import_breaks_its_contract(tmp_path, module, line, contract):
     """The same contracts over a copy of the code with one forbidden import added: lint-imports must fail."""
