@@ -1,0 +1,71 @@
+preset:
+  name: field-batch
+  description: 'Batches, what LCMD and BAIT were made for: one sphere, k = 10 inputs
+    per iteration for 300 iterations (3000'
+  n_iter: 300
+  eval_every: 10
+  grid: []
+  lp_log_every: 10
+  k: 10
+  plan:
+    one_sphere:
+      random: 10
+      md: 10
+      musel: 10
+      lcmd: 10
+      bait: 10
+workers: 2
+group_size: 10
+ray: null
+started: 2026-12-17T12:16:03+0000
+runs:
+- one_sphere-random-s0
+- one_sphere-random-s1
+- one_sphere-random-s2
+- one_sphere-random-s3
+- one_sphere-random-s4
+- one_sphere-random-s5
+- one_sphere-random-s6
+- one_sphere-random-s7
+- one_sphere-random-s8
+- one_sphere-random-s9
+- one_sphere-md-s0
+- one_sphere-md-s1
+- one_sphere-md-s2
+- one_sphere-md-s3
+- one_sphere-md-s4
+- one_sphere-md-s5
+- one_sphere-md-s6
+- one_sphere-md-s7
+- one_sphere-md-s8
+- one_sphere-md-s9
+- one_sphere-musel-s0
+- one_sphere-musel-s1
+- one_sphere-musel-s2
+- one_sphere-musel-s3
+- one_sphere-musel-s4
+- one_sphere-musel-s5
+- one_sphere-musel-s6
+- one_sphere-musel-s7
+- one_sphere-musel-s8
+- one_sphere-musel-s9
+- one_sphere-lcmd-s0
+- one_sphere-lcmd-s1
+- one_sphere-lcmd-s2
+- one_sphere-lcmd-s3
+- one_sphere-lcmd-s4
+- one_sphere-lcmd-s5
+- one_sphere-lcmd-s6
+- one_sphere-lcmd-s7
+- one_sphere-lcmd-s8
+- one_sphere-lcmd-s9
+- one_sphere-bait-s0
+- one_sphere-bait-s1
+- one_sphere-bait-s2
+- one_sphere-bait-s3
+- one_sphere-bait-s4
+- one_sphere-bait-s5
+- one_sphere-bait-s6
+- one_sphere-bait-s7
+- one_sphere-bait-s8
+- one_sphere-bait-s9
