@@ -39,7 +39,7 @@ from musel_ros.ros.convert import RecordCodec
 from musel_ros.ros.node_support import declare_settings, end_process, refuse_undeclared_parameters, run_node
 from musel_ros.run.backend import Stoppable
 from musel_ros.run.config import RunConfig
-from musel_ros.run.execute import EXIT_DONE, EXIT_INTERRUPTED, RunOptions
+from musel_ros.run.execute import EXIT_DONE, EXIT_INTERRUPTED, RunOptions, outcome
 from musel_ros.settings import setting
 
 GOAL_FIELDS = ("task", "strategy", "seed", "n_iter", "m_init", "m_cand", "k", "eval_every", "grid", "settings")
@@ -95,7 +95,6 @@ class Progress:
         self.rmse = math.nan
         self.first: tuple[int, float] | None = None  # (iteration, time) of the first iteration of this goal
         self.sent_at = -math.inf
-        self.sent = 0
 
     def watch(self, writer) -> None:
         self.writer = writer
@@ -121,7 +120,7 @@ class Progress:
         self.goal_handle.publish_feedback(RunExperiment.Feedback(
             iteration=iteration, n_iter=self.n_iter, samples=self.writer.experiences if self.writer else 0,
             rmse=self.rmse, iterations_per_second=rate, eta_s=eta))
-        self.sent_at, self.sent = now, self.sent + 1
+        self.sent_at = now
 
 
 class ExperimentNode(Node):
@@ -234,7 +233,7 @@ class ExperimentNode(Node):
         experiences = int(summary.get("experiences", 0))
         final = float(summary.get("final_rmse", math.nan))
         if status == EXIT_DONE:
-            message = f"done after {experiences} experiences, final RMSE {1e3 * final:.2f} mm"
+            message = outcome(status, experiences, final)
         elif status == EXIT_INTERRUPTED:
             message = (f"stopped after {experiences} experiences; the log is complete: resume with a goal "
                        f"resume: {folder.path.resolve()} (or musel-run --resume)" if folder is not None

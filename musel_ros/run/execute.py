@@ -163,6 +163,10 @@ def _summarize(folder: RunFolder, writer: RunWriter | None, status: int) -> None
     final = evaluations[-1].rmse if evaluations else math.nan
     folder.write_summary({"experiences": n_experiences, "completed": status == EXIT_DONE, "final_rmse": final,
                           "evaluations": len(evaluations)})
+    print(f"{PROGRAM}: {outcome(status, n_experiences, final)}; results in {folder.path}")
+
+
+def outcome(status: int, experiences: int, final_rmse: float) -> str:
+    """A finished run in words: 'done after N experiences, final RMSE X mm' (or stopped, failed)."""
     word = "stopped" if status == EXIT_INTERRUPTED else ("failed" if status else "done")
-    print(f"{PROGRAM}: {word} after {n_experiences} experiences, final RMSE {1e3 * final:.2f} mm; "
-          f"results in {folder.path}")
+    return f"{word} after {experiences} experiences, final RMSE {1e3 * final_rmse:.2f} mm"
