@@ -4,6 +4,7 @@
   study.py run --preset quick|paper [--study-dir studies/<name>] [--workers 2] [--seeds N] [--n-iter N] ...
   study.py aggregate --study-dir DIR       -> DIR/summary.csv, DIR/auc.csv
   study.py figures --study-dir DIR         -> DIR/figures/*.png with a CSV of the numbers beside each
+  study.py export --study-dir DIR --to R   -> R/runs/<run>/: each completed run's record, to commit (no logs)
   study.py all --preset quick [...]        run + aggregate + figures
 
 `run` is resumable: completed runs are skipped, unfinished ones are removed and run again. Bad input ends with one
@@ -24,6 +25,7 @@ from musel_ros.study.aggregate import aggregate
 from musel_ros.study.analysis import BOUNDARY_BAND_M
 from musel_ros.study.figures import make_figures
 from musel_ros.study.presets import DEFAULT_GROUP_SIZE, PRESETS, customize, get_preset
+from musel_ros.study.records import export_records
 from musel_ros.world.config import TASKS
 
 EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 1, 2, 130
@@ -64,6 +66,11 @@ def build_parser() -> OneLineParser:
     for name, what in (("aggregate", "write summary.csv and auc.csv"), ("figures", "write figures/*.png + .csv")):
         sub = commands.add_parser(name, help=what)
         sub.add_argument("--study-dir", type=Path, required=True, help="study folder")
+    sub = commands.add_parser("export", help="copy the records of the completed runs (config, summary, metrics; "
+                                             "no logs) into a folder to commit")
+    sub.add_argument("--study-dir", type=Path, required=True, help="study folder")
+    sub.add_argument("--to", type=Path, required=True,
+                     help="records folder (laid out as a study: copy its runs/ back into a study folder to go on)")
     for sub in (commands.choices["figures"], commands.choices["all"]):
         sub.add_argument("--band", type=float, default=BOUNDARY_BAND_M,
                          help="boundary band of the boundary counts: distance to the region's edge [m]")
@@ -95,6 +102,9 @@ def main(argv=None) -> int:
             return run(args)
         if args.command == "aggregate":
             aggregate(args.study_dir, out=say)
+            return 0
+        if args.command == "export":
+            export_records(args.study_dir, args.to, out=say)
             return 0
         if args.command == "figures":
             make_figures(args.study_dir, out=say, band=args.band)

@@ -5,6 +5,7 @@ import importlib.util
 import io
 import math
 import os
+import shutil
 import socket
 import subprocess
 import sys
@@ -399,3 +400,30 @@ def test_the_field_presets_run_the_issues_legs_and_price_the_peers_selection():
     by_strategy = {c.strategy: c for c in legs["field-one-sphere"].runs() if c.seed == 0}
     lcmd, musel = (estimate.estimate_group_s([by_strategy[s]]) for s in ("lcmd", "musel"))
     assert lcmd > musel + 300
+
+
+def test_exported_records_aggregate_as_the_study_and_go_on_as_completed_runs(tiny_study, tmp_path):
+    """A study of several sessions: the records (no logs) of one session's runs give the same aggregate as the
+    runs, and copied into a new study folder they are runs that `run` does not run again."""
+    study_dir, _ = tiny_study
+    records = tmp_path / "records"
+    status, output = cli("export", "--study-dir", study_dir, "--to", records)
+    assert status == 0 and "the records of 4 completed runs" in output
+    assert sorted(p.name for p in (records / "runs").iterdir()) == sorted(RUN_IDS)
+    assert not any(p.suffix == ".mcap" for p in (records / "runs").rglob("*"))
+    assert sum(p.stat().st_size for p in (records / "runs").rglob("*")) < 40_000 * len(RUN_IDS)
+    for name in ("summary.csv", "auc.csv", "paired.csv"):
+        (study_dir / name).unlink(missing_ok=True)
+    assert cli("aggregate", "--study-dir", study_dir)[0] == 0
+    assert cli("aggregate", "--study-dir", records)[0] == 0
+    for name in ("summary.csv", "auc.csv", "paired.csv"):
+        assert (records / name).read_text() == (study_dir / name).read_text()
+    status, output = cli("figures", "--study-dir", records)
+    assert status == 0 and "4 runs are records without a log" in output
+    assert (records / "figures" / "rmse_one_sphere_single.png").exists()
+    assert "sampling_histogram_one_sphere skipped" in output
+
+    going_on = tmp_path / "next-session"
+    shutil.copytree(records / "runs", going_on / "runs")
+    status, output = cli("run", *TINY, "--study-dir", going_on, "--dry-run")
+    assert status == 0 and "4 runs, 4 completed before, 0 to run" in output

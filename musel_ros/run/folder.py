@@ -8,6 +8,9 @@
     <run>/summary.yaml                experiences, final RMSE, completed or not
     <run>/metadata.yaml               rosbag2's description of the segments: the folder is a bag (musel_ros.log.bag)
 
+The run's *record* is the small part (configuration, summary, metrics, some kB): what a study aggregates, kept in
+git when the logs (tens of MB) cannot be (`copy_record`).
+
 A resumed segment starts over at the iteration after the last complete one of the log before it, so reading a run
 means reading every segment and letting later ones supersede the unfinished tail of earlier ones (`experiences`).
 """
@@ -15,6 +18,7 @@ from __future__ import annotations
 
 import csv
 import re
+import shutil
 import time
 from pathlib import Path
 from typing import Any
@@ -96,7 +100,21 @@ class RunFolder:
         summary = self.summary()
         return COMPLETED if summary is not None and summary.get("completed") is True else UNFINISHED
 
+    def copy_record(self, to: Path) -> RunFolder:
+        """The run's record (every config*.yaml, summary.yaml, metrics.csv; no log) copied into the folder `to`,
+        which a study reads as a completed run without its log (has_log: False)."""
+        to = Path(to)
+        to.mkdir(parents=True, exist_ok=True)
+        for path in [*sorted(self.path.glob("config*.yaml")), self.path / SUMMARY, self.path / METRICS]:
+            if path.exists():
+                shutil.copy2(path, to / path.name)
+        return RunFolder(to)
+
     # --- log segments ----------------------------------------------------------------------------------------
+    def has_log(self) -> bool:
+        """The folder holds the run's log (a record copied by copy_record holds none)."""
+        return bool(self.log_segments())
+
     def log_segments(self) -> list[Path]:
         """The log files of the run in the order they were written."""
         first = self.path / f"{LOG_STEM}.mcap"

@@ -10,6 +10,7 @@ from typing import Callable, Sequence
 import numpy as np
 
 from musel_ros.run.config import parse_label
+from musel_ros.run.folder import RunFolder
 from musel_ros.strategies import PEER_STRATEGIES
 from musel_ros.study import StudyError
 from musel_ros.study.aggregate import RunInfo, completed_runs, require_study, summarize, write_csv
@@ -273,6 +274,10 @@ def make_figures(study_dir: Path, out: Callable[[str], None] = print, band: floa
     runs = completed_runs(study_dir, out, "figures")
     (study_dir / FIGURES_DIR).mkdir(parents=True, exist_ok=True)
     summary, _ = summarize(runs)
+    logged = [r for r in runs if RunFolder(r.path).has_log()]  # a record (musel_ros.study.records) has no log
+    if len(logged) < len(runs):
+        out(f"figures: {len(runs) - len(logged)} runs are records without a log; the figures from logs draw the "
+            f"other {len(logged)}")
     made = [
         _rmse_panel(study_dir, summary, "one_sphere", SINGLE_MEASURE, "rmse_one_sphere_single",
                     "one sphere: single-measure strategies vs MUSEL (Fig. 3 left)", out),
@@ -286,9 +291,9 @@ def make_figures(study_dir: Path, out: Callable[[str], None] = print, band: floa
                       f"{task}: MUSEL against the field (GSy, iGS, LCMD, BAIT; docs/FIELD.md)", out)
           for task in TASKS if any(r["task"] == task and parse_label(r["strategy"])[0] in PEER_STRATEGIES
                                    for r in summary)),
-        _histogram_figure(study_dir, runs, out),
-        _boundary_figure(study_dir, runs, out, band),
-        *_lp_figures(study_dir, runs, out),
+        _histogram_figure(study_dir, logged, out),
+        _boundary_figure(study_dir, logged, out, band),
+        *_lp_figures(study_dir, logged, out),
         _calibration_figure(study_dir, summary, out),
     ]
     made = [p for p in made if p is not None]
