@@ -1,0 +1,4 @@
+experiences: 1001
+completed: true
+final_rmse: 0.018504822895897388
+evaluations: 20
