@@ -23,6 +23,7 @@ from musel_ros.lease import DEFAULT_TIMEOUT_S, GraphLease
 from musel_ros.model import checkpoints
 from musel_ros.model.config import ModelConfig
 from musel_ros.model.effect_model import EffectModel
+from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, end_process, flat,
                                         refuse_undeclared_parameters, rows, run_node, serve)
 from musel_ros.ros.task_client import TaskDescriptionClient
@@ -140,9 +141,13 @@ class LearnerNode(Node):
         self.lease.admit(request.run_id)
         if request.seed < 0:
             raise ValueError(f"seed must be >= 0, got {request.seed}")
+        spread = None
+        if len(request.effect_spread):
+            spread = rows(request.effect_spread, 1, self.space.effect_dim, "effect_spread")[0]
         self.config = dataclasses.replace(self.config, seed=request.seed)
-        self.model, self.rounds = EffectModel(self.space, self.config), 0
-        response.message = f"empty model with seed {request.seed}"
+        scales = resolve_scales(self.space, self.config, spread)
+        self.model, self.rounds = EffectModel(self.space, self.config, scales), 0
+        response.message = f"empty model with seed {request.seed}, effect scales {scales.describe(self.space)}"
 
     def on_save(self, request, response):
         self.lease.admit(request.run_id)

@@ -233,7 +233,7 @@ class ExperimentNode(Node):
         experiences = int(summary.get("experiences", 0))
         final = float(summary.get("final_rmse", math.nan))
         if status == EXIT_DONE:
-            message = outcome(status, experiences, final)
+            message = outcome(status, experiences, summary.get("final", "RMSE not measured"))
         elif status == EXIT_INTERRUPTED:
             message = (f"stopped after {experiences} experiences; the log is complete: resume with a goal "
                        f"resume: {folder.path.resolve()} (or musel-run --resume)" if folder is not None

@@ -9,8 +9,8 @@ same of inputs and outputs together, so that a candidate close to a labelled inp
 
 Readings (the paper's outputs are scalars; these tasks' effects are vectors):
 - multi-output: ||.|| over the outputs is the Euclidean norm of the effect vector in the task's effect units (the
-  model scales every effect by one factor, ModelConfig.effect_scale, so in its scaled units every distance is
-  this one divided by that factor: the same picks);
+  push tasks scale every effect by one factor, 0.1 m, so in the model's scaled units every distance is this one
+  divided by that factor: the same picks; a task of mixed units weighs its effects by their units here);
 - the input distance is the one MD uses (musel_ros.selection.min_distance, in the encoded input space);
 - a batch (k > 1) is chosen greedily: a pick joins the labelled set with its prediction as its output, so the next
   pick is far from it too. scikit-activeml's GreedySamplingTarget (methods "GSy" and "GSi") does the same, and

@@ -69,14 +69,21 @@ class InputDimension:
 
 @dataclass(frozen=True)
 class EffectDimension:
-    """One effect output of the task: name and unit."""
+    """One effect output of the task: name, unit and, optionally, its typical size in that unit (about its spread
+    over the task space; the model divides the effect by it, musel_ros.model.scales). 0: not declared, and the run
+    measures it on the test grid."""
 
     name: str
     unit: str
+    scale: float = 0.0
 
     def __post_init__(self):
         if not self.name or not self.name.replace("_", "a").isalnum():
             raise ValueError(f"an effect dimension's name is letters, digits and _, got {self.name!r}")
+        if not (np.isfinite(self.scale) and self.scale >= 0):
+            raise ValueError(f"effect {self.name}: scale must be a finite size >= 0 (0: not declared), "
+                             f"got {self.scale}")
+        object.__setattr__(self, "scale", float(self.scale))
 
 
 @dataclass(frozen=True, eq=False)

@@ -16,7 +16,7 @@ from musel_ros.tasks import load_task, task_ref
 
 SPEC = str(REPO / "examples" / "planar_arm.py") + ":TASK"
 RUN = ["--task", SPEC, "--n-iter", "12", "--k", "2", "--eval-every", "6", "--grid", "6", "6", "--seed", "2",
-       "--settings", "effect_scale=0.3", "--no-progress"]
+       "--no-progress"]  # the defaults: each effect's scale from the test grid (musel_ros.model.scales)
 COLUMNS = ("iteration", "q1", "q2", "effect_x", "effect_y", "effect_phi", "sigma", "utility")
 
 
@@ -55,11 +55,18 @@ def test_in_process_the_run_learns_the_example_and_logs_its_dimensions(in_proces
     evaluations = RunFolder(in_process).evaluations()
     assert [e.iteration for e in evaluations] == [6, 12] and len(evaluations[0].rmse_per_output) == 3
     assert evaluations[-1].rmse < evaluations[0].rmse * 2  # trained, not diverged (a 25-point start)
+    scales = RunFolder(in_process).config()["effect_scales"]
+    assert [scales[d]["source"] for d in ("x", "y", "phi")] == ["test grid"] * 3 and scales["phi"]["unit"] == "rad"
+    summary = RunFolder(in_process).summary()   # metres and radians: each in its unit, and a units-free figure
+    assert {d: e["unit"] for d, e in summary["final_rmse_per_effect"].items()} == {"x": "m", "y": "m", "phi": "rad"}
+    assert summary["final"].startswith(f"normalised RMSE {summary['final_nrmse']:.3g} (x ")
+    assert summary["final_nrmse"] == pytest.approx(evaluations[-1].nrmse) and evaluations[-1].nrmse > 0
 
 
 def test_on_the_graph_the_example_node_serves_the_task_and_the_run_equals_in_process(in_process, tmp_path):
     """Named by its file (musel-run loads it for the hash and the grid) and as `served` (known only from the graph,
-    its test grid executed through the example node, as a robot's would be): both equal the in-process run."""
+    its test grid executed through the example node, as a robot's would be): both equal the in-process run, so the
+    learner node took each effect's scale from the run's test grid as the in-process model did."""
     domain = graph_domain()
     env = dict(os.environ, ROS_DOMAIN_ID=domain)
     served = [str(VENV_BIN / "musel-run"), *RUN, "--task", "served", "--runs-dir", str(tmp_path), "--run-id", "served"]
@@ -69,7 +76,7 @@ def test_on_the_graph_the_example_node_serves_the_task_and_the_run_equals_in_pro
     try:
         result = subprocess.run(
             ["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", domain, "--only", "learner,selector",
-             "--learner-args", "-p effect_scale:=0.3", "--", "bash", "-c", both, "musel-run",
+             "--", "bash", "-c", both, "musel-run",
              str(VENV_BIN / "musel-run"), *RUN], capture_output=True, text=True, timeout=300, env=env)
     finally:
         task_node.terminate()

@@ -2,8 +2,9 @@
 uint32 iteration
 uint32 n_train          # training-set size at evaluation
 uint32 n_test           # test-grid points
-float64 rmse            # RMSE over all test points and both effect components [m]
-float64[] rmse_per_output   # one per effect dimension
+float64 rmse            # RMSE over all test points and effect components, in their unit (push tasks: m)
+float64[] rmse_per_output   # one per effect dimension, each in its unit
+float64 nrmse           # units-free: each effect's RMSE over its spread on the test grid, RMS over effects
 float64 nll             # mean Gaussian NLL of the true effects per point and output [nats, effects in m]
 float64 within_1_sigma  # share of errors within 1 predictive std (68.3 % if calibrated)
 float64 within_2_sigma  # share of errors within 2 predictive std (95.4 % if calibrated)

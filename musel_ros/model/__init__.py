@@ -18,9 +18,10 @@ tensor. gpytorch's own computation stays available as `ModelConfig(elbo="gpytorc
 the same loss, gradients and predictions, and scripts/bench_learner.py compares their speed and test RMSE (on a
 2-core machine, one thread: a round over 2000 samples ~42 ms fused against ~380 ms through gpytorch, same RMSE).
 
-Effects are divided by `ModelConfig.effect_scale` inside the model, so that the GP's unit-scale priors and initial
-hyperparameters fit; every number that leaves the model is in metres.
+Each effect is divided by its scale inside the model (musel_ros.model.scales: declared by the task, else measured
+on the test grid), so that the GP's unit-scale priors and initial hyperparameters fit effects of any unit and size;
+every number that leaves the model is in the effects' own units (the push tasks: metres).
 
-Modules: config (ModelConfig, no torch), gp (the gpytorch modules), elbo (the fused and the gpytorch objective),
+Modules: config (ModelConfig, no torch), scales (each effect's scale, no torch), gp (the gpytorch modules), elbo (the fused and the gpytorch objective),
 optim (FlatAdam), effect_model (EffectModel: training set, prioritized training, prediction, checkpoints).
 """

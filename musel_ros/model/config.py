@@ -28,8 +28,11 @@ class ModelConfig:
     learning_rate: float = setting(5e-3, "Adam learning rate")
     m_train: int = setting(2000, "samples per training round: the least-trained ones")
     batch_size: int = setting(64, "minibatch size within a round's epoch")
-    effect_scale: float = setting(0.1, "typical effect size [m]; targets are divided by it inside the model")
-    initial_noise_std: float = setting(0.01, "likelihood noise std per output at initialisation [m]")
+    effect_scale: float = setting(0.0, "one scale for every effect, in their unit (targets are divided by it inside "
+                                       "the model); 0: each effect's own, from the task or the test grid "
+                                       "(musel_ros.model.scales)")
+    initial_noise_std: float = setting(0.0, "likelihood noise std per output at initialisation, in the effects' "
+                                            "unit; 0: a tenth of each effect's scale")
     cholesky_jitter: float = setting(1e-4, "added to diag K_zz before its Cholesky (gpytorch's float32 default)")
     jitter_retries: int = setting(3, f"after a failed Cholesky, retries, each with {JITTER_GROWTH:g}x the jitter")
     elbo: str = setting("fused", "fused: hand-written ELBO and gradient; gpytorch: VariationalELBO and autograd")
@@ -51,12 +54,16 @@ class ModelConfig:
         for name in ("n_inducing", "m_train", "batch_size"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
-        for name in ("learning_rate", "effect_scale", "initial_noise_std", "cholesky_jitter"):
+        for name in ("learning_rate", "cholesky_jitter"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")
-        if (self.initial_noise_std / self.effect_scale) ** 2 <= NOISE_FLOOR:
-            raise ValueError(f"initial_noise_std must exceed {math.sqrt(NOISE_FLOOR) * self.effect_scale:.3g} m "
-                             f"(the noise floor at effect_scale={self.effect_scale} m), got {self.initial_noise_std}")
+        for name in ("effect_scale", "initial_noise_std"):
+            if not (math.isfinite(getattr(self, name)) and getattr(self, name) >= 0):
+                raise ValueError(f"{name} must be >= 0 (0: from each effect's scale), got {getattr(self, name)}")
+        if self.effect_scale > 0 and self.initial_noise_std > 0 and \
+                (self.initial_noise_std / self.effect_scale) ** 2 <= NOISE_FLOOR:
+            raise ValueError(f"initial_noise_std must exceed {math.sqrt(NOISE_FLOOR) * self.effect_scale:.3g} "
+                             f"(the noise floor at effect_scale={self.effect_scale}), got {self.initial_noise_std}")
         if self.jitter_retries < 0:
             raise ValueError(f"jitter_retries must be >= 0, got {self.jitter_retries}")
         if self.sigma_source not in SIGMA_SOURCES:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import io
+import math
 import os
 import threading
 from dataclasses import dataclass
@@ -15,6 +16,8 @@ from musel_ros.model.checkpoints import MAGIC
 from musel_ros.model.config import ModelConfig
 from musel_ros.model.gp import DTYPE, EffectGP, build_feature_extractor, build_likelihood, set_task_noises
 from musel_ros.model.group import ModelGroup, RoundResult  # noqa: F401 (RoundResult: part of this API)
+from musel_ros.model.scales import EffectScales
+from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.task import TaskSpace, as_rows
 from musel_ros.world.config import push_task_space
 
@@ -38,9 +41,9 @@ class _TrainingSet:
     """Growing training set: raw inputs, effects and counts (numpy, for callers) and the model's tensors (encoded
     inputs, scaled effects), preallocated and doubled when full so that `append` costs O(new rows)."""
 
-    def __init__(self, task_space: TaskSpace, effect_scale: float):
+    def __init__(self, task_space: TaskSpace, effect_scale: np.ndarray):
         self._task_space = task_space
-        self._effect_scale = effect_scale
+        self._effect_scale = effect_scale  # per effect dimension
         self.size = 0
         self.raw = np.empty((INITIAL_CAPACITY, task_space.input_dim))
         self.effects = np.empty((INITIAL_CAPACITY, task_space.effect_dim))
@@ -86,9 +89,14 @@ class EffectModel:
     a checkpoint (which holds the Generator's state and Adam's moments) continues exactly as the original would.
     """
 
-    def __init__(self, task_space: TaskSpace, config: ModelConfig = ModelConfig()):
+    def __init__(self, task_space: TaskSpace, config: ModelConfig = ModelConfig(), scales: EffectScales | None = None):
+        """scales: each effect's scale (musel_ros.model.scales); None: resolved from the task and config alone."""
         self.task_space = task_space
         self.config = config
+        self.scales = scales if scales is not None else resolve_scales(task_space, config)
+        if len(self.scales.scale) != task_space.effect_dim:
+            raise ValueError(f"got {len(self.scales.scale)} effect scales for {task_space.effect_dim} effects "
+                             f"({', '.join(task_space.effect_names)})")
         self._rng = np.random.default_rng(config.seed)
         with _GLOBAL_TORCH_RNG, torch.random.fork_rng(devices=[]):
             torch.manual_seed(config.seed)
@@ -100,8 +108,8 @@ class EffectModel:
             initial_inducing = self._features(spread).expand(task_space.effect_dim, -1, -1).contiguous()
         self._gp = EffectGP(initial_inducing).to(DTYPE)
         self._likelihood = build_likelihood(task_space.effect_dim).to(DTYPE)
-        set_task_noises(self._likelihood, (config.initial_noise_std / config.effect_scale) ** 2)
-        self._data = _TrainingSet(task_space, config.effect_scale)
+        set_task_noises(self._likelihood, self.scales.scaled_noise_variance())
+        self._data = _TrainingSet(task_space, self.scales.scale)
         self._mean_initialised = False
         self.group: ModelGroup | None = None
         self._row = 0
@@ -229,8 +237,8 @@ class EffectModel:
         return self._data.model_inputs[:self.n_samples]
 
     def prediction(self, mean: torch.Tensor, variance: torch.Tensor) -> Prediction:
-        """A Prediction in metres from the N x (effect dims) scaled predictive mean and variance."""
-        scale = self.config.effect_scale
+        """A Prediction in the effects' units from the N x (effect dims) scaled predictive mean and variance."""
+        scale = self.scales.scale
         variance = variance.clamp_min(0.0).numpy().astype(float) * scale ** 2
         if self.config.sigma_source == "latent":
             noise = self._likelihood.task_noises.detach().numpy().astype(float) * scale ** 2
@@ -240,8 +248,12 @@ class EffectModel:
         return Prediction(mean=mean.numpy().astype(float) * scale, std=np.sqrt(variance), sigma=sigma)
 
     def errors(self, mean: torch.Tensor) -> np.ndarray:
-        """||y_hat - y|| [m] per training sample from the scaled predictive mean at the training inputs."""
-        return np.linalg.norm(mean.numpy().astype(float) * self.config.effect_scale - self.effects, axis=1)
+        """||y_hat - y|| (effect units) per training sample from the scaled predictive mean at the training inputs."""
+        return np.linalg.norm(mean.numpy().astype(float) * self.scales.scale - self.effects, axis=1)
+
+    def log_scale(self) -> float:
+        """sum of log(scale) over the effects: what turns a loss per output in scaled units into effect units."""
+        return sum(math.log(s) for s in self.scales.scale)
 
     def _predict_scaled(self, model_inputs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """N x (effect dims) predictive mean and variance of the scaled effect (noise included), retrying a failed Cholesky."""
@@ -257,6 +269,8 @@ class EffectModel:
         torch.save({
             "format": CHECKPOINT_FORMAT,
             "config": dataclasses.asdict(self.config),
+            "effect_scales": {"scale": self.scales.scale.tolist(), "noise_std": self.scales.noise_std.tolist(),
+                              "source": list(self.scales.source)},
             "task_space": self.task_space.description(),
             "features": self._features.state_dict(),
             "gp": self._gp.state_dict(),
@@ -291,7 +305,11 @@ class EffectModel:
                                          space["excluded_disks"].numpy())
         else:
             task_space = TaskSpace.from_description(space)
-        model = cls(task_space, ModelConfig(**state["config"]))
+        config = ModelConfig(**state["config"])
+        # Older checkpoints have no effect_scales; their config sets effect_scale and initial_noise_std, which give
+        # the same scales.
+        scales = state.get("effect_scales")
+        model = cls(task_space, config, EffectScales(**scales) if scales else resolve_scales(task_space, config))
         model._features.load_state_dict(state["features"])  # copies into the views of the flat parameter
         model._gp.load_state_dict(state["gp"])
         model._likelihood.load_state_dict(state["likelihood"])

@@ -73,10 +73,12 @@ def build_likelihood(effect_dim: int) -> gpytorch.likelihoods.MultitaskGaussianL
         noise_constraint=gpytorch.constraints.GreaterThan(NOISE_FLOOR))
 
 
-def set_task_noises(likelihood: gpytorch.likelihoods.MultitaskGaussianLikelihood, variance: float) -> None:
-    """Every output's noise variance := variance, as gpytorch's setter does (raw = inverse softplus of the excess
-    over the floor, x + log(-expm1(-x))) but with its log off VML (musel_ros.model.elementwise)."""
+def set_task_noises(likelihood: gpytorch.likelihoods.MultitaskGaussianLikelihood, variance) -> None:
+    """Each output's noise variance := variance (one per output, or one for all), as gpytorch's setter does (raw =
+    inverse softplus of the excess over the floor, x + log(-expm1(-x))) but with its log off VML
+    (musel_ros.model.elementwise)."""
     constraint = likelihood.raw_task_noises_constraint
-    excess = torch.full_like(likelihood.raw_task_noises, variance) - constraint.lower_bound
+    raw = likelihood.raw_task_noises
+    excess = torch.as_tensor(variance, dtype=raw.dtype).expand_as(raw) - constraint.lower_bound
     with torch.no_grad():
         likelihood.raw_task_noises.copy_(excess + elementwise.log(-torch.expm1(-excess)))

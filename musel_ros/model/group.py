@@ -101,8 +101,8 @@ class ModelGroup:
         for model, (chosen, _, _), loss_sum, count, incident in zip(self.models, plans, loss_sums, loss_counts,
                                                                      incidents):
             model.finish_round(chosen)
-            # Per-sample -ELBO in metres: the density of y = scale * y_scaled is lower by log(scale) per output.
-            loss = loss_sum / count + model.n_outputs * math.log(self.config.effect_scale) if count else math.nan
+            # Per-sample -ELBO in the effects' units: y = scale * y_scaled has a density lower by log(scale)
+            loss = loss_sum / count + model.log_scale() if count else math.nan
             results.append(RoundResult(loss=loss, samples_trained=len(chosen), wall_time=share,
                                        incident="; ".join(incident)))
         return results

@@ -27,6 +27,7 @@ def to_message(record) -> Encoded:
         return Encoded(EVALUATION_TOPIC, Evaluation(iteration=record.iteration, n_train=record.n_train,
                                                     n_test=record.n_test, rmse=record.rmse,
                                                     rmse_per_output=np.asarray(record.rmse_per_output),
+                                                    nrmse=record.nrmse,
                                                     nll=record.nll, within_1_sigma=record.within_1_sigma,
                                                     within_2_sigma=record.within_2_sigma,
                                                     sigma_error_spearman=record.sigma_error_spearman))

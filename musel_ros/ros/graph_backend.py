@@ -79,6 +79,7 @@ class GraphBackend:
         self._parameters = None
         self._expected = None  # the learner's sample count and round as this run's calls made them (after a reset)
         self.run_id, self._holder = "", ""  # set by acquire; every state-changing call carries run_id
+        self.effect_spread: list[float] = []  # sent with every reset (set_effect_spread)
         self.publishers = {topic: node.create_publisher(msg_type, topic, LATCHED_QOS if topic in LATCHED else QUEUE)
                            for topic, msg_type in PUBLISHED.items()}
 
@@ -186,10 +187,13 @@ class GraphBackend:
     def config_hash(self) -> str:
         return self.world_hash
 
+    def set_effect_spread(self, spread) -> None:
+        self.effect_spread = flat(spread)
+
     def reset(self, seed: int) -> None:
         if self.run_id:
             self.acquire(self.run_id, self._holder)
-        self._call("reset", Reset.Request(seed=seed, run_id=self.run_id))
+        self._call("reset", Reset.Request(seed=seed, run_id=self.run_id, effect_spread=self.effect_spread))
         self._expected = {"samples": 0, "round": 0}
 
     def _check(self, what: str, found: int, expected: int) -> None:

@@ -36,7 +36,8 @@ def task_space_from_description(description: TaskDescription) -> TaskSpace:
     return TaskSpace.from_description({
         "inputs": [{"name": d.name, "unit": d.unit, "kind": d.kind, "lower": d.lower, "upper": d.upper}
                    for d in description.inputs],
-        "effects": [{"name": d.name, "unit": d.unit} for d in description.effects], "region": region})
+        "effects": [{"name": d.name, "unit": d.unit, "scale": d.scale} for d in description.effects],
+        "region": region})
 
 
 class TaskDescriptionClient:

@@ -13,8 +13,10 @@ from __future__ import annotations
 import numpy as np
 from scipy import stats
 
+from musel_ros.model.scales import grid_spread
 from musel_ros.records import EvaluationRecord
 from musel_ros.run.backend import Backend
+from musel_ros.units import normalised_rmse
 from musel_ros.world.test_grid import TestGrid
 
 
@@ -31,9 +33,11 @@ def uncertainty_quality(mean: np.ndarray, std: np.ndarray, sigma: np.ndarray, tr
 
 
 def evaluate(backend: Backend, grid: TestGrid, iteration: int, n_train: int) -> EvaluationRecord:
-    """The RMSE of the backend's model over the test grid, with its uncertainty quality."""
+    """The RMSE of the backend's model over the test grid (over all points and effects, per effect, and units-free:
+    musel_ros.units), with its uncertainty quality."""
     mean, std, sigma = backend.predict(grid.inputs)
     error = mean - grid.effects
-    return EvaluationRecord(iteration, n_train, len(grid.inputs), float(np.sqrt(np.mean(error ** 2))),
-                            np.sqrt(np.mean(error ** 2, axis=0)),
+    per_output = np.sqrt(np.mean(error ** 2, axis=0))
+    return EvaluationRecord(iteration, n_train, len(grid.inputs), float(np.sqrt(np.mean(error ** 2))), per_output,
+                            normalised_rmse(per_output, grid_spread(grid.effects)),
                             **uncertainty_quality(mean, std, sigma, grid.effects))

@@ -15,12 +15,17 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
+from musel_ros.model.config import ModelConfig
+from musel_ros.model.scales import SCALE_SETTINGS, EffectScales, grid_spread
+from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.run.backend import Backend, ServiceError
 from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import RunFolder, default_run_id
 from musel_ros.run.loop import run_loop
 from musel_ros.run.resume import ReplayMismatch, logged_iterations, rebuild, replay, with_lost_evaluation
 from musel_ros.run.writer import Codec, RunWriter
+from musel_ros.task import TaskSpace
+from musel_ros.units import rmse_text
 from musel_ros.world.test_grid import TestGrid
 
 EXIT_DONE, EXIT_FAILED, EXIT_INTERRUPTED = 0, 1, 130
@@ -64,10 +69,16 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
         return EXIT_FAILED
     record.update(backend.configuration())
     record["task_space"] = backend.task_space.description()  # what the log's rows mean (musel_ros.log.reader)
-    mismatch = settings_mismatch(config, backend.settings())
+    settings = backend.settings()
+    mismatch = settings_mismatch(config, settings)
     if mismatch:
         report(f"error: the graph's nodes run {mismatch}; start them with these settings (-p NAME:=VALUE) or "
             "run without the overrides")
+        return EXIT_FAILED
+    try:
+        record["effect_scales"] = effect_scales(backend, grid, settings).record(backend.task_space)
+    except ValueError as exc:
+        report(f"error: {exc}")
         return EXIT_FAILED
     # The graph's lease first (musel_ros.lease), so that a run refused because another run holds the graph touches
     # nothing: no folder, no call that changes state. A resumed run takes its own lease back with its run_uuid.
@@ -120,9 +131,18 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
         if writer is not None:
             writer.close()
         if folder is not None:
-            _summarize(folder, writer, status)
+            _summarize(folder, writer, status, backend.task_space)
         backend.release()
     return status
+
+
+def effect_scales(backend: Backend, grid: TestGrid, settings: dict) -> EffectScales:
+    """The scale of each effect in the run's models (musel_ros.model.scales): the backend is told the test grid's
+    spread, which its models use for effects of no declared scale; the same rules here give the run record."""
+    spread = grid_spread(grid.effects)
+    backend.set_effect_spread(spread)
+    model = {name: settings[name] for name in SCALE_SETTINGS}
+    return resolve_scales(backend.task_space, ModelConfig(**model), spread)
 
 
 def settings_mismatch(config: RunConfig, effective: dict) -> str:
@@ -157,16 +177,24 @@ def _run_with_reconnects(backend, config, grid, writer, folder, resumption, opti
             report(f"reconnected, state rebuilt from the log; continuing {where}")
 
 
-def _summarize(folder: RunFolder, writer: RunWriter | None, status: int) -> None:
+def _summarize(folder: RunFolder, writer: RunWriter | None, status: int, space: TaskSpace) -> None:
+    """summary.yaml: the final RMSE over all effects (in their unit, where they share one), units-free and per
+    effect with its unit (musel_ros.units), and the same in words."""
     evaluations = writer.evaluations if writer else []
     n_experiences = writer.experiences if writer else 0
-    final = evaluations[-1].rmse if evaluations else math.nan
+    last = evaluations[-1] if evaluations else None
+    final = last.rmse if last else math.nan
+    words = rmse_text(space, last.rmse, last.rmse_per_output, last.nrmse) if last else "RMSE not measured"
     folder.write_summary({"experiences": n_experiences, "completed": status == EXIT_DONE, "final_rmse": final,
-                          "evaluations": len(evaluations)})
-    print(f"{PROGRAM}: {outcome(status, n_experiences, final)}; results in {folder.path}")
+                          "final_nrmse": last.nrmse if last else math.nan,
+                          "final_rmse_per_effect": {d.name: {"rmse": float(r), "unit": d.unit} for d, r in
+                                                    zip(space.effects, last.rmse_per_output)} if last else {},
+                          "final": words, "evaluations": len(evaluations)})
+    print(f"{PROGRAM}: {outcome(status, n_experiences, words)}; results in {folder.path}")
 
 
-def outcome(status: int, experiences: int, final_rmse: float) -> str:
-    """A finished run in words: 'done after N experiences, final RMSE X mm' (or stopped, failed)."""
+def outcome(status: int, experiences: int, final: str) -> str:
+    """A finished run in words: 'done after N experiences, final RMSE X mm' (or stopped, failed); final: the
+    test RMSE in words (musel_ros.units.rmse_text)."""
     word = "stopped" if status == EXIT_INTERRUPTED else ("failed" if status else "done")
-    return f"{word} after {experiences} experiences, final RMSE {1e3 * final_rmse:.2f} mm"
+    return f"{word} after {experiences} experiences, final {final}"

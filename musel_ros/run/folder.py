@@ -33,13 +33,15 @@ from musel_ros.records import EvaluationRecord
 
 LOG_STEM = "experiences"
 CONFIG, SUMMARY, METRICS, RMSE_PLOT = "config.yaml", "summary.yaml", "metrics.csv", "rmse.png"
+NRMSE = "nrmse"  # absent from the metrics of runs made before it was recorded
 QUALITY_COLUMNS = ("nll", "within_1_sigma", "within_2_sigma", "sigma_error_spearman")  # absent from the metrics of
 # runs made before they were recorded
 
 
 def metrics_columns(effects: tuple[str, ...] = ("dx", "dy")) -> tuple[str, ...]:
-    """The header of metrics.csv: the RMSE overall and per effect dimension (rmse_<name>), then the rest."""
-    return ("iteration", "n_train", "n_test", "rmse", *(f"rmse_{name}" for name in effects), "elapsed_s",
+    """The header of metrics.csv: the RMSE overall, per effect dimension (rmse_<name>, in its unit) and units-free
+    (nrmse, musel_ros.units), then the rest."""
+    return ("iteration", "n_train", "n_test", "rmse", *(f"rmse_{name}" for name in effects), NRMSE, "elapsed_s",
             *QUALITY_COLUMNS)
 MISSING, COMPLETED, UNFINISHED = "missing", "completed", "unfinished"
 
@@ -156,7 +158,7 @@ class RunFolder:
     def append_metrics(self, record: EvaluationRecord, elapsed_s: float) -> None:
         with open(self.path / METRICS, "a", newline="") as f:
             csv.writer(f).writerow([record.iteration, record.n_train, record.n_test, record.rmse,
-                                    *record.rmse_per_output, round(elapsed_s, 3),
+                                    *record.rmse_per_output, record.nrmse, round(elapsed_s, 3),
                                     *(getattr(record, name) for name in QUALITY_COLUMNS)])
 
     def evaluations(self) -> list[EvaluationRecord]:
@@ -168,7 +170,7 @@ class RunFolder:
             return []
         per_output = [name for name in (rows[0] if rows else ()) if name.startswith("rmse_")]
         return [EvaluationRecord(int(r["iteration"]), int(r["n_train"]), int(r["n_test"]), float(r["rmse"]),
-                                 np.array([float(r[name]) for name in per_output]),
+                                 np.array([float(r[name]) for name in per_output]), float(r.get(NRMSE) or "nan"),
                                  **{name: float(r.get(name) or "nan") for name in QUALITY_COLUMNS}) for r in rows]
 
     def metrics(self) -> tuple[np.ndarray, np.ndarray]:

@@ -7,6 +7,7 @@ import numpy as np
 
 from musel_ros.model.config import ModelConfig
 from musel_ros.model.effect_model import EffectModel, Prediction, RoundResult
+from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.records import SelectionRecord, TrainingRecord
 from musel_ros.run.backend import Sink
 from musel_ros.selection import LearningProgressConfig, Selector, learning_progress_record, needs_features
@@ -41,6 +42,7 @@ class InProcessBackend:
         self.world_hash = task.config_hash()
         self.model_config, self.progress_config = model, progress
         self.sink = sink or (lambda record: None)
+        self.effect_spread = None
         self.reset(model.seed)
 
     def close(self):
@@ -64,8 +66,12 @@ class InProcessBackend:
     def release(self) -> None:
         """Nothing to give back."""
 
+    def set_effect_spread(self, spread) -> None:
+        self.effect_spread = np.asarray(spread, dtype=float)
+
     def reset(self, seed: int) -> None:
-        self.model = EffectModel(self.task_space, dataclasses.replace(self.model_config, seed=seed))
+        config = dataclasses.replace(self.model_config, seed=seed)
+        self.model = EffectModel(self.task_space, config, resolve_scales(self.task_space, config, self.effect_spread))
         self.selector = Selector(self.task_space, self.progress_config)
         self.rounds = 0
 

@@ -17,6 +17,7 @@ from musel_ros.records import ExperienceRecord, IterationRecord
 from musel_ros.run.backend import INIT_STREAM, SELECT_STREAM, Backend, Sink, stream_seed
 from musel_ros.run.config import RunConfig
 from musel_ros.run.evaluation import evaluate
+from musel_ros.units import rmse_text
 from musel_ros.world.test_grid import TestGrid
 
 INIT_STRATEGY = "init"      # strategy name of the m_init random experiences
@@ -36,7 +37,7 @@ def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, pr
         n_experiences, first = resume.experiences, resume.iteration + 1
         if resume.evaluate_first:  # the interruption came between that iteration's push and its evaluation
             sink(evaluate(backend, grid, resume.iteration, n_experiences))
-    latest_rmse = np.nan
+    latest = "not yet measured"
     bar = tqdm(total=config.n_iter, initial=first - 1, desc=f"{config.task} {config.strategy} seed {config.seed}",
                unit="it", disable=not progress, smoothing=0.05)
     for iteration in range(first, config.n_iter + 1):
@@ -62,9 +63,9 @@ def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, pr
             bar.write(f"iteration {iteration}: {status.incident}")
         if config.evaluates_at(iteration):
             evaluation = evaluate(backend, grid, iteration, n_experiences)
-            latest_rmse = evaluation.rmse
+            latest = rmse_text(space, evaluation.rmse, evaluation.rmse_per_output, evaluation.nrmse)
             sink(evaluation)
-        bar.set_postfix(n=n_experiences, rmse_mm=f"{1e3 * latest_rmse:.2f}", refresh=False)
+        bar.set_postfix_str(f"n={n_experiences}, {latest}", refresh=False)
         bar.update()
     bar.close()
     if config.n_iter == 0:

@@ -15,6 +15,8 @@ from musel_ros.log.writer import McapWriter
 from musel_ros.names import EXPERIENCE_TOPIC, SCENE_TOPIC
 from musel_ros.records import EvaluationRecord, LearningProgressRecord, SceneRecord
 from musel_ros.run.folder import RunFolder
+from musel_ros.task import TaskSpace
+from musel_ros.units import headline
 
 
 class Encoded(NamedTuple):
@@ -38,6 +40,7 @@ class RunWriter:
 
     def __init__(self, folder: RunFolder, record: dict, codec: Codec, lp_log_every: int = 1, resumed: bool = False):
         self.folder, self.codec, self.started = folder, codec, time.monotonic()
+        self.task_space = TaskSpace.from_description(record["task_space"])
         if resumed:
             folder.reindex()  # a killed segment gets its summary back before the next one starts
         self.log = McapWriter(folder.next_log_segment(), record, serialize=codec.serialize, qos=LATCHED)
@@ -75,19 +78,21 @@ class RunWriter:
         self.log.close()
         self.folder.reindex()
         if self.evaluations:
-            plot_rmse(self.evaluations, self.folder.name, self.folder.rmse_plot)
+            plot_rmse(self.evaluations, self.folder.name, self.folder.rmse_plot, self.task_space)
 
 
-def plot_rmse(evaluations: list[EvaluationRecord], title: str, path) -> None:
+def plot_rmse(evaluations: list[EvaluationRecord], title: str, path, space: TaskSpace) -> None:
+    """Test RMSE vs iteration: in the effects' unit (metres as mm), or units-free for mixed units (musel_ros.units)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(6, 4))
-    ax.plot([e.iteration for e in evaluations], [1e3 * e.rmse for e in evaluations], "o-")
+    values = [headline(space, e.rmse, e.nrmse) for e in evaluations]
+    ax.plot([e.iteration for e in evaluations], [v for v, _ in values], "o-")
     ax.set_xlabel("iteration")
-    ax.set_ylabel("test RMSE [mm]")
+    ax.set_ylabel(f"test {values[0][1]}")
     ax.set_title(title, fontsize=9)
     ax.grid(alpha=0.3)
     fig.tight_layout()

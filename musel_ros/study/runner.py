@@ -210,7 +210,7 @@ def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[
                 name = run_id(config)
                 ok = rc == 0 and RunFolder(runs_dir / name).status() == COMPLETED
                 (result.ran if ok else result.failed).append(name)
-                what = (f"final RMSE {1e3 * _final_rmse(runs_dir / name):.2f} mm" if ok else
+                what = (f"final {_final_words(runs_dir / name)}" if ok else
                         f"FAILED (group exit {rc}; log {executor.log_path(index)}: "
                         f"{_last_line(executor.log_path(index))})")
                 tracker.run_done(name, config.n_iter, what)
@@ -367,12 +367,9 @@ def last_progress(log: Path) -> tuple[int, int] | None:
     return (int(found[-1][0]), int(found[-1][1])) if found else None
 
 
-def _final_rmse(run_dir: Path) -> float:
-    summary = RunFolder(run_dir).summary() or {}
-    try:
-        return float(summary["final_rmse"])
-    except (KeyError, TypeError, ValueError):
-        return float("nan")
+def _final_words(run_dir: Path) -> str:
+    """The run's final test RMSE in words, as its summary.yaml says it (musel_ros.units.rmse_text)."""
+    return str((RunFolder(run_dir).summary() or {}).get("final", "RMSE not recorded"))
 
 
 def _last_line(log: Path) -> str:

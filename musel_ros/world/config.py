@@ -24,6 +24,11 @@ BOX_ONLY = ("box_half_size", "box_mass", "max_contact_offset")  # settings that 
 DIAGONAL_NOTE = "minus the corner cut off by the diagonal wall"
 
 
+# The typical size of a push's effect [m] (a sphere travels up to a few decimetres): the model's one effect scale
+# before each task declared its own, kept so that the push tasks learn bitwise as before (musel_ros.model.scales).
+PUSH_EFFECT_SCALE = 0.1
+
+
 def push_task_space(alpha_range, polygon, excluded_disks=np.zeros((0, 3)), note: str = DIAGONAL_NOTE,
                     keep_out_note: str = "the second sphere") -> TaskSpace:
     """The push tasks' input space: push angle alpha [rad] x the sphere's start (pos_x, pos_y) [m] in a convex
@@ -33,7 +38,7 @@ def push_task_space(alpha_range, polygon, excluded_disks=np.zeros((0, 3)), note:
     inputs = (InputDimension("alpha", "rad", ANGLE, *alpha_range),
               InputDimension("pos_x", "m", LINEAR, lo[0], hi[0]),
               InputDimension("pos_y", "m", LINEAR, lo[1], hi[1]))
-    effects = (EffectDimension("dx", "m"), EffectDimension("dy", "m"))
+    effects = (EffectDimension("dx", "m", PUSH_EFFECT_SCALE), EffectDimension("dy", "m", PUSH_EFFECT_SCALE))
     region = Region(("pos_x", "pos_y"), polygon, excluded_disks, note=note, keep_out_note=keep_out_note)
     return TaskSpace(inputs, effects, region)
 ARM_MODES = ("full", "fast")
@@ -121,7 +126,7 @@ class WorldConfig:
         """Positions from which p_start and p_end, for every alpha (and contact offset), keep the pusher clear of
         every wall. The box task adds the contact offset [m] to the inputs and the box's turn to the effects, as
         the arc its face centres move, turn = box_half_size * dyaw [m]: in metres like dx and dy, so that one
-        test RMSE and one effect_scale fit all three (a turn in radians would be ten times the displacements)."""
+        test RMSE and one effect scale fit all three (a turn in radians would be ten times the displacements)."""
         d = self.pusher_clearance + (self.max_contact_offset if self.has_box else 0.0)
         x0, x1 = self.arena_x[0] + d, self.arena_x[1] - d
         y0, y1 = self.arena_y[0] + d, self.arena_y[1] - d
@@ -135,7 +140,8 @@ class WorldConfig:
         if not self.has_box:
             return space
         offset = InputDimension("offset", "m", LINEAR, -self.max_contact_offset, self.max_contact_offset)
-        return TaskSpace((*space.inputs, offset), (*space.effects, EffectDimension("turn", "m")), space.region)
+        return TaskSpace((*space.inputs, offset), (*space.effects, EffectDimension("turn", "m", PUSH_EFFECT_SCALE)),
+                         space.region)
 
     def wall_boxes(self) -> list[tuple[tuple[float, float], tuple[float, float], float]]:
         """(centre xy, half extents xy, yaw) of the four walls and the diagonal wall [m, rad]; z from wall_height."""
