@@ -8,9 +8,8 @@ shape than the push tasks' (alpha, pos_x, pos_y) -> (dx, dy), and learner_node, 
 it unchanged.
 
     python examples/planar_arm.py                  # serves /musel/sim/describe_task and /musel/sim/execute
-    scripts/start_nodes.sh --only learner,selector --learner-args "-p effect_scale:=0.3" -- \\
-        .venv/bin/musel-run --task examples/planar_arm.py:TASK --settings effect_scale=0.3
-    .venv/bin/musel-run --in-process --task examples/planar_arm.py:TASK --settings effect_scale=0.3
+    scripts/start_nodes.sh --only learner,selector -- .venv/bin/musel-run --task examples/planar_arm.py:TASK
+    .venv/bin/musel-run --in-process --task examples/planar_arm.py:TASK
 """
 from __future__ import annotations
 
