@@ -42,7 +42,8 @@ from musel_ros.run.config import RunConfig
 from musel_ros.run.execute import EXIT_DONE, EXIT_INTERRUPTED, RunOptions, outcome
 from musel_ros.settings import setting
 
-GOAL_FIELDS = ("task", "strategy", "seed", "n_iter", "m_init", "m_cand", "k", "eval_every", "grid", "settings")
+GOAL_FIELDS = ("task", "strategy", "seed", "n_iter", "m_init", "m_cand", "k", "eval_every", "grid", "execution_retries",
+               "max_failure_share", "unsettled", "settings")
 CLIENT = "experiment_node"  # who holds the lease, in the line a refused run sees
 STOP_WAIT_S = 1.5  # [s] a SIGTERM waits this long for the run to close its log before the process ends
 
@@ -233,7 +234,8 @@ class ExperimentNode(Node):
         experiences = int(summary.get("experiences", 0))
         final = float(summary.get("final_rmse", math.nan))
         if status == EXIT_DONE:
-            message = outcome(status, experiences, summary.get("final", "RMSE not measured"))
+            message = outcome(status, experiences, summary.get("final", "RMSE not measured"),
+                              summary.get("failed_executions", 0))
         elif status == EXIT_INTERRUPTED:
             message = (f"stopped after {experiences} experiences; the log is complete: resume with a goal "
                        f"resume: {folder.path.resolve()} (or musel-run --resume)" if folder is not None

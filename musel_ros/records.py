@@ -23,6 +23,9 @@ class ExperienceRecord:
     train_time: float
     select_time: float
     push_time: float
+    failed: bool = False         # the execution failed after it started (not learned): failure says why
+    failure: str = ""
+    attempt: int = 0             # 0: the input's first execution; n: its n-th retry (RunConfig.execution_retries)
 
 
 @dataclass(frozen=True)
@@ -52,13 +55,26 @@ class SelectionRecord:
 @dataclass(frozen=True)
 class ExecutionRecord:
     """What executing k inputs gave (a backend's or a task's execute): the effects (k x effect dimensions), whether
-    each came to rest normally (k), and further observations that are not learned (k x len(extra_names); the
-    push tasks: second_dx, second_dy, the second sphere's displacement, zero without one)."""
+    each came to rest normally (k), further observations that are not learned (k x len(extra_names); the push
+    tasks: second_dx, second_dy, the second sphere's displacement, zero without one), and per row why its
+    execution failed after it started ("" where it did not: an object that left the table, a protective stop, a
+    lost tracker); a failed row's effect is not a measurement (NaN is fine) and is never learned."""
 
     effects: np.ndarray
     settled: np.ndarray
     extra_names: tuple[str, ...] = ()
     extras: np.ndarray | None = None
+    failures: tuple[str, ...] = ()   # k reasons, "" for an execution that did not fail; () when none failed
+
+    def __post_init__(self):
+        object.__setattr__(self, "failures", tuple(str(f) for f in self.failures))
+        if self.failures and len(self.failures) != len(self.effects):
+            raise ValueError(f"{len(self.failures)} failure reasons for {len(self.effects)} executions")
+
+    @property
+    def failed(self) -> np.ndarray:
+        """k booleans: the row's execution failed (its reason is not empty)."""
+        return np.array([bool(f) for f in self.failures]) if self.failures else np.zeros(len(self.effects), bool)
 
     def extra(self, name: str) -> np.ndarray | None:
         """The column of one extra observation, or None when there is none of that name."""

@@ -19,7 +19,8 @@ from musel_ros.records import ExecutionRecord
 ANGLE, LINEAR = "angle", "linear"
 KINDS = (ANGLE, LINEAR)
 RESERVED_NAMES = ("iteration", "strategy", "sigma", "min_distance", "learning_progress", "utility", "settled",
-                  "train_time", "select_time", "push_time", "input", "effect")  # columns of a logged experience row
+                  "train_time", "select_time", "push_time", "input", "effect", "failed", "failure",
+                  "attempt")  # columns of a logged experience row
 
 
 class InvalidInputError(ValueError):

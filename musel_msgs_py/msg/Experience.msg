@@ -12,3 +12,6 @@ bool settled                   # the push came to rest within the time cap
 float64 train_time             # wall time of the training round before the pick [s]
 float64 select_time            # wall time of the selection [s]
 float64 push_time              # wall time of the push [s]
+bool failed                    # the execution failed after it started: not learned (failure says why)
+string failure
+uint32 attempt                 # 0: the input's first execution; n: its n-th retry

@@ -188,7 +188,7 @@ LEGACY_INPUTS, LEGACY_EFFECTS = ("alpha", "pos_x", "pos_y"), ("dx", "dy")  # log
 EXPERIENCE_COLUMNS = (  # of the push tasks; another task's rows name its own input and effect dimensions
     "iteration", "strategy", "alpha", "pos_x", "pos_y", "enc0", "enc1", "enc2", "enc3", "effect_dx", "effect_dy",
     "sigma", "min_distance", "learning_progress", "utility", "settled", "train_time", "select_time",
-    "push_time",
+    "push_time", "failed", "failure", "attempt",
 )
 
 
@@ -203,7 +203,8 @@ def dimension_names(config: Mapping[str, Any]) -> tuple[tuple[str, ...], tuple[s
 def experience_row(msg: Any, inputs: tuple[str, ...] = LEGACY_INPUTS,
                    effects: tuple[str, ...] = LEGACY_EFFECTS) -> dict[str, Any]:
     """One Experience message (decoded or rclpy) as a flat dict: iteration, strategy, each input by name, enc<i>,
-    effect_<name> for each effect, the factors, settled, the times, and `input` / `effect` as lists."""
+    effect_<name> for each effect, the factors, settled, the times, failed, failure and attempt, and `input` /
+    `effect` as lists."""
     raw, enc, effect = [float(v) for v in msg.input_raw], [float(v) for v in msg.input_encoded], [
         float(v) for v in msg.effect]
     row = {"iteration": int(msg.iteration), "strategy": str(msg.strategy)}
@@ -217,6 +218,9 @@ def experience_row(msg: Any, inputs: tuple[str, ...] = LEGACY_INPUTS,
     row["settled"] = bool(msg.settled)
     for name in ("train_time", "select_time", "push_time"):
         row[name] = float(getattr(msg, name))
+    # Logs of older versions have no failed executions.
+    row["failed"], row["failure"] = bool(getattr(msg, "failed", False)), str(getattr(msg, "failure", ""))
+    row["attempt"] = int(getattr(msg, "attempt", 0))
     row["input"], row["effect"] = raw, effect
     return row
 

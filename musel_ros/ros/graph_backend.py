@@ -260,11 +260,17 @@ class GraphBackend:
         effects = np.empty((n_rows, self.task_space.effect_dim))
         settled = np.empty(n_rows, dtype=bool)
         extras = np.empty((n_rows, len(extra_names)))
+        failures = [""] * n_rows
         for rows, response in parts:
             effects[rows] = np.reshape(response.effects, (len(rows), -1))
             settled[rows] = response.settled
             extras[rows] = np.reshape(response.extras, (len(rows), -1))
-        return ExecutionRecord(effects, settled, extra_names, extras)
+            if len(response.failures) not in (0, len(rows)):
+                raise ServiceError(f"a sim answered {len(response.failures)} failure reasons for {len(rows)} rows",
+                                   unavailable=False)
+            for row, reason in zip(rows, response.failures):
+                failures[row] = reason
+        return ExecutionRecord(effects, settled, extra_names, extras, tuple(failures) if any(failures) else ())
 
     def add(self, raw, effects):
         response = self._call("add_experiences", AddExperiences.Request(rows=len(raw), inputs=flat(raw),

@@ -39,8 +39,11 @@ class TaskServer:
         response.extra_names = list(outcome.extra_names)
         if outcome.extra_names:
             response.extras = flat(outcome.extras)
-        capped = response.settled.count(False)
-        response.message = f"{capped} of {len(raw)} did not come to rest in time" if capped else ""
+        response.failures = list(outcome.failures)
+        capped, failed = response.settled.count(False), int(outcome.failed.sum())
+        response.message = "; ".join(part for part in (
+            f"{capped} of {len(raw)} did not come to rest in time" if capped else "",
+            f"{failed} of {len(raw)} failed ({next(f for f in outcome.failures if f)})" if failed else "") if part)
 
 
 def run_task_node(task, args=None, node_name: str = names.SIM_NODE) -> int:

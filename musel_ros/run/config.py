@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from musel_ros.model.config import ModelConfig
+from musel_ros.run.failures import MIN_ATTEMPTS, UNSETTLED_CHOICES, UNSETTLED_FAIL, UNSETTLED_LEARN
 from musel_ros.selection_config import LearningProgressConfig
 from musel_ros.settings import setting
 from musel_ros.strategies import STRATEGIES, check_request
@@ -88,6 +89,13 @@ class RunConfig:
     lp_log_every: int = setting(10, "log the LP of every region every this many training rounds (7^3 values)")
     marker_candidates: int = setting(50, "candidates per iteration drawn in the viewer markers (the first ones "
                                          "sampled: a uniform subsample; ~80 bytes each in the log; 0: none)")
+    execution_retries: int = setting(0, "a failed execution is executed again up to this many times; 0: skipped "
+                                        "(logged, not learned; musel_ros/run/failures.py)")
+    max_failure_share: float = setting(0.5, f"the run stops once more than this share of its executions failed "
+                                            f"(judged after {MIN_ATTEMPTS})")
+    unsettled: str = setting(UNSETTLED_LEARN, f"a push that hit its settle cap: {UNSETTLED_LEARN} (its effect is "
+                                              f"the position at the cap, as the paper) or {UNSETTLED_FAIL} (a "
+                                              "failed execution)")
     settings: tuple[str, ...] = setting((), "NAME=VALUE overrides of the learner's and selector's settings (e.g. "
                                             "lp_normalization=window_mean); on the graph the nodes must run with them")
 
@@ -100,10 +108,14 @@ class RunConfig:
         if self.seed < 0:
             raise ValueError(f"seed must be >= 0, got {self.seed}")
         minimums = {"n_iter": 0, "m_init": 1, "eval_every": 1, "grid_workers": 1, "lp_log_every": 1,
-                    "marker_candidates": 0}
+                    "marker_candidates": 0, "execution_retries": 0}
         for name, minimum in minimums.items():
             if getattr(self, name) < minimum:
                 raise ValueError(f"{name} must be at least {minimum}, got {getattr(self, name)}")
+        if self.unsettled not in UNSETTLED_CHOICES:
+            raise ValueError(f"unsettled must be one of {', '.join(UNSETTLED_CHOICES)}, got {self.unsettled!r}")
+        if not 0 <= self.max_failure_share <= 1:
+            raise ValueError(f"max_failure_share must be a share in [0, 1], got {self.max_failure_share}")
         if self.grid and min(self.grid) < 1:
             raise ValueError(f"grid counts must be positive, got {list(self.grid)}")
         if self.grid and space is not None and len(self.grid) != space.input_dim:

@@ -20,6 +20,7 @@ from musel_ros.model.scales import SCALE_SETTINGS, EffectScales, grid_spread
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.run.backend import Backend, ServiceError
 from musel_ros.run.config import RunConfig
+from musel_ros.run.failures import TooManyFailures
 from musel_ros.run.folder import RunFolder, default_run_id
 from musel_ros.run.loop import run_loop
 from musel_ros.run.resume import ReplayMismatch, logged_iterations, rebuild, replay, with_lost_evaluation
@@ -98,7 +99,7 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
     try:
         resumption = None
         if resumed is not None:
-            logged = logged_iterations(resumed.experiences(), config.m_init, config.k)
+            logged = logged_iterations(resumed.experiences(), config)
             if not logged:
                 report(f"error: {resumed.path} holds no complete experience to resume from")
                 return EXIT_FAILED
@@ -112,7 +113,7 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
             folder.write_config(record)
         writer = RunWriter(folder, record, codec, config.lp_log_every, resumed=resumption is not None)
         if resumption is not None:
-            writer.experiences = resumption.experiences
+            writer.experiences, writer.failed = resumption.experiences, resumption.failures.failures
         if options.watch is not None:
             options.watch(writer)
         backend.attach(writer)
@@ -125,7 +126,7 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
         status = EXIT_DONE
     except KeyboardInterrupt:
         status = EXIT_INTERRUPTED
-    except (ServiceError, ReplayMismatch) as exc:  # one line; the log is still closed below
+    except (ServiceError, ReplayMismatch, TooManyFailures) as exc:  # one line; the log is still closed below
         report(f"error: {exc}")
     finally:
         if writer is not None:
@@ -169,7 +170,7 @@ def _run_with_reconnects(backend, config, grid, writer, folder, resumption, opti
             report(f"{exc}; waiting up to {options.reconnect_timeout:g} s for the graph "
                 f"(reconnect {reconnects} of {options.max_reconnects})")
             writer.log.flush()
-            logged = logged_iterations(folder.experiences(), config.m_init, config.k)
+            logged = logged_iterations(folder.experiences(), config)
             resumption = with_lost_evaluation(
                 rebuild(backend, config, logged, options.reconnect_timeout, options.progress), config,
                 {e.iteration for e in writer.evaluations})
@@ -181,20 +182,22 @@ def _summarize(folder: RunFolder, writer: RunWriter | None, status: int, space: 
     """summary.yaml: the final RMSE over all effects (in their unit, where they share one), units-free and per
     effect with its unit (musel_ros.units), and the same in words."""
     evaluations = writer.evaluations if writer else []
-    n_experiences = writer.experiences if writer else 0
+    n_experiences, n_failed = (writer.experiences, writer.failed) if writer else (0, 0)
     last = evaluations[-1] if evaluations else None
     final = last.rmse if last else math.nan
     words = rmse_text(space, last.rmse, last.rmse_per_output, last.nrmse) if last else "RMSE not measured"
-    folder.write_summary({"experiences": n_experiences, "completed": status == EXIT_DONE, "final_rmse": final,
+    folder.write_summary({"experiences": n_experiences, "failed_executions": n_failed,
+                          "completed": status == EXIT_DONE, "final_rmse": final,
                           "final_nrmse": last.nrmse if last else math.nan,
                           "final_rmse_per_effect": {d.name: {"rmse": float(r), "unit": d.unit} for d, r in
                                                     zip(space.effects, last.rmse_per_output)} if last else {},
                           "final": words, "evaluations": len(evaluations)})
-    print(f"{PROGRAM}: {outcome(status, n_experiences, words)}; results in {folder.path}")
+    print(f"{PROGRAM}: {outcome(status, n_experiences, words, n_failed)}; results in {folder.path}")
 
 
-def outcome(status: int, experiences: int, final: str) -> str:
-    """A finished run in words: 'done after N experiences, final RMSE X mm' (or stopped, failed); final: the
-    test RMSE in words (musel_ros.units.rmse_text)."""
+def outcome(status: int, experiences: int, final: str, failed: int = 0) -> str:
+    """A finished run in words: 'done after N experiences (M executions failed), final RMSE X mm' (or stopped,
+    failed); final: the test RMSE in words (musel_ros.units.rmse_text)."""
     word = "stopped" if status == EXIT_INTERRUPTED else ("failed" if status else "done")
-    return f"{word} after {experiences} experiences, final {final}"
+    failures = f" ({failed} execution{'s' * (failed != 1)} failed)" if failed else ""
+    return f"{word} after {experiences} experiences{failures}, final {final}"

@@ -135,8 +135,15 @@ class LockstepGroup:
         return self._model_group
 
     def train(self, posted: dict) -> dict:
+        """One training round of every member; members whose models hold different numbers of samples (a task
+        whose executions failed in some runs: musel_ros.run.failures) train as one group per size."""
         members = list(posted)
-        results = self._group_of(members).train_round()
+        by_size: dict[int, list[int]] = {}
+        for member in members:
+            by_size.setdefault(self.backends[member].model.n_samples, []).append(member)
+        results = {}
+        for same_size in by_size.values():
+            results.update(zip(same_size, self._group_of(same_size).train_round()))
         self._rounds += 1
         if self._rounds % PROGRESS_EVERY == 0:
             elapsed = time.monotonic() - self._started
@@ -144,7 +151,7 @@ class LockstepGroup:
             rate = self._rounds / elapsed
             self._out(f"lockstep group of {len(members)}: iteration {self._rounds}/{total}, {rate:.1f} it/s "
                       f"({rate * len(members):.1f} run-it/s), ETA {(total - self._rounds) / rate:.0f} s")
-        return dict(zip(members, results))
+        return results
 
     def training_errors(self, posted: dict) -> dict:
         members = list(posted)

@@ -13,10 +13,11 @@ import time
 import numpy as np
 from tqdm import tqdm
 
-from musel_ros.records import ExperienceRecord, IterationRecord
+from musel_ros.records import ExecutionRecord, ExperienceRecord, IterationRecord
 from musel_ros.run.backend import INIT_STREAM, SELECT_STREAM, Backend, Sink, stream_seed
 from musel_ros.run.config import RunConfig
 from musel_ros.run.evaluation import evaluate
+from musel_ros.run.failures import FailureCount, execute_with_retries, learned
 from musel_ros.units import rmse_text
 from musel_ros.world.test_grid import TestGrid
 
@@ -29,11 +30,14 @@ def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, pr
 
     With resume (a musel_ros.run.resume.Resumption, after `replay`), the loop continues after resume.iteration
     instead of starting over (evaluating that iteration first if its evaluation was lost).
-    A KeyboardInterrupt propagates after the records so far were handed to the sink."""
+    A KeyboardInterrupt propagates after the records so far were handed to the sink; so does TooManyFailures
+    (musel_ros.run.failures), after the iteration whose attempts made the share too high."""
     space = backend.task_space
     if resume is None:
-        n_experiences, first = initial_experiences(backend, config, sink), 1
+        failures = FailureCount(config.max_failure_share)
+        n_experiences, first = initial_experiences(backend, config, sink, failures), 1
     else:
+        failures = resume.failures
         n_experiences, first = resume.experiences, resume.iteration + 1
         if resume.evaluate_first:  # the interruption came between that iteration's push and its evaluation
             sink(evaluate(backend, grid, resume.iteration, n_experiences))
@@ -47,16 +51,16 @@ def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, pr
         chosen = backend.select(config.strategy, config.m_cand, config.k,
                                 stream_seed(config.seed, SELECT_STREAM, iteration), shown=config.marker_candidates)
         t2 = time.perf_counter()
-        outcomes = backend.execute(chosen.inputs)
-        t3 = time.perf_counter()
-        backend.add(chosen.inputs, outcomes.effects)
+        attempts, outcomes, n_learned = execute_and_learn(backend, chosen.inputs, config)
         sink(status)
-        for j, (raw, effect) in enumerate(zip(chosen.inputs, outcomes.effects)):
-            sink(ExperienceRecord(iteration, config.strategy, raw, space.encode(raw)[0], effect,
-                                  float(chosen.sigma[j]), float(chosen.min_distance[j]),
-                                  float(chosen.learning_progress[j]), float(chosen.utility[j]),
-                                  bool(outcomes.settled[j]), t1 - t0, t2 - t1, (t3 - t2) / len(chosen.inputs)))
-            n_experiences += 1
+        for a in attempts:
+            j = a.pick
+            sink(ExperienceRecord(iteration, config.strategy, chosen.inputs[j], space.encode(chosen.inputs[j])[0],
+                                  a.effect, float(chosen.sigma[j]), float(chosen.min_distance[j]),
+                                  float(chosen.learning_progress[j]), float(chosen.utility[j]), a.settled,
+                                  t1 - t0, t2 - t1, a.push_time, bool(a.failure), a.failure, a.attempt))
+        n_experiences += n_learned
+        failures.count(attempts)
         sink(IterationRecord(iteration, config.strategy, chosen.candidates, chosen.candidate_utility,
                              chosen.inputs, outcomes))
         if status.incident:
@@ -65,25 +69,44 @@ def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, pr
             evaluation = evaluate(backend, grid, iteration, n_experiences)
             latest = rmse_text(space, evaluation.rmse, evaluation.rmse_per_output, evaluation.nrmse)
             sink(evaluation)
-        bar.set_postfix_str(f"n={n_experiences}, {latest}", refresh=False)
+        bar.set_postfix_str(f"n={n_experiences}, {latest}" + (f", {failures.failures} failed" if failures.failures
+                                                              else ""), refresh=False)
         bar.update()
+        failures.check()
     bar.close()
     if config.n_iter == 0:
         sink(evaluate(backend, grid, 0, n_experiences))
     return n_experiences
 
 
-def initial_experiences(backend: Backend, config: RunConfig, sink: Sink) -> int:
-    """Algorithm 1, lines 1-3: a fresh model and m_init random experiences; returns how many."""
+def initial_experiences(backend: Backend, config: RunConfig, sink: Sink, failures: FailureCount) -> int:
+    """Algorithm 1, lines 1-3: a fresh model and m_init random experiences, an input that fails (after its
+    retries) replaced by the next random draw (musel_ros.run.failures); returns how many (m_init)."""
     space = backend.task_space
     backend.reset(config.seed)
-    init_inputs = space.sample(config.m_init, np.random.default_rng(stream_seed(config.seed, INIT_STREAM)))
-    started = time.perf_counter()
-    outcomes = backend.execute(init_inputs)
-    push_time = (time.perf_counter() - started) / len(init_inputs)
-    backend.add(init_inputs, outcomes.effects)
-    for raw, effect, ok in zip(init_inputs, outcomes.effects, outcomes.settled):
-        sink(ExperienceRecord(0, INIT_STRATEGY, raw, space.encode(raw)[0], effect, np.nan, np.nan, np.nan, np.nan,
-                              bool(ok), 0.0, 0.0, push_time))
-    sink(IterationRecord(0, INIT_STRATEGY, np.zeros((0, init_inputs.shape[1])), np.zeros(0), init_inputs, outcomes))
-    return len(init_inputs)
+    rng = np.random.default_rng(stream_seed(config.seed, INIT_STREAM))
+    n_learned = 0
+    while n_learned < config.m_init:
+        init_inputs = space.sample(config.m_init - n_learned, rng)
+        attempts, outcomes, n_new = execute_and_learn(backend, init_inputs, config)
+        for a in attempts:
+            raw = init_inputs[a.pick]
+            sink(ExperienceRecord(0, INIT_STRATEGY, raw, space.encode(raw)[0], a.effect, np.nan, np.nan, np.nan,
+                                  np.nan, a.settled, 0.0, 0.0, a.push_time, bool(a.failure), a.failure, a.attempt))
+        sink(IterationRecord(0, INIT_STRATEGY, np.zeros((0, init_inputs.shape[1])), np.zeros(0), init_inputs,
+                             outcomes))
+        n_learned += n_new
+        failures.count(attempts)
+        failures.check()
+    return n_learned
+
+
+def execute_and_learn(backend: Backend, inputs: np.ndarray, config: RunConfig) -> tuple[list, ExecutionRecord, int]:
+    """Execute the inputs under the run's failure policy and add what did not fail to the model: (every attempt,
+    the first attempt's ExecutionRecord, how many rows were learned)."""
+    attempts, outcomes = execute_with_retries(backend.execute, inputs, config.execution_retries, config.unsettled,
+                                              time.perf_counter)
+    raw, effects = learned(inputs, attempts)
+    if len(raw):
+        backend.add(raw, effects)
+    return attempts, outcomes, len(raw)

@@ -13,18 +13,32 @@ from tqdm import tqdm
 
 from musel_ros.run.backend import SELECT_STREAM, Backend, ServiceError, stream_seed
 from musel_ros.run.config import RunConfig
+from musel_ros.run.failures import FailureCount
 
 RECONNECT_PAUSE = 1.0  # [s] between attempts to rebuild the state in a graph that is coming back
 
 
 @dataclass(frozen=True)
 class Resumption:
-    """Where a resumed run picks up: the last complete iteration and the experiences logged up to it.
-    evaluate_first: that iteration was due an evaluation that the interruption lost (redo it before going on)."""
+    """Where a resumed run picks up: the last complete iteration, the experiences learned up to it and its count of
+    failed executions. evaluate_first: that iteration was due an evaluation that the interruption lost (redo it
+    before going on)."""
 
     iteration: int
     experiences: int
+    failures: FailureCount
     evaluate_first: bool = False
+
+
+@dataclass(frozen=True)
+class LoggedIteration:
+    """One complete iteration of a log: the inputs chosen (first attempts, in pick order), the inputs and effects
+    learned (attempts that did not fail, in log order) and every attempt's row."""
+
+    picks: np.ndarray
+    inputs: np.ndarray
+    effects: np.ndarray
+    rows: list
 
 
 def with_lost_evaluation(resumption: Resumption | None, config: RunConfig, evaluated: set[int]) -> Resumption | None:
@@ -39,49 +53,54 @@ class ReplayMismatch(RuntimeError):
     """A replayed selection differs from the logged one: the log is not from this configuration or code."""
 
 
-def logged_iterations(rows: list[dict], m_init: int, k: int) -> dict[int, tuple[np.ndarray, np.ndarray]]:
-    """Experience rows (run log order) -> iteration -> (inputs, effects) for the complete iterations 0..J.
+def logged_iterations(rows: list[dict], config: RunConfig) -> dict[int, LoggedIteration]:
+    """Experience rows (run log order) -> iteration -> LoggedIteration for the complete iterations 0..J.
 
-    Iteration 0 is complete with m_init experiences, the others with k; everything after the first incomplete
-    or missing iteration is dropped (it is redone on resume)."""
+    Iteration 0 is complete with m_init learned experiences; another with k picks that each ended: learned, or
+    failed on its last allowed attempt (musel_ros.run.failures). Everything after the first incomplete or missing
+    iteration is dropped (it is redone on resume)."""
     by_iteration: dict[int, list[dict]] = {}
     for row in rows:
         by_iteration.setdefault(int(row["iteration"]), []).append(row)
     logged = {}
     for iteration in range(len(by_iteration)):
         group = by_iteration.get(iteration, [])
-        if len(group) != (m_init if iteration == 0 else k):
+        kept = [r for r in group if not r["failed"]]
+        ended = [r for r in group if not r["failed"] or r["attempt"] >= config.execution_retries]
+        if (len(kept) != config.m_init) if iteration == 0 else (len(ended) != config.k):
             break
-        logged[iteration] = np.array([r["input"] for r in group]), np.array([r["effect"] for r in group])
+        logged[iteration] = LoggedIteration(np.array([r["input"] for r in group if r["attempt"] == 0]),
+                                            np.array([r["input"] for r in kept]),
+                                            np.array([r["effect"] for r in kept]), group)
     return logged
 
 
-def replay(backend: Backend, config: RunConfig, logged: dict[int, tuple[np.ndarray, np.ndarray]],
-           progress: bool = True) -> Resumption:
+def replay(backend: Backend, config: RunConfig, logged: dict[int, LoggedIteration], progress: bool = True) -> Resumption:
     """Rebuild the learner's and selector's state from logged experiences by redoing the run with the logged
     effects.
 
-    logged maps iteration -> (inputs, effects: k rows each) for iterations 0..J (0: the m_init random ones). Every
+    logged maps iteration -> LoggedIteration for iterations 0..J (0: the m_init random ones). Every
     training round and selection is repeated in the original order (training and selection are deterministic), so
     the state after the replay equals the one the interrupted run had; each replayed selection is checked against
     the logged inputs. The effects come from the log and nothing is executed again: a push's effect depends on its
     input alone (docs/SIMULATION.md, "Determinism"), so the pushes after the resume are the uninterrupted run's."""
     backend.reset(config.seed)
-    inputs, effects = logged[0]
-    backend.add(inputs, effects)
-    count = len(inputs)
+    backend.add(logged[0].inputs, logged[0].effects)
+    count = len(logged[0].inputs)
     last = max(logged)
     for iteration in tqdm(range(1, last + 1), desc="replaying the log", unit="it", disable=not progress):
         backend.train()
         chosen = backend.select(config.strategy, config.m_cand, config.k,
                                 stream_seed(config.seed, SELECT_STREAM, iteration))
-        inputs, effects = logged[iteration]
-        if not np.array_equal(chosen.inputs, inputs):
+        done = logged[iteration]
+        if not np.array_equal(chosen.inputs, done.picks):
             raise ReplayMismatch(f"iteration {iteration}: the replay selects {chosen.inputs.tolist()}, the log "
-                                 f"holds {inputs.tolist()}; was the run made with other settings or code?")
-        backend.add(inputs, effects)
-        count += len(inputs)
-    return Resumption(last, count)
+                                 f"holds {done.picks.tolist()}; was the run made with other settings or code?")
+        if len(done.inputs):
+            backend.add(done.inputs, done.effects)
+        count += len(done.inputs)
+    rows = [row for iteration in sorted(logged) for row in logged[iteration].rows]
+    return Resumption(last, count, FailureCount.from_log(rows, config.max_failure_share))
 
 
 def rebuild(backend: Backend, config: RunConfig, logged: dict, timeout: float, progress: bool = True):

@@ -12,8 +12,8 @@ from typing import Any, Callable, NamedTuple, Protocol
 
 from musel_ros.log.reader import dimension_names
 from musel_ros.log.writer import McapWriter
-from musel_ros.names import EXPERIENCE_TOPIC, SCENE_TOPIC
-from musel_ros.records import EvaluationRecord, LearningProgressRecord, SceneRecord
+from musel_ros.names import SCENE_TOPIC
+from musel_ros.records import EvaluationRecord, ExperienceRecord, LearningProgressRecord, SceneRecord
 from musel_ros.run.folder import RunFolder
 from musel_ros.task import TaskSpace
 from musel_ros.units import headline
@@ -50,7 +50,8 @@ class RunWriter:
             self.evaluations = []
             folder.start_metrics(dimension_names(record)[1])
         self.publish: Callable[[str, Any], None] | None = None  # set by a backend with live topics
-        self.experiences = 0
+        self.experiences = 0  # learned: the executions that did not fail
+        self.failed = 0       # executions that failed (logged, not learned; musel_ros.run.failures)
         self.lp_log_every = lp_log_every
         self.scene: SceneRecord | None = None
         self.observers: list[Callable[[Any], None]] = []  # called with every record once it is written
@@ -63,10 +64,11 @@ class RunWriter:
         stamp = time.time_ns()
         for topic, message in self.codec.encode(record, self.scene, stamp):
             self.log.write(topic, message, stamp)
-            if topic == EXPERIENCE_TOPIC:
-                self.experiences += 1
             if self.publish is not None:
                 self.publish(topic, message)
+        if isinstance(record, ExperienceRecord):
+            self.failed += record.failed
+            self.experiences += not record.failed
         if isinstance(record, EvaluationRecord):
             self.evaluations.append(record)
             self.folder.append_metrics(record, time.monotonic() - self.started)

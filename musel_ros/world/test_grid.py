@@ -24,6 +24,7 @@ PAPER_GRID_SHAPES = {"one_sphere": (25, 20, 20), "two_sphere": (20, 25, 25),  # 
                      "box": (9, 12, 12, 5)}  # alpha x pos_x x pos_y x offset: beyond the paper, its own grid
 CACHE_ENV = "MUSEL_CACHE_DIR"
 CHUNK_ROWS = 16  # pushes per worker task: small enough for a smooth progress bar
+GRID_RETRIES = 3  # a grid point whose execution failed is executed again up to this many times
 
 
 @dataclass(frozen=True)
@@ -119,10 +120,31 @@ def load_or_execute(task, shape, cache_dir: Path | None = None, progress: bool =
     effects, settled = [], []
     for start in tqdm(range(0, len(inputs), CHUNK_ROWS), desc=f"test grid {'x'.join(map(str, shape))}",
                       unit="chunk", disable=not progress):
-        outcome = task.execute(inputs[start:start + CHUNK_ROWS])
-        effects.append(outcome.effects)
-        settled.append(outcome.settled)
+        chunk_effects, chunk_settled = _measured(task, inputs[start:start + CHUNK_ROWS])
+        effects.append(chunk_effects)
+        settled.append(chunk_settled)
     return _save(path, inputs, np.concatenate(effects), np.concatenate(settled), shape, task.name)
+
+
+def _measured(task, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The effects and settled flags of rows, an execution that failed (ExecutionRecord.failures) executed again up
+    to GRID_RETRIES times: a test grid is the truth every run is measured against, so each point needs a measured
+    effect. ValueError naming the point when one keeps failing."""
+    outcome = task.execute(rows)
+    effects, settled = np.array(outcome.effects, dtype=float), np.array(outcome.settled, dtype=bool)
+    failed = outcome.failed
+    for _ in range(GRID_RETRIES):
+        if not failed.any():
+            break
+        again = task.execute(rows[failed])
+        effects[failed], settled[failed] = again.effects, again.settled
+        reasons = np.array(again.failures or ("",) * len(again.effects), dtype=object)
+        failed[np.flatnonzero(failed)] = again.failed
+        last = reasons[again.failed]
+    if failed.any():
+        raise ValueError(f"test grid point {rows[failed][0].tolist()} failed {GRID_RETRIES + 1} times (last: "
+                         f"{last[0]}); make the task's execution succeed there or give another --grid")
+    return effects, settled
 
 
 def _load(path: Path) -> TestGrid:
