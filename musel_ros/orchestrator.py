@@ -57,7 +57,9 @@ def build_parser() -> OneLineParser:
     parser.add_argument("--run-id", help="name of the run folder (default: time-task-strategy-seed)")
     parser.add_argument("--wait-timeout", type=float, default=WAIT_TIMEOUT_S,
                         help="seconds to wait for the graph's services")
-    parser.add_argument("--call-timeout", type=float, default=CALL_TIMEOUT_S, help="seconds per service call")
+    parser.add_argument("--call-timeout", type=float, default=CALL_TIMEOUT_S,
+                        help="seconds per service call; an Execute of n rows waits n x the task's execution_time_s "
+                             "more (its description)")
     parser.add_argument("--sims", type=int, default=1,
                         help="sim nodes that push (/musel/sim, /musel/sim_1, ...: scripts/start_nodes.sh --sims N); "
                              "an iteration's k pushes are spread over them and run at once")

@@ -23,6 +23,20 @@ RESERVED_NAMES = ("iteration", "strategy", "sigma", "min_distance", "learning_pr
                   "attempt")  # columns of a logged experience row
 
 
+def execute_timeout(rows: int, execution_time_s: float, margin_s: float) -> float:
+    """Seconds to wait for the execution of `rows` inputs by a task whose one execution may take execution_time_s
+    (0: not said) [s]: margin_s (the graph's call timeout: transport, the node's queue) plus each row's time."""
+    return margin_s + rows * execution_time_s
+
+
+def checked_execution_time(value) -> float:
+    """A task's execution_time_s as a float, or ValueError: it must be a finite time >= 0."""
+    value = float(value)
+    if not (np.isfinite(value) and value >= 0):
+        raise ValueError(f"execution_time_s must be a finite time >= 0 [s] (0: not said), got {value}")
+    return value
+
+
 class InvalidInputError(ValueError):
     """An input that the task cannot execute; the message names the value and the valid range."""
 
@@ -316,7 +330,8 @@ class TaskSpace:
 
 class Task(Protocol):
     """What executes inputs: the push worlds (musel_ros.world.push.PushWorld), or your robot (docs/PLUG_IN.md,
-    examples/planar_arm.py). Optionally also `test_grid`: points per input dimension of its test grid."""
+    examples/planar_arm.py). Optionally also `test_grid`: points per input dimension of its test grid, and
+    `execution_time_s`: the longest one execution may take [s] (execute_timeout)."""
 
     name: str
     task_space: TaskSpace

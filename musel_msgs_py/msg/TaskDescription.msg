@@ -10,5 +10,7 @@ float64[] excluded_disks       # disks removed from the polygon, flat ca,cb,radi
 string region_note             # what the polygon leaves out, for error messages (e.g. the corner behind the diagonal wall)
 string keep_out_note           # what a disk is, for error messages (e.g. the second sphere)
 uint32[] test_grid             # points per input dimension of the task's test grid (paper Sec. 4.1)
+float64 execution_time_s       # the longest one execution may take [s] (0: not said); the graph waits for an Execute
+                               # of n rows its call timeout + n x this (musel_ros.task.execute_timeout)
 string[] metadata_keys         # task-specific facts (e.g. sphere_radius), values as text
 string[] metadata_values

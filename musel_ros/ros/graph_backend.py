@@ -30,6 +30,7 @@ from musel_ros.ros.convert import from_snapshot_message, from_training_status
 from musel_ros.ros.node_support import flat, wait_for_future
 from musel_ros.ros.task_client import task_space_from_description
 from musel_ros.run.backend import ServiceError
+from musel_ros.task import execute_timeout
 from musel_ros.run.writer import LATCHED
 
 SERVICES = {
@@ -74,6 +75,7 @@ class GraphBackend:
                                    f"{names.node_path(self.sim_names[0])} runs {descriptions[0].config_hash}: "
                                    "start every sim node with the same settings", unavailable=False)
         self.description = descriptions[0]
+        self.execution_time_s = descriptions[0].execution_time_s  # the Execute timeout follows it (execute_timeout)
         self.task_space = task_space_from_description(descriptions[0])
         self.world_hash = descriptions[0].config_hash
         self._parameters = None
@@ -87,7 +89,8 @@ class GraphBackend:
         """Every parameter of the graph's nodes, read through their parameter services (the record of a run)."""
         if self._parameters is None:
             self._parameters = self._fetch_parameters()
-        return {"nodes": self._parameters, "sim_nodes": [names.node_path(name) for name in self.sim_names]}
+        return {"nodes": self._parameters, "sim_nodes": [names.node_path(name) for name in self.sim_names],
+                "execution_time_s": self.execution_time_s}
 
     def settings(self) -> dict:
         """The learner's and the selector's parameters by name (the settings a run may override)."""
@@ -150,13 +153,15 @@ class GraphBackend:
             raise ServiceError(f"{client.srv_name} is not available")
         return client.call_async(request)
 
-    def _answer(self, client, future, deadline: float | None = None):
-        """The response of a pending call, or ServiceError: refused (the node's message), gone or too slow."""
-        deadline = time.monotonic() + self.call_timeout if deadline is None else deadline
+    def _answer(self, client, future, sent: float | None = None, timeout: float | None = None):
+        """The response of a pending call sent at `sent` (time.monotonic(); default: now) and given `timeout`
+        seconds (default: the call timeout), or ServiceError: refused (the node's message), gone or too slow."""
+        timeout = self.call_timeout if timeout is None else timeout
+        deadline = (time.monotonic() if sent is None else sent) + timeout
         while not wait_for_future(self.executor, future, CALL_POLL):
             if not client.service_is_ready() or time.monotonic() > deadline:
                 client.remove_pending_request(future)
-                why = "went away" if not client.service_is_ready() else f"did not answer within {self.call_timeout:g} s"
+                why = "went away" if not client.service_is_ready() else f"did not answer within {timeout:g} s"
                 raise ServiceError(f"{client.srv_name} {why}")
         response = future.result()
         if not response.success:
@@ -209,13 +214,16 @@ class GraphBackend:
         fails leaves the rotation and its rows go to the others."""
         raw = np.asarray(raw, dtype=float)
         parts, pending = [], np.arange(len(raw))  # parts: (rows, response) of every answered share
+        why = {}  # sim -> what it did
         while len(pending):
             if not self.rotation:
-                raise ServiceError(f"no sim node is left to push ({', '.join(map(names.node_path, self.sim_names))} "
+                raise ServiceError("no sim node is left to push: " + "; ".join(why.values()) if why else
+                                   f"no sim node is left to push ({', '.join(map(names.node_path, self.sim_names))} "
                                    "went away or did not answer)")
             share = {sim: pending[j::len(self.rotation)] for j, sim in enumerate(self.rotation)}
             answered, failed = self._execute_shares(raw, share)
             parts += answered
+            why.update(failed)
             for sim in failed:
                 self.node.get_logger().warning(
                     f"{names.node_path(self.sim_names[sim])} failed mid-batch (gone, too slow or an internal error); its "
@@ -225,28 +233,29 @@ class GraphBackend:
             pending = np.sort(np.concatenate([share[sim] for sim in failed])) if failed else pending[:0]
         return self._assemble(len(raw), parts)
 
-    def _execute_shares(self, raw, share: dict) -> tuple[list, list]:
-        """Send every sim its rows at once and wait for all: ([(rows, response)], the sims that failed). A refusal
-        of the rows (every sim would refuse them) drops the other calls and raises."""
-        calls, failed = {}, []
+    def _execute_shares(self, raw, share: dict) -> tuple[list, dict]:
+        """Send every sim its rows at once and wait for all: ([(rows, response)], {sim that failed: what it did}).
+        A refusal of the rows (every sim would refuse them) drops the other calls and raises."""
+        calls, failed = {}, {}
         for sim, rows in share.items():
             if len(rows):
                 try:
                     calls[sim] = self._send(self.sim_clients[sim], Execute.Request(rows=len(rows),
                                                                                    inputs=flat(raw[rows])))
-                except ServiceError:  # not there now
-                    failed.append(sim)
-        deadline, answered = time.monotonic() + self.call_timeout, []
+                except ServiceError as exc:  # not there now
+                    failed[sim] = str(exc)
+        sent, answered = time.monotonic(), []
         for sim, future in calls.items():
+            timeout = execute_timeout(len(share[sim]), self.execution_time_s, self.call_timeout)
             try:
-                answered.append((share[sim], self._answer(self.sim_clients[sim], future, deadline)))
+                answered.append((share[sim], self._answer(self.sim_clients[sim], future, sent, timeout)))
             except ServiceError as exc:
                 if not (exc.unavailable or exc.node_fault):
                     for other, call in calls.items():
                         if not call.done():
                             self.sim_clients[other].remove_pending_request(call)
                     raise
-                failed.append(sim)
+                failed[sim] = str(exc)
         return answered, failed
 
     def _assemble(self, n_rows: int, parts: list) -> ExecutionRecord:

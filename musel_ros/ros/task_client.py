@@ -10,11 +10,13 @@ from rclpy.node import Node
 from musel_msgs.msg import EffectDimension, InputDimension, TaskDescription
 from musel_msgs.srv import DescribeTask
 from musel_ros.ros.node_support import flat
-from musel_ros.task import TaskSpace
+from musel_ros.task import TaskSpace, checked_execution_time
 
 
-def description_message(task: str, config_hash: str, space: TaskSpace, test_grid=(), metadata=None) -> TaskDescription:
-    """The TaskDescription of a task: its name, configuration hash, space, test-grid shape and metadata (str -> str)."""
+def description_message(task: str, config_hash: str, space: TaskSpace, test_grid=(), metadata=None,
+                        execution_time_s: float = 0.0) -> TaskDescription:
+    """The TaskDescription of a task: its name, configuration hash, space, test-grid shape, metadata (str -> str) and
+    the longest one execution may take [s] (0: not said)."""
     plain = space.description()
     region = plain["region"] or {"dims": [], "polygon": [], "excluded_disks": [], "note": "", "keep_out_note": ""}
     metadata = dict(metadata or {})
@@ -23,7 +25,7 @@ def description_message(task: str, config_hash: str, space: TaskSpace, test_grid
         effects=[EffectDimension(**d) for d in plain["effects"]], region_dims=list(region["dims"]),
         region_polygon=flat(np.ravel(region["polygon"])), excluded_disks=flat(np.ravel(region["excluded_disks"])),
         region_note=region["note"], keep_out_note=region["keep_out_note"], test_grid=[int(n) for n in test_grid],
-        metadata_keys=list(metadata), metadata_values=[str(v) for v in metadata.values()])
+        execution_time_s=checked_execution_time(execution_time_s), metadata_keys=list(metadata), metadata_values=[str(v) for v in metadata.values()])
 
 
 def task_space_from_description(description: TaskDescription) -> TaskSpace:

@@ -22,7 +22,8 @@ class TaskServer:
                  limit_parameter: str = "max_batch_rows"):
         self.task, self.max_rows, self.limit_parameter = task, max_rows, limit_parameter
         self.executed = 0  # rows executed
-        self.description = description_message(task.name, task.config_hash(), task.task_space, test_grid, metadata)
+        self.description = description_message(task.name, task.config_hash(), task.task_space, test_grid, metadata,
+                                               getattr(task, "execution_time_s", 0.0))
         serve(node, DescribeTask, f"~/{names.DESCRIBE_TASK}", self.on_describe_task)
         serve(node, Execute, f"~/{names.EXECUTE}", self.on_execute)
 
