@@ -42,7 +42,14 @@ def load_task(spec: str) -> Task:
     return _LOADED[spec]
 
 
-def _load(spec: str) -> Task:
+def own_task(spec: str) -> Task:
+    """A Task of `spec` for one run alone: its module executed anew (so a module-level task is a new object with
+    state of its own), unless the loaded task says it may be shared (`shareable = True`): then load_task's."""
+    shared = load_task(spec)
+    return shared if getattr(shared, "shareable", False) else _load(spec, fresh=True)
+
+
+def _load(spec: str, fresh: bool = False) -> Task:
     where, _, attribute = spec.rpartition(SPEC_SEPARATOR)
     try:
         if where.endswith(".py"):
@@ -50,12 +57,16 @@ def _load(spec: str) -> Task:
             if not path.is_file():
                 raise ValueError(f"task {spec!r}: no Python file {where}")
             name = f"musel_task_{hashlib.sha256(str(path).encode()).hexdigest()[:12]}"  # one module per file
-            module = sys.modules.get(name)
+            module = None if fresh else sys.modules.get(name)
             if module is None:
                 module_spec = importlib.util.spec_from_file_location(name, path)
                 module = importlib.util.module_from_spec(module_spec)
                 module_spec.loader.exec_module(module)
-                sys.modules[name] = module
+                if not fresh:
+                    sys.modules[name] = module
+        elif fresh:
+            module = importlib.util.module_from_spec(importlib.util.find_spec(where))
+            module.__spec__.loader.exec_module(module)
         else:
             module = importlib.import_module(where)
         found = getattr(module, attribute, None)

@@ -19,6 +19,7 @@ import numpy as np
 from musel_ros.task import TaskSpace
 
 METRE, MILLIMETRE = "m", "mm"
+NORMALISED = "normalised"  # the unit of a units-free figure
 
 
 def normalised_rmse(rmse_per_output, spread) -> float:
@@ -51,10 +52,21 @@ def rmse_text(space: TaskSpace, rmse: float, rmse_per_output, nrmse: float) -> s
     return f"normalised RMSE {nrmse:.3g} ({each})"
 
 
+def measure_unit(space: TaskSpace) -> str:
+    """The unit of a task's one test figure: the effects' shared unit (its RMSE), or NORMALISED (its nrmse)."""
+    return one_unit(space) or NORMALISED
+
+
+def display(unit: str) -> tuple[float, str]:
+    """(factor, label) to show a figure of `unit`: metres as millimetres, the rest as they are."""
+    if unit == METRE:
+        return 1e3, f"RMSE [{MILLIMETRE}]"
+    return (1.0, "normalised RMSE") if unit == NORMALISED else (1.0, f"RMSE [{unit}]")
+
+
 def headline(space: TaskSpace, rmse: float, nrmse: float) -> tuple[float, str]:
     """(the one number a plot or a progress line shows, its label): the RMSE in its unit (metres as mm), or the
     normalised RMSE for mixed units."""
-    unit = one_unit(space)
-    if unit is None:
-        return nrmse, "normalised RMSE"
-    return (1e3 * rmse, f"RMSE [{MILLIMETRE}]") if unit == METRE else (rmse, f"RMSE [{unit}]")
+    unit = measure_unit(space)
+    factor, label = display(unit)
+    return factor * (nrmse if unit == NORMALISED else rmse), label

@@ -52,7 +52,8 @@ def build_parser() -> OneLineParser:
         sub.add_argument("--ray", metavar="ADDRESS",
                          help="run each group as a Ray task on the cluster at ADDRESS (e.g. HEAD_IP:6379 or "
                               "auto), or 'local' for a Ray instance on this machine (docs/STUDIES.md)")
-        sub.add_argument("--tasks", nargs="+", metavar="TASK", help=f"only these tasks ({', '.join(TASKS)})")
+        sub.add_argument("--tasks", nargs="+", metavar="TASK",
+                         help=f"only these tasks ({', '.join(TASKS)}, or one of your own as path/to/file.py:NAME)")
         sub.add_argument("--strategies", nargs="+", metavar="STRATEGY",
                          help=f"exactly these strategies on every task ({', '.join(STRATEGIES)})")
         sub.add_argument("--seeds", type=int, help="seeds 0..N-1 for every task and strategy")

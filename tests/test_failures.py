@@ -157,15 +157,18 @@ def test_on_the_graph_the_failing_task_node_gives_the_in_process_run(skipped, tm
 
 def test_in_a_lockstep_group_runs_that_fail_differently_run_as_alone(tmp_path):
     """Seeds fail on different iterations, so their models hold different numbers of samples: the group trains
-    them by size, and each run's rows equal its run alone."""
+    them by size, and each run's rows equal its run alone. Seed 0 twice: each run has a task of its own (FLAKY
+    remembers what it executed: one object for both would let the second run's failing inputs succeed at once)."""
     spec = tmp_path / "group.yaml"
     runs = [{"run_id": f"s{seed}", "run": {"task": FLAKY_SPEC, "seed": seed, "n_iter": 12, "k": 2, "eval_every": 12}}
             for seed in (0, 1, 2)]
+    runs.append({"run_id": "s0-again", "run": dict(runs[0]["run"])})
     spec.write_text(yaml.safe_dump({"runs": runs}))
     group = musel_run("--group", str(spec), "--runs-dir", str(tmp_path / "group"))
     assert group.returncode == 0, group.stderr
     counts = {RunFolder(tmp_path / "group" / f"s{seed}").summary()["experiences"] for seed in (0, 1, 2)}
     assert len(counts) > 1, "the seeds' runs learned different numbers of rows"
+    assert np.array_equal(table(tmp_path / "group" / "s0-again"), table(tmp_path / "group" / "s0"), equal_nan=True)
     for seed in (0, 1, 2):
         alone = musel_run("--in-process", "--task", FLAKY_SPEC, "--seed", str(seed), "--n-iter", "12", "--k", "2",
                           "--eval-every", "12", "--no-progress", "--runs-dir", str(tmp_path / "alone"), "--run-id",

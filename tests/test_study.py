@@ -427,3 +427,31 @@ def test_exported_records_aggregate_as_the_study_and_go_on_as_completed_runs(tin
     shutil.copytree(records / "runs", going_on / "runs")
     status, output = cli("run", *TINY, "--study-dir", going_on, "--dry-run")
     assert status == 0 and "4 runs, 4 completed before, 0 to run" in output
+
+
+def test_a_study_of_your_own_task_runs_aggregates_and_draws_it_in_its_units(tmp_path):
+    """examples/throw.py (metres and seconds): run folders named after the task, its RMSE normalised in the
+    tables (the unit column says so), each effect's RMSE in its unit in effects.csv and its figure."""
+    study_dir = tmp_path / "throw"
+    status, output = cli("run", "--preset", "quick", "--tasks", f"{REPO / 'examples' / 'throw.py'}:TASK",
+                         "--strategies", "random", "musel", "--seeds", "2", "--n-iter", "4", "--eval-every", "2",
+                         "--workers", "1", "--no-progress", "--study-dir", study_dir)
+    assert status == 0, output
+    assert sorted(p.name for p in (study_dir / "runs").iterdir()) == [
+        f"throw-{s}-s{seed}" for s in ("musel", "random") for seed in (0, 1)]
+    assert cli("aggregate", "--study-dir", study_dir)[0] == 0
+    summary = read_csv(study_dir / "summary.csv")
+    assert {r["task"] for r in summary} == {"throw"} and {r["unit"] for r in summary} == {"normalised"}
+    nrmse = [float(r["nrmse"]) for r in read_csv(study_dir / "runs" / "throw-musel-s0" / "metrics.csv")]
+    musel = [float(r["rmse_mean"]) for r in summary if r["strategy"] == "musel"]
+    other = [float(r["nrmse"]) for r in read_csv(study_dir / "runs" / "throw-musel-s1" / "metrics.csv")]
+    assert musel == pytest.approx([(a + b) / 2 for a, b in zip(nrmse, other)], rel=1e-12)
+    effects = read_csv(study_dir / "effects.csv")
+    assert {(r["effect"], r["unit"]) for r in effects} == {("range", "m"), ("flight_time", "s"), ("drift", "m")}
+    drift = [float(read_csv(study_dir / "runs" / f"throw-random-s{seed}" / "metrics.csv")[-1]["rmse_drift"])
+             for seed in (0, 1)]
+    assert float(next(r["rmse_mean"] for r in effects if (r["strategy"], r["effect"], r["iteration"]) == (
+        "random", "drift", "4"))) == pytest.approx(sum(drift) / 2, rel=1e-12)
+    assert "normalised RMSE-AUC [x iterations]" in (study_dir / "leaderboard.md").read_text()
+    assert cli("figures", "--study-dir", study_dir)[0] == 0
+    assert {"rmse_throw.png", "rmse_throw_effects.png"} <= {p.name for p in (study_dir / "figures").iterdir()}

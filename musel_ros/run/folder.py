@@ -186,5 +186,9 @@ UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")  # what a folder name of a run keeps: n
 def default_run_id(task_name: str, strategy: str, seed: int) -> str:
     """<time>-<task>-<strategy>-s<seed> from the task's name (never its spec: a path with a colon), every run of
     unsafe characters replaced by one '_'."""
-    task = UNSAFE.sub("_", task_name).strip("._") or "task"
-    return f"{time.strftime('%Y%m%d-%H%M%S')}-{task}-{UNSAFE.sub('_', strategy)}-s{seed}"
+    return f"{time.strftime('%Y%m%d-%H%M%S')}-{safe_name(task_name)}-{UNSAFE.sub('_', strategy)}-s{seed}"
+
+
+def safe_name(task_name: str) -> str:
+    """A task's name as part of a folder name: every run of unsafe characters replaced by one '_'."""
+    return UNSAFE.sub("_", task_name).strip("._") or "task"

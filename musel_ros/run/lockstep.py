@@ -93,7 +93,7 @@ class MemberBackend(InProcessBackend):
 
     def __init__(self, group: LockstepGroup, member: int, config: RunConfig):
         self._group, self._member = group, member
-        super().__init__(open_task(config.task_ref()), config.model_config(), config.progress_config())
+        super().__init__(open_task(config.task_ref(), own=True), config.model_config(), config.progress_config())
 
     def _train_round(self):
         return self._group.rendezvous.call(self._member, "train", None, self._group.train)

@@ -10,14 +10,16 @@ from typing import Callable, Sequence
 import numpy as np
 
 from musel_ros.run.config import parse_label
-from musel_ros.run.folder import RunFolder
-from musel_ros.strategies import PEER_STRATEGIES
+from musel_ros.run.folder import RunFolder, safe_name
+from musel_ros.strategies import PEER_STRATEGIES, STRATEGIES
 from musel_ros.study import StudyError
-from musel_ros.study.aggregate import RunInfo, completed_runs, require_study, summarize, write_csv
+from musel_ros.study.aggregate import (EFFECTS_COLUMNS, RunInfo, completed_runs, effect_rows, require_study,
+                                       summarize, write_csv)
 from musel_ros.study.analysis import (BOUNDARY_BAND_M, BOUNDARY_COLUMNS, BOUNDARY_PAIRED_COLUMNS,
                                       BOUNDARY_STRATEGIES, HISTOGRAM_BINS, LP_BINS_PER_AXIS, LP_PROFILE_COLUMNS,
                                       LP_PROFILE_REGIONS, boundary_counts, boundary_counts_per_seed, boundary_paired,
                                       lp_profiles, lp_region_bounds, sampling_histogram)
+from musel_ros.units import METRE, display
 from musel_ros.world.config import TASKS
 
 FIGURES_DIR = "figures"
@@ -43,6 +45,15 @@ def _pyplot():
     return plt
 
 
+def _save(fig, path: Path, rows: Sequence[dict], columns: Sequence[str]) -> Path:
+    """The figure as path (PNG) and its numbers as the CSV beside it; returns the PNG's path."""
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    _pyplot().close(fig)
+    write_csv(path.with_suffix(".csv"), rows, columns)
+    return path
+
+
 def _rmse_panel(study_dir: Path, summary: list[dict], task: str, strategies: Sequence[str], stem: str, title: str,
                 out) -> Path | None:
     labels = list(dict.fromkeys(r["strategy"] for r in summary if r["task"] == task))
@@ -55,20 +66,23 @@ def _rmse_panel(study_dir: Path, summary: list[dict], task: str, strategies: Seq
     if missing:
         out(f"figures: {stem}: {', '.join(missing)} missing on {task}, plotted without")
     plt = _pyplot()
-    rows = [dict(r, rmse_mean_mm=1e3 * r["rmse_mean"], rmse_sem_mm=1e3 * r["rmse_sem"])
+    unit = next(r.get("unit", METRE) for r in summary if r["task"] == task)
+    scale, label = display(unit)               # metres drawn in mm, as the paper; a mixed-unit task normalised
+    mean, sem_column = ("rmse_mean_mm", "rmse_sem_mm") if unit == METRE else ("rmse_mean", "rmse_sem")
+    rows = [dict(r, **{mean: scale * r["rmse_mean"], sem_column: scale * r["rmse_sem"]})
             for s in present for r in summary if r["task"] == task and r["strategy"] == s]
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     for s in present:
         mine = [r for r in rows if r["strategy"] == s]
         n = max(r["n_seeds"] for r in mine)
-        sem = np.nan_to_num([r["rmse_sem_mm"] for r in mine])
+        sem = np.nan_to_num([r[sem_column] for r in mine])
         base, settings = parse_label(s)
         variant = [label for label in present if parse_label(label)[0] == base].index(s)  # 0: the plain strategy
-        ax.errorbar([r["iteration"] for r in mine], [r["rmse_mean_mm"] for r in mine], yerr=sem, label=f"{s} (n={n})",
+        ax.errorbar([r["iteration"] for r in mine], [r[mean] for r in mine], yerr=sem, label=f"{s} (n={n})",
                     color=COLORS.get(base), ls=VARIANT_STYLES[variant % len(VARIANT_STYLES)],
                     marker=VARIANT_MARKERS[variant % len(VARIANT_MARKERS)], ms=2.5, lw=1.2, capsize=2, elinewidth=0.8)
     ax.set_xlabel("iteration")
-    ax.set_ylabel("test RMSE [mm] (mean ± SEM over seeds)")
+    ax.set_ylabel(f"test {label} (mean ± SEM over seeds)")
     ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
@@ -76,8 +90,8 @@ def _rmse_panel(study_dir: Path, summary: list[dict], task: str, strategies: Seq
     path = study_dir / FIGURES_DIR / f"{stem}.png"
     fig.savefig(path, dpi=130)
     plt.close(fig)
-    write_csv(path.with_suffix(".csv"), rows, ("task", "strategy", "iteration", "n_seeds", "rmse_mean_mm",
-                                               "rmse_sem_mm"))
+    write_csv(path.with_suffix(".csv"), rows, ("task", "strategy", "iteration", "n_seeds", mean, sem_column,
+                                               *(("unit",) if unit != METRE else ())))
     return path
 
 
@@ -212,12 +226,7 @@ def _lp_figure(study_dir: Path, group: Sequence[RunInfo], task: str, strategy: s
     axes[0].legend(fontsize=7)
     fig.suptitle(f"{task}, strategy {strategy}: LP of two regions, thin lines one per seed "
                  f"({len(group)}), thick their mean", fontsize=9)
-    fig.tight_layout()
-    path = study_dir / FIGURES_DIR / f"{stem}.png"
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
-    write_csv(path.with_suffix(".csv"), rows, LP_PROFILE_COLUMNS)
-    return path
+    return _save(fig, study_dir / FIGURES_DIR / f"{stem}.png", rows, LP_PROFILE_COLUMNS)
 
 
 CALIBRATION_COLUMNS = ("task", "strategy", "iteration", "n_seeds", "within_1_sigma_mean", "within_2_sigma_mean",
@@ -234,7 +243,7 @@ def _calibration_figure(study_dir: Path, summary: list[dict], out) -> Path | Non
         out(f"figures: {stem} skipped: the runs recorded no uncertainty quality (made before it was measured)")
         return None
     plt = _pyplot()
-    tasks = [t for t in TASKS if any(r["task"] == t for r in rows)]
+    tasks = sorted(dict.fromkeys(r["task"] for r in rows), key=lambda t: TASKS.index(t) if t in TASKS else len(TASKS))
     fig, axes = plt.subplots(2, len(tasks), figsize=(6.0 * len(tasks), 7.0), squeeze=False)
     for column, task in enumerate(tasks):
         mine = [r for r in rows if r["task"] == task]
@@ -256,12 +265,29 @@ def _calibration_figure(study_dir: Path, summary: list[dict], out) -> Path | Non
         for ax in axes[:, column]:
             ax.grid(alpha=0.3)
         axes[0][column].legend(fontsize=7)
-    fig.tight_layout()
-    path = study_dir / FIGURES_DIR / f"{stem}.png"
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
-    write_csv(path.with_suffix(".csv"), rows, CALIBRATION_COLUMNS)
-    return path
+    return _save(fig, study_dir / FIGURES_DIR / f"{stem}.png", rows, CALIBRATION_COLUMNS)
+
+
+def _effects_figure(study_dir: Path, runs: Sequence[RunInfo], task: str, out) -> Path | None:
+    """Each effect dimension's test RMSE (its own unit, metres as mm) per strategy: one panel per effect."""
+    rows = effect_rows([run for run in runs if run.task == task])
+    effects = list(dict.fromkeys((r["effect"], r["unit"]) for r in rows))
+    plt = _pyplot()
+    fig, axes = plt.subplots(1, len(effects), figsize=(4.2 * len(effects), 3.6), squeeze=False)
+    for ax, (effect, unit) in zip(axes[0], effects):
+        scale, label = display(unit)
+        for strategy in dict.fromkeys(r["strategy"] for r in rows):
+            mine = [r for r in rows if r["effect"] == effect and r["strategy"] == strategy]
+            ax.errorbar([r["iteration"] for r in mine], [scale * r["rmse_mean"] for r in mine],
+                        yerr=np.nan_to_num([scale * r["rmse_sem"] for r in mine]), label=strategy,
+                        color=COLORS.get(parse_label(strategy)[0]), marker="o", ms=2.5, lw=1.2, capsize=2)
+        ax.set_title(effect, fontsize=10)
+        ax.set_xlabel("iteration")
+        ax.set_ylabel(f"test {label}")
+        ax.grid(alpha=0.3)
+    axes[0][0].legend(fontsize=8)
+    fig.suptitle(f"{task}: each effect's test RMSE (mean ± SEM over seeds)", fontsize=10)
+    return _save(fig, study_dir / FIGURES_DIR / f"rmse_{safe_name(task)}_effects.png", rows, EFFECTS_COLUMNS)
 
 
 def make_figures(study_dir: Path, out: Callable[[str], None] = print, band: float = BOUNDARY_BAND_M) -> list[Path]:
@@ -275,6 +301,8 @@ def make_figures(study_dir: Path, out: Callable[[str], None] = print, band: floa
     (study_dir / FIGURES_DIR).mkdir(parents=True, exist_ok=True)
     summary, _ = summarize(runs)
     logged = [r for r in runs if RunFolder(r.path).has_log()]  # a record (musel_ros.study.records) has no log
+    pushed = [r for r in logged if r.task in TASKS]  # the figures of pushes (positions, walls) draw these
+    own = list(dict.fromkeys(r.task for r in runs if r.task not in TASKS))  # tasks of your own
     if len(logged) < len(runs):
         out(f"figures: {len(runs) - len(logged)} runs are records without a log; the figures from logs draw the "
             f"other {len(logged)}")
@@ -291,9 +319,14 @@ def make_figures(study_dir: Path, out: Callable[[str], None] = print, band: floa
                       f"{task}: MUSEL against the field (GSy, iGS, LCMD, BAIT; docs/FIELD.md)", out)
           for task in TASKS if any(r["task"] == task and parse_label(r["strategy"])[0] in PEER_STRATEGIES
                                    for r in summary)),
-        _histogram_figure(study_dir, logged, out),
-        _boundary_figure(study_dir, logged, out, band),
-        *_lp_figures(study_dir, logged, out),
+        *(panel for task in own for panel in (
+            _rmse_panel(study_dir, summary, task, [s for s in STRATEGIES if any(
+                r["task"] == task and parse_label(r["strategy"])[0] == s for r in summary)], f"rmse_{safe_name(task)}",
+                        f"{task}: test RMSE of each strategy", out),
+            _effects_figure(study_dir, runs, task, out))),
+        _histogram_figure(study_dir, pushed, out),
+        _boundary_figure(study_dir, pushed, out, band),
+        *_lp_figures(study_dir, pushed, out),
         _calibration_figure(study_dir, summary, out),
     ]
     made = [p for p in made if p is not None]

@@ -13,12 +13,14 @@ import math
 from pathlib import Path
 from typing import Sequence
 
+from musel_ros.units import METRE, NORMALISED, display
+
 LEADERBOARD_CSV, LEADERBOARD_MD = "leaderboard.csv", "leaderboard.md"
 REFERENCE = "musel"
 MEASURES = ("auc", "final")  # RMSE-AUC, and the RMSE at the last common checkpoint
 LEADERBOARD_COLUMNS = ("task", "rank", "strategy", "n_seeds", "auc_mean", "auc_sem", "final_iteration",
                        "final_rmse_mean", "final_rmse_sem", *(f"{m}_{c}" for m in MEASURES for c in (
-                           "diff", "ci_low", "ci_high", "ttest_p", "wilcoxon_p", "holm_p")))
+                           "diff", "ci_low", "ci_high", "ttest_p", "wilcoxon_p", "holm_p")), "unit")
 
 
 def holm(p_values: Sequence[float]) -> list[float]:
@@ -58,7 +60,8 @@ def leaderboard_rows(summary: Sequence[dict], aucs: Sequence[dict], paired: Sequ
                             and r["iteration"] == final)
             row = {"task": task, "rank": rank, "strategy": entry["strategy"], "n_seeds": entry["n_seeds"],
                    "auc_mean": entry["auc_mean"], "auc_sem": entry["auc_sem"], "final_iteration": final,
-                   "final_rmse_mean": at_final["rmse_mean"], "final_rmse_sem": at_final["rmse_sem"]}
+                   "final_rmse_mean": at_final["rmse_mean"], "final_rmse_sem": at_final["rmse_sem"],
+                   "unit": entry.get("unit", METRE)}
             for measure, key in (("auc", "auc"), ("final", f"rmse@{final}")):
                 versus = _versus_reference(paired, task, entry["strategy"], key) or {}
                 row.update({f"{measure}_diff": versus.get("mean_diff", math.nan),
@@ -74,8 +77,8 @@ def leaderboard_rows(summary: Sequence[dict], aucs: Sequence[dict], paired: Sequ
     return rows
 
 
-def _pm(mean: float, sem: float, scale: float = 1.0) -> str:
-    return f"{scale * mean:.2f}" + ("" if math.isnan(sem) else f" ± {scale * sem:.2f}")
+def _pm(mean: float, sem: float, scale: float = 1.0, digits: str = "2f") -> str:
+    return f"{scale * mean:.{digits}}" + ("" if math.isnan(sem) else f" ± {scale * sem:.{digits}}")
 
 
 def _p(p: float) -> str:
@@ -87,23 +90,28 @@ def leaderboard_markdown(rows: Sequence[dict]) -> str:
     lines = []
     for task in dict.fromkeys(r["task"] for r in rows):
         mine = [r for r in rows if r["task"] == task]
-        final = mine[0]["final_iteration"]
+        final, unit = mine[0]["final_iteration"], mine[0].get("unit", METRE)
+        scale, label = display(unit)  # metres shown as mm; the normalised RMSE has no unit
+        digits = "2f" if unit == METRE else "4g"
+        what, shown = label.partition(" [")[0], label.partition("[")[2].rstrip("]")
+        end = f" [{shown}]" if shown else ""
+        area = "[x iterations]" if unit == NORMALISED else f"[{unit} x iterations]"
         lines += [f"### {task}", "",
-                  f"RMSE-AUC [m x iterations] and RMSE at iteration {final} [mm], mean ± SEM over seeds; "
+                  f"{what}-AUC {area} and {what} at iteration {final}{end}, mean ± SEM over seeds; "
                   "Δ = strategy − musel paired by seed (positive: worse than MUSEL), bootstrap 95 % CI, paired "
                   "t-test p, Wilcoxon p, Holm-adjusted t p over the comparisons with MUSEL on this task.", "",
-                  "| rank | strategy | n | AUC | Δ AUC [95 % CI] | t p | W p | Holm p | RMSE@end [mm] | Δ RMSE@end "
-                  "[mm] [95 % CI] | t p | Holm p |",
+                  f"| rank | strategy | n | AUC | Δ AUC [95 % CI] | t p | W p | Holm p | RMSE@end{end} | Δ RMSE@end"
+                  f"{end} [95 % CI] | t p | Holm p |",
                   "|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in mine:
             reference = r["strategy"] == REFERENCE
             auc_diff = "—" if reference else (f"{r['auc_diff']:+.2f} [{r['auc_ci_low']:+.2f}, "
                                               f"{r['auc_ci_high']:+.2f}]")
-            final_diff = "—" if reference else (f"{1e3 * r['final_diff']:+.2f} [{1e3 * r['final_ci_low']:+.2f}, "
-                                                f"{1e3 * r['final_ci_high']:+.2f}]")
+            final_diff = "—" if reference else (f"{scale * r['final_diff']:+.{digits}} [{scale * r['final_ci_low']:+.{digits}}, "
+                                                f"{scale * r['final_ci_high']:+.{digits}}]")
             lines.append(f"| {r['rank']} | {r['strategy']} | {r['n_seeds']} | {_pm(r['auc_mean'], r['auc_sem'])} | "
                          f"{auc_diff} | {_p(r['auc_ttest_p'])} | {_p(r['auc_wilcoxon_p'])} | {_p(r['auc_holm_p'])} | "
-                         f"{_pm(r['final_rmse_mean'], r['final_rmse_sem'], 1e3)} | {final_diff} | "
+                         f"{_pm(r['final_rmse_mean'], r['final_rmse_sem'], scale, digits)} | {final_diff} | "
                          f"{_p(r['final_ttest_p'])} | {_p(r['final_holm_p'])} |")
         lines.append("")
     return "\n".join(lines)

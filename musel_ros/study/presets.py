@@ -7,8 +7,10 @@ from dataclasses import dataclass
 from typing import Callable, Sequence
 
 from musel_ros.run.config import RunConfig, parse_label
+from musel_ros.run.folder import safe_name
 from musel_ros.strategies import PAPER_STRATEGIES, STRATEGIES
 from musel_ros.study import StudyError
+from musel_ros.tasks import is_spec
 from musel_ros.world.config import TASKS
 
 
@@ -51,16 +53,19 @@ class Preset:
 def run_config(preset: Preset, task: str, strategy: str, seed: int) -> RunConfig:
     """The run of one plan entry; `strategy` is a label: a strategy, or strategy@NAME=VALUE+... (a variant)."""
     base, settings = parse_label(strategy)
+    grid = () if is_spec(task) else tuple(preset.grid)  # a task of your own: its own test grid
     try:
         return RunConfig(task=task, strategy=base, settings=settings, seed=seed, n_iter=preset.n_iter,
-                         eval_every=preset.eval_every, grid=tuple(preset.grid), grid_workers=1,
+                         eval_every=preset.eval_every, grid=grid, grid_workers=1,
                          lp_log_every=preset.lp_log_every, k=preset.k)
     except ValueError as exc:
         raise StudyError(str(exc)) from None
 
 
 def run_id(config: RunConfig) -> str:
-    return f"{config.task}-{config.label}-s{config.seed}"
+    """<task's name>-<label>-s<seed>: a task of your own by its name (never its spec), in safe characters."""
+    task = safe_name(config.task_ref().name) if is_spec(config.task) else config.task
+    return f"{task}-{config.label}-s{config.seed}"
 
 
 PAPER_TWO_SPHERE_STRATEGIES = ("random", "md", "musel")   # the paper's Fig. 5: the two-sphere task ran these
@@ -179,8 +184,9 @@ def customize(preset: Preset, tasks: Sequence[str] | None = None, strategies: Se
     every task runs exactly these (seeds as in the preset for that task and strategy, else its largest count);
     seeds: every (task, strategy) runs seeds 0..seeds-1; the rest replace the shared settings."""
     for task in tasks or ():
-        if task not in TASKS:
-            raise StudyError(f"unknown task {task!r}; valid: {', '.join(TASKS)}")
+        if task not in TASKS and not is_spec(task):
+            raise StudyError(f"unknown task {task!r}; valid: {', '.join(TASKS)}, or one of your own as "
+                             "path/to/file.py:NAME or package.module:NAME")
     for strategy in strategies or ():
         if parse_label(strategy)[0] not in STRATEGIES:
             raise StudyError(f"unknown strategy {strategy!r}; valid: {', '.join(STRATEGIES)}")

@@ -111,16 +111,15 @@ def prepare_grids(configs: Iterable[RunConfig], workers: int, progress: bool = T
     """Simulate (or load) the test grid of every configuration once; returns the pushes that were simulated."""
     pushes, seen = 0, set()
     for config in configs:
-        world = config.world_config()
-        shape = tuple(config.grid) or test_grids.PAPER_GRID_SHAPES[config.task]
-        path = test_grids.grid_path(world.task, world.config_hash(), shape)
+        task = config.task_ref()
+        path, points = test_grids.planned(task, config.grid or None)
         if path in seen:
             continue
         seen.add(path)
         cached = path.exists()
         # A grid of a few chunks is quicker in this process than through a pool of freshly spawned workers.
-        small = len(world.task_space().grid(shape)) <= 4 * test_grids.CHUNK_ROWS
-        grid = test_grids.load_or_create(world, shape, workers=1 if small else workers, progress=progress)
+        small = points <= 4 * test_grids.CHUNK_ROWS
+        grid = test_grids.load_for(task, config.grid or None, workers=1 if small else workers, progress=progress)
         pushes += 0 if cached else len(grid.inputs)
     return pushes
 
@@ -129,11 +128,9 @@ def grid_pushes_needed(configs: Iterable[RunConfig]) -> int:
     """Pushes still to simulate for the test grids of these runs (0 when all are cached)."""
     needed = {}
     for config in configs:
-        world = config.world_config()
-        shape = tuple(config.grid) or test_grids.PAPER_GRID_SHAPES[config.task]
-        path = test_grids.grid_path(world.task, world.config_hash(), shape)
+        path, points = test_grids.planned(config.task_ref(), config.grid or None)
         if not path.exists():
-            needed[path] = len(world.task_space().grid(shape))
+            needed[path] = points
     return sum(needed.values())
 
 

@@ -96,6 +96,17 @@ def load_or_create(config: WorldConfig, shape: tuple[int, int, int] | None = Non
     return _save(path, inputs, effects, settled, shape, str(to_dict(config)))
 
 
+def planned(task_ref, shape=None) -> tuple[Path, int]:
+    """(the cache file, the number of points) of a run's test grid: the task's grid shape unless one is given."""
+    if isinstance(task_ref, PushTaskRef):
+        world = task_ref.world
+        shape = tuple(shape or PAPER_GRID_SHAPES[world.task])
+        return grid_path(world.task, world.config_hash(), shape), len(world.task_space().grid(shape))
+    task = task_ref.task
+    shape = tuple(int(n) for n in (shape or getattr(task, "test_grid", ())))
+    return grid_path(task.name, task.config_hash(), shape), len(task.task_space.grid(shape)) if shape else 0
+
+
 def load_for(task_ref, shape=None, workers: int = 2, progress: bool = True) -> TestGrid:
     """The test grid of a run's task (musel_ros.tasks): a push world's simulated by workers, a task of your own's
     executed here (its test_grid shape by default)."""
