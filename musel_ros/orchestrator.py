@@ -144,11 +144,13 @@ def main(argv=None) -> int:
                          progress=not args.no_progress)
     if not args.in_process:
         return run_on_graph(args, config, RecordCodec(), options)
-    from musel_ros.world import test_grid
+    from musel_ros import test_grid
+    from musel_ros.run.task_kinds import grid_source
 
     task = config.task_ref()
     try:
-        grid = test_grid.load_for(task, config.grid or None, config.grid_workers, progress=not args.no_progress)
+        grid = test_grid.load(grid_source(task), config.grid or None, config.grid_workers,
+                              progress=not args.no_progress)
     except ValueError as exc:  # a grid the task cannot have
         say(f"error: {exc}")
         return EXIT_FAILED
@@ -158,7 +160,8 @@ def main(argv=None) -> int:
 def run_in_process(args, config, grid, record, codec, options) -> int:
     import torch
 
-    from musel_ros.run.in_process import InProcessBackend, open_task
+    from musel_ros.run.in_process import InProcessBackend
+    from musel_ros.run.task_kinds import open_task
 
     # One thread, as learner_node uses: the thread count changes the last bits of training, and more threads
     # than free cores slow a round down by 100x (measured with two runs on two cores).
@@ -178,11 +181,12 @@ def run_lockstep_group(args, spec, codec) -> int:
 
     configs = [config for _, config in spec]
     torch.set_num_threads(args.torch_threads)
-    from musel_ros.world import test_grid
+    from musel_ros import test_grid
+    from musel_ros.run.task_kinds import grid_source
 
     try:
-        grid = test_grid.load_for(configs[0].task_ref(), configs[0].grid or None, configs[0].grid_workers,
-                                  progress=not args.no_progress)
+        grid = test_grid.load(grid_source(configs[0].task_ref()), configs[0].grid or None, configs[0].grid_workers,
+                              progress=not args.no_progress)
     except ValueError as exc:
         say(f"error: {exc}")
         return EXIT_FAILED
@@ -217,8 +221,9 @@ def run_graph(node, executor, config, codec, options, *, call_timeout: float, wa
     musel_ros.run.execute. wrap: backend -> the backend the run uses (the experiment action's, which stops on a
     cancel). Returns the exit status; errors are one line to options.report."""
     from musel_ros.ros.graph_backend import GraphBackend
+    from musel_ros import test_grid
+    from musel_ros.run.task_kinds import grid_source
     from musel_ros.run.backend import ServiceError
-    from musel_ros.world import test_grid
 
     report = options.report or say
     try:
@@ -233,9 +238,10 @@ def run_graph(node, executor, config, codec, options, *, call_timeout: float, wa
                        if not shape else f"error: --grid has {len(shape)} counts, the served task {backend.name} "
                        f"has {backend.task_space.input_dim} inputs {backend.task_space.columns}")
                 return EXIT_FAILED
-            grid = test_grid.load_or_execute(backend, shape, progress=options.progress)
+            grid = test_grid.load(test_grid.TaskGrid(backend), shape, progress=options.progress)
         else:
-            grid = test_grid.load_for(task, config.grid or None, config.grid_workers, progress=options.progress)
+            grid = test_grid.load(grid_source(task), config.grid or None, config.grid_workers,
+                                  progress=options.progress)
     except (ServiceError, ValueError) as exc:  # a graph that is not there, or serves a task that cannot be
         report(f"error: {exc}")  # (an invalid description, a grid it cannot have)
         return EXIT_FAILED

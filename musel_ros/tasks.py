@@ -5,8 +5,9 @@ object with the musel_ros.task.Task interface (or a callable that returns one): 
 TaskDescription, its test grid executed through the graph.
 
 A TaskRef answers what a run needs to know before it runs, without loading a simulator: the task's space and
-configuration hash, the scene viewers draw (push worlds only) and what the run record says. Opening the task
-(musel_ros.run.in_process.open_task) and its test grid (musel_ros.world.test_grid.load_for) build on it.
+configuration hash, the scene viewers draw (push worlds only) and what the run record says. What a ref opens, the
+task a run executes and the source of its test grid, is said in one place, musel_ros.run.task_kinds (the one that
+may load the simulator).
 """
 from __future__ import annotations
 

@@ -23,7 +23,8 @@ from musel_ros.records import ExperienceRecord
 from musel_ros.ros.convert import RecordCodec, to_message
 from musel_ros.run.backend import stream_seed
 from musel_ros.run.config import RunConfig
-from musel_ros.run.in_process import InProcessBackend, open_task
+from musel_ros.run.in_process import InProcessBackend
+from musel_ros.run.task_kinds import open_task
 
 SIZES = (100, 1000, 2000)
 PHASES = ("train", "select", "push", "add", "log")

@@ -14,7 +14,8 @@ from rclpy.executors import MultiThreadedExecutor
 from conftest import REPO, VENV_BIN, graph_domain
 from musel_ros.world import test_grid as test_grids
 from musel_ros.run.config import RunConfig
-from musel_ros.run.in_process import InProcessBackend, open_task
+from musel_ros.run.in_process import InProcessBackend
+from musel_ros.run.task_kinds import open_task
 from musel_ros.run.loop import run_loop
 from musel_ros.log.reader import experiences_table, read_log
 from musel_ros.ros.convert import RecordCodec

@@ -13,7 +13,8 @@ from musel_ros import names
 from musel_ros.ros.params_file import renamed_sections
 from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import RunFolder
-from musel_ros.run.in_process import InProcessBackend, open_task
+from musel_ros.run.in_process import InProcessBackend
+from musel_ros.run.task_kinds import open_task
 from musel_ros.run.loop import run_loop
 from musel_ros.world import test_grid as test_grids
 

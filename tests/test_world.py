@@ -6,6 +6,7 @@ import numpy as np
 import pybullet
 import pytest
 
+from musel_ros import test_grid as grids
 from musel_ros.world import test_grid as grid
 from musel_ros.task import InvalidInputError
 from musel_ros.world.config import WorldConfig
@@ -135,7 +136,7 @@ def test_test_grid_is_simulated_once_and_cached_by_config_hash(tmp_path, monkeyp
     second = grid.load_or_create(config, shape, cache_dir=tmp_path)
     assert second.effects.tobytes() == first.effects.tobytes()
     other_world = WorldConfig(rolling_friction=3e-3)
-    other = grid.grid_path(other_world.task, other_world.config_hash(), shape, tmp_path)
+    other = grids.grid_path(other_world.task, other_world.config_hash(), shape, tmp_path)
     assert other != first.path
 
 

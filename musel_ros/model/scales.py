@@ -54,7 +54,8 @@ class EffectScales:
 
     def describe(self, space: TaskSpace) -> str:
         """'dx 0.1 m (task), phi 0.42 rad (test grid)': each effect's scale and its rule, for log lines."""
-        return ", ".join(f"{d.name} {s:.3g} {d.unit} ({src})" for d, s, src in zip(space.effects, self.scale, self.source))
+        return ", ".join(f"{d.name} {s:.3g} {d.unit} ({src})"
+                         for d, s, src in zip(space.effects, self.scale, self.source))
 
     def record(self, space: TaskSpace) -> dict:
         """What a run records: per effect, its scale, initial noise std and the rule that gave the scale."""

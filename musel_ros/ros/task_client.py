@@ -25,7 +25,8 @@ def description_message(task: str, config_hash: str, space: TaskSpace, test_grid
         effects=[EffectDimension(**d) for d in plain["effects"]], region_dims=list(region["dims"]),
         region_polygon=flat(np.ravel(region["polygon"])), excluded_disks=flat(np.ravel(region["excluded_disks"])),
         region_note=region["note"], keep_out_note=region["keep_out_note"], test_grid=[int(n) for n in test_grid],
-        execution_time_s=checked_execution_time(execution_time_s), metadata_keys=list(metadata), metadata_values=[str(v) for v in metadata.values()])
+        execution_time_s=checked_execution_time(execution_time_s), metadata_keys=list(metadata),
+        metadata_values=[str(v) for v in metadata.values()])
 
 
 def task_space_from_description(description: TaskDescription) -> TaskSpace:

@@ -17,7 +17,7 @@ from musel_ros.model.scales import grid_spread
 from musel_ros.records import EvaluationRecord
 from musel_ros.run.backend import Backend
 from musel_ros.units import normalised_rmse
-from musel_ros.world.test_grid import TestGrid
+from musel_ros.test_grid import TestGrid
 
 
 def uncertainty_quality(mean: np.ndarray, std: np.ndarray, sigma: np.ndarray, truth: np.ndarray) -> dict[str, float]:

@@ -27,7 +27,7 @@ from musel_ros.run.resume import ReplayMismatch, logged_iterations, rebuild, rep
 from musel_ros.run.writer import Codec, RunWriter
 from musel_ros.task import TaskSpace
 from musel_ros.units import rmse_text
-from musel_ros.world.test_grid import TestGrid
+from musel_ros.test_grid import TestGrid
 
 EXIT_DONE, EXIT_FAILED, EXIT_INTERRUPTED = 0, 1, 130
 PROGRAM = "musel-run"

@@ -81,7 +81,8 @@ class FailureCount:
 def reasons(outcome: ExecutionRecord, unsettled: str) -> list[str]:
     """Per row why it is not learned ("" where it is): the task's reason, or UNSETTLED_REASON for a capped push
     under unsettled = fail."""
-    capped = (~np.asarray(outcome.settled, dtype=bool)) if unsettled == UNSETTLED_FAIL else np.zeros(len(outcome.effects), bool)
+    capped = ~np.asarray(outcome.settled, dtype=bool) if unsettled == UNSETTLED_FAIL else \
+        np.zeros(len(outcome.effects), dtype=bool)
     task = outcome.failures or ("",) * len(outcome.effects)
     return [reason or (UNSETTLED_REASON if cap else "") for reason, cap in zip(task, capped)]
 

@@ -13,19 +13,8 @@ from musel_ros.run.backend import Sink
 from musel_ros.selection import LearningProgressConfig, Selector, learning_progress_record, needs_features
 from musel_ros.settings import to_dict
 from musel_ros.task import Task
-from musel_ros.tasks import PushTaskRef, own_task
 
 
-
-
-def open_task(task_ref, own: bool = False) -> Task:
-    """The task a run executes (musel_ros.tasks): a push world (always its own), or the loaded task of your own;
-    own: an instance for this run alone (musel_ros.tasks.own_task; the runs of a lockstep group share a process)."""
-    if isinstance(task_ref, PushTaskRef):
-        from musel_ros.world.push import PushWorld
-
-        return PushWorld(task_ref.world)
-    return own_task(task_ref.spec) if own else task_ref.task
 
 
 class InProcessBackend:

@@ -21,8 +21,9 @@ from typing import Callable, Sequence
 from musel_ros.model.group import ModelGroup
 from musel_ros.run.config import RunConfig
 from musel_ros.run.execute import EXIT_FAILED, RunOptions, execute
-from musel_ros.run.in_process import InProcessBackend, open_task
-from musel_ros.world.test_grid import TestGrid
+from musel_ros.run.in_process import InProcessBackend
+from musel_ros.run.task_kinds import open_task
+from musel_ros.test_grid import TestGrid
 
 PROGRESS_EVERY = 100          # rounds between two progress lines of a group
 

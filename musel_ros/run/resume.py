@@ -75,7 +75,8 @@ def logged_iterations(rows: list[dict], config: RunConfig) -> dict[int, LoggedIt
     return logged
 
 
-def replay(backend: Backend, config: RunConfig, logged: dict[int, LoggedIteration], progress: bool = True) -> Resumption:
+def replay(backend: Backend, config: RunConfig, logged: dict[int, LoggedIteration],
+           progress: bool = True) -> Resumption:
     """Rebuild the learner's and selector's state from logged experiences by redoing the run with the logged
     effects.
 

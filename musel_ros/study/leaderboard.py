@@ -107,7 +107,8 @@ def leaderboard_markdown(rows: Sequence[dict]) -> str:
             reference = r["strategy"] == REFERENCE
             auc_diff = "—" if reference else (f"{r['auc_diff']:+.2f} [{r['auc_ci_low']:+.2f}, "
                                               f"{r['auc_ci_high']:+.2f}]")
-            final_diff = "—" if reference else (f"{scale * r['final_diff']:+.{digits}} [{scale * r['final_ci_low']:+.{digits}}, "
+            final_diff = "—" if reference else (f"{scale * r['final_diff']:+.{digits}} "
+                                                f"[{scale * r['final_ci_low']:+.{digits}}, "
                                                 f"{scale * r['final_ci_high']:+.{digits}}]")
             lines.append(f"| {r['rank']} | {r['strategy']} | {r['n_seeds']} | {_pm(r['auc_mean'], r['auc_sem'])} | "
                          f"{auc_diff} | {_p(r['auc_ttest_p'])} | {_p(r['auc_wilcoxon_p'])} | {_p(r['auc_holm_p'])} | "

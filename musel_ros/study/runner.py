@@ -39,7 +39,8 @@ from musel_ros.study import StudyError
 from musel_ros.study.estimate import estimate_study_s, format_duration
 from musel_ros.study.aggregate import RUNS_DIR
 from musel_ros.study.presets import DEFAULT_GROUP_SIZE, Preset, run_id
-from musel_ros.world import test_grid as test_grids
+from musel_ros import test_grid as test_grids
+from musel_ros.run.task_kinds import grid_source
 
 LOGS_DIR, STUDY_FILE = "logs", "study.yaml"
 PROGRESS_INTERVAL_S = 60.0   # a study-wide progress line this often, from the running groups' own lines
@@ -111,15 +112,13 @@ def prepare_grids(configs: Iterable[RunConfig], workers: int, progress: bool = T
     """Simulate (or load) the test grid of every configuration once; returns the pushes that were simulated."""
     pushes, seen = 0, set()
     for config in configs:
-        task = config.task_ref()
-        path, points = test_grids.planned(task, config.grid or None)
+        source = grid_source(config.task_ref())
+        path, _ = test_grids.planned(source, config.grid or None)
         if path in seen:
             continue
         seen.add(path)
         cached = path.exists()
-        # A grid of a few chunks is quicker in this process than through a pool of freshly spawned workers.
-        small = points <= 4 * test_grids.CHUNK_ROWS
-        grid = test_grids.load_for(task, config.grid or None, workers=1 if small else workers, progress=progress)
+        grid = test_grids.load(source, config.grid or None, workers=workers, progress=progress)
         pushes += 0 if cached else len(grid.inputs)
     return pushes
 
@@ -128,7 +127,7 @@ def grid_pushes_needed(configs: Iterable[RunConfig]) -> int:
     """Pushes still to simulate for the test grids of these runs (0 when all are cached)."""
     needed = {}
     for config in configs:
-        path, points = test_grids.planned(config.task_ref(), config.grid or None)
+        path, points = test_grids.planned(grid_source(config.task_ref()), config.grid or None)
         if not path.exists():
             needed[path] = points
     return sum(needed.values())

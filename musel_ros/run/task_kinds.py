@@ -1,0 +1,27 @@
+"""The one place that knows the kinds of task a run names (musel_ros.tasks): what each opens for a run to execute,
+and the source of its test grid (musel_ros.test_grid). A push task opens a pybullet world and simulates its grid in
+worker processes (musel_ros.world); a task of your own is the loaded object, its grid executed through it."""
+from __future__ import annotations
+
+from musel_ros.task import Task
+from musel_ros.tasks import PushTaskRef, own_task
+from musel_ros.test_grid import GridSource, TaskGrid
+
+
+def open_task(task_ref, own: bool = False) -> Task:
+    """The task a run executes: a push world (always its own), or the loaded task of your own; own: an instance for
+    this run alone (musel_ros.tasks.own_task: the runs of a lockstep group share a process)."""
+    if isinstance(task_ref, PushTaskRef):
+        from musel_ros.world.push import PushWorld
+
+        return PushWorld(task_ref.world)
+    return own_task(task_ref.spec) if own else task_ref.task
+
+
+def grid_source(task_ref) -> GridSource:
+    """How the run's test grid is executed: a push world's pushes simulated in parallel, else through the task."""
+    if isinstance(task_ref, PushTaskRef):
+        from musel_ros.world.test_grid import PushGrid
+
+        return PushGrid(task_ref.world)
+    return TaskGrid(task_ref.task)
