@@ -1,0 +1,82 @@
+preset:
+  name: field-one-sphere
+  description: 'MUSEL against the field on one sphere: random, md, musel, gsy, igs,
+    lcmd, bait x 10 seeds, the paper''s'
+  n_iter: 3000
+  eval_every: 100
+  grid: []
+  lp_log_every: 10
+  k: 1
+  plan:
+    one_sphere:
+      random: 10
+      md: 10
+      musel: 10
+      gsy: 10
+      igs: 10
+      bait: 10
+workers: 2
+group_size: 10
+ray: null
+started: 2026-12-19T18:44:52+0000
+runs:
+- one_sphere-random-s0
+- one_sphere-random-s1
+- one_sphere-random-s2
+- one_sphere-random-s3
+- one_sphere-random-s4
+- one_sphere-random-s5
+- one_sphere-random-s6
+- one_sphere-random-s7
+- one_sphere-random-s8
+- one_sphere-random-s9
+- one_sphere-md-s0
+- one_sphere-md-s1
+- one_sphere-md-s2
+- one_sphere-md-s3
+- one_sphere-md-s4
+- one_sphere-md-s5
+- one_sphere-md-s6
+- one_sphere-md-s7
+- one_sphere-md-s8
+- one_sphere-md-s9
+- one_sphere-musel-s0
+- one_sphere-musel-s1
+- one_sphere-musel-s2
+- one_sphere-musel-s3
+- one_sphere-musel-s4
+- one_sphere-musel-s5
+- one_sphere-musel-s6
+- one_sphere-musel-s7
+- one_sphere-musel-s8
+- one_sphere-musel-s9
+- one_sphere-gsy-s0
+- one_sphere-gsy-s1
+- one_sphere-gsy-s2
+- one_sphere-gsy-s3
+- one_sphere-gsy-s4
+- one_sphere-gsy-s5
+- one_sphere-gsy-s6
+- one_sphere-gsy-s7
+- one_sphere-gsy-s8
+- one_sphere-gsy-s9
+- one_sphere-igs-s0
+- one_sphere-igs-s1
+- one_sphere-igs-s2
+- one_sphere-igs-s3
+- one_sphere-igs-s4
+- one_sphere-igs-s5
+- one_sphere-igs-s6
+- one_sphere-igs-s7
+- one_sphere-igs-s8
+- one_sphere-igs-s9
+- one_sphere-bait-s0
+- one_sphere-bait-s1
+- one_sphere-bait-s2
+- one_sphere-bait-s3
+- one_sphere-bait-s4
+- one_sphere-bait-s5
+- one_sphere-bait-s6
+- one_sphere-bait-s7
+- one_sphere-bait-s8
+- one_sphere-bait-s9
