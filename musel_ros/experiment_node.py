@@ -259,7 +259,7 @@ def goal_summary(goal) -> list[str]:
     words = []
     for name in (*GOAL_FIELDS, "sims", "run_id", "resume"):
         value = getattr(goal, name)
-        words.append(f"{name}={value if isinstance(value, (str, int)) else list(value)}")
+        words.append(f"{name}={value if isinstance(value, (str, int, float)) else list(value)}")
     return words
 
 

@@ -17,6 +17,7 @@ from musel_ros.records import EvaluationRecord, ExperienceRecord, LearningProgre
 from musel_ros.run.folder import RunFolder
 from musel_ros.task import TaskSpace
 from musel_ros.units import headline
+from musel_ros.world.config import WorldConfig
 
 
 class Encoded(NamedTuple):
@@ -40,7 +41,9 @@ class RunWriter:
 
     def __init__(self, folder: RunFolder, record: dict, codec: Codec, lp_log_every: int = 1, resumed: bool = False):
         self.folder, self.codec, self.started = folder, codec, time.monotonic()
-        self.task_space = TaskSpace.from_description(record["task_space"])
+        # A record without its task's space (written by hand, or before runs recorded it) is a push task's.
+        self.task_space = TaskSpace.from_description(record["task_space"]) if record.get("task_space") else \
+            WorldConfig().task_space()
         if resumed:
             folder.reindex()  # a killed segment gets its summary back before the next one starts
         self.log = McapWriter(folder.next_log_segment(), record, serialize=codec.serialize, qos=LATCHED)
