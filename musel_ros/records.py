@@ -72,9 +72,14 @@ class ExecutionRecord:
             raise ValueError(f"{len(self.failures)} failure reasons for {len(self.effects)} executions")
 
     @property
+    def reasons(self) -> tuple[str, ...]:
+        """k reasons, "" for each execution that did not fail (failures, or all "" when none failed)."""
+        return self.failures or ("",) * len(self.effects)
+
+    @property
     def failed(self) -> np.ndarray:
         """k booleans: the row's execution failed (its reason is not empty)."""
-        return np.array([bool(f) for f in self.failures]) if self.failures else np.zeros(len(self.effects), bool)
+        return np.array([bool(f) for f in self.reasons], dtype=bool)
 
     def extra(self, name: str) -> np.ndarray | None:
         """The column of one extra observation, or None when there is none of that name."""

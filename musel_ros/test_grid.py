@@ -103,13 +103,13 @@ def _measured(task, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     effect. ValueError naming the point when one keeps failing."""
     outcome = task.execute(rows)
     effects, settled = np.array(outcome.effects, dtype=float), np.array(outcome.settled, dtype=bool)
-    failed, last = outcome.failed, np.array(outcome.failures or ("",) * len(rows), dtype=object)
+    failed, last = outcome.failed, np.array(outcome.reasons, dtype=object)
     for _ in range(GRID_RETRIES):
         if not failed.any():
             break
         again = task.execute(rows[failed])
         effects[failed], settled[failed] = again.effects, again.settled
-        last[failed] = again.failures or ("",) * len(again.effects)
+        last[failed] = again.reasons
         failed[np.flatnonzero(failed)] = again.failed
     if failed.any():
         first = int(np.flatnonzero(failed)[0])

@@ -73,8 +73,9 @@ def resolve(space: TaskSpace, config: ModelConfig, spread=None) -> EffectScales:
     spread on the test grid (grid_spread), or None. ValueError when a set initial_noise_std is not above the
     noise floor of some effect's scale."""
     scale, source = [], []
+    spread = None if spread is None else np.asarray(spread, dtype=float)
     for i, effect in enumerate(space.effects):
-        measured = None if spread is None else float(np.asarray(spread, dtype=float)[i])
+        measured = None if spread is None else float(spread[i])
         if config.effect_scale > 0:
             scale.append(config.effect_scale), source.append(SETTING)
         elif effect.scale > 0:

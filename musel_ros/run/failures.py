@@ -83,8 +83,7 @@ def reasons(outcome: ExecutionRecord, unsettled: str) -> list[str]:
     under unsettled = fail."""
     capped = ~np.asarray(outcome.settled, dtype=bool) if unsettled == UNSETTLED_FAIL else \
         np.zeros(len(outcome.effects), dtype=bool)
-    task = outcome.failures or ("",) * len(outcome.effects)
-    return [reason or (UNSETTLED_REASON if cap else "") for reason, cap in zip(task, capped)]
+    return [reason or (UNSETTLED_REASON if cap else "") for reason, cap in zip(outcome.reasons, capped)]
 
 
 def execute_with_retries(execute, inputs: np.ndarray, retries: int, unsettled: str, clock) -> \

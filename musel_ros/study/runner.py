@@ -113,7 +113,8 @@ def prepare_grids(configs: Iterable[RunConfig], workers: int, progress: bool = T
     pushes, seen = 0, set()
     for config in configs:
         source = grid_source(config.task_ref())
-        path, _ = test_grids.planned(source, config.grid or None)
+        shape = source.grid_shape(config.grid or None)
+        path = test_grids.grid_path(source.name, source.config_hash(), shape)  # no need to build the grid's inputs
         if path in seen:
             continue
         seen.add(path)
