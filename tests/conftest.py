@@ -1,13 +1,21 @@
-"""Test isolation: ROS domains of our own on loopback, and a private cache directory for test grids.
+"""Test isolation: ROS domains of our own on loopback, and a private cache directory for test grids; and the order
+the workers take the test files in.
 
 The suite runs in pytest-xdist workers (gw0, gw1, ...; pyproject.toml), each a process with its own block of
 DOMAINS_PER_WORKER domain ids: the first for the nodes a test spins in this process, the others, in turn, for the
 graphs tests start in subprocesses (`graph_domain()`), so that no two workers' graphs ever meet. A session's blocks
 start at an offset drawn from its run id, so two sessions on one host most likely differ too.
+
+The workers take the files costliest first (longest processing time first, `--no-loadscope-reorder` in
+pyproject.toml): by the seconds each file took when tests/file_seconds.json was last recorded (`pytest
+--record-file-seconds`), a file not in it first of all. xdist's own order (files with the most tests first) left
+the few long single-test files (sigterm, push memory) to the end, one worker running them while the other idled.
 """
 import hashlib
 import itertools
+import json
 import os
+from collections import defaultdict
 import signal
 import sys
 from pathlib import Path
@@ -51,6 +59,37 @@ os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
 
 REPO = Path(__file__).resolve().parents[1]
 VENV_BIN = Path(sys.executable).parent
+FILE_SECONDS = Path(__file__).with_name("file_seconds.json")
+
+
+def pytest_addoption(parser):
+    parser.addoption("--record-file-seconds", action="store_true",
+                     help=f"write each test file's seconds (setup, call, teardown) to {FILE_SECONDS.name}")
+
+
+def test_file(nodeid: str) -> str:
+    return nodeid.split("::")[0]
+
+
+def pytest_collection_modifyitems(config, items):
+    """Costliest files first; within a file, its own order (the sort is stable and a file has one cost)."""
+    seconds = json.loads(FILE_SECONDS.read_text()) if FILE_SECONDS.exists() else {}
+    unknown = max(seconds.values(), default=0.0) + 1.0
+    items.sort(key=lambda item: -seconds.get(test_file(item.nodeid), unknown))
+
+
+_file_seconds: dict[str, float] = defaultdict(float)
+
+
+def pytest_runtest_logreport(report):
+    _file_seconds[test_file(report.nodeid)] += report.duration
+
+
+def pytest_sessionfinish(session):
+    """With --record-file-seconds, the controller (or a run without workers) writes what every file took."""
+    if session.config.getoption("record_file_seconds") and not hasattr(session.config, "workerinput"):
+        costs = {name: round(s, 1) for name, s in sorted(_file_seconds.items(), key=lambda kv: -kv[1])}
+        FILE_SECONDS.write_text(json.dumps(costs, indent=1) + "\n")
 
 
 @pytest.fixture(scope="session", autouse=True)
