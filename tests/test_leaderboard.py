@@ -49,3 +49,21 @@ def test_no_board_without_musel_or_a_rival():
     aucs = [{"task": "box", "strategy": "md", "n_seeds": 5, "auc_mean": 2.0, "auc_sem": 0.1},
             {"task": "box", "strategy": "random", "n_seeds": 5, "auc_mean": 3.0, "auc_sem": 0.1}]
     assert leaderboard_rows([], aucs, []) == []
+
+
+def test_runs_past_1000_iterations_also_show_the_rmse_at_1000_with_its_own_paired_difference():
+    aucs = [{"task": "box", "strategy": s, "n_seeds": 5, "auc_mean": m, "auc_sem": 0.1}
+            for s, m in (("random", 3.0), ("musel", 2.0))]
+    summary = [{"task": "box", "strategy": s, "iteration": i, "rmse_mean": r * 1000 / i, "rmse_sem": 0.001}
+               for s, r in (("random", 0.03), ("musel", 0.02)) for i in (500, 1000, 1500)]
+    paired = [_paired("musel", "random", "auc", -1.0, -1.4, -0.6, 0.01),
+              _paired("musel", "random", "rmse@1000", -0.01, -0.012, -0.008, 0.02),
+              _paired("musel", "random", "rmse@1500", -0.004, -0.006, -0.002, 0.04)]
+    musel, random = leaderboard_rows(summary, aucs, paired)
+    assert (random["milestone_iteration"], random["final_iteration"]) == (1000, 1500)
+    assert random["milestone_rmse_mean"] == 0.03 and random["milestone_diff"] == 0.01
+    assert random["final_rmse_mean"] == 0.02 and random["final_diff"] == 0.004
+    table = leaderboard_markdown([musel, random])
+    assert "at iterations 1000 and 1500 [mm]" in table and "| RMSE@1000 [mm] | Δ RMSE@1000 [mm] [95 % CI] |" in table
+    assert "| 2 | random | 5 | 3.00 ± 0.10 | +1.00 [+0.60, +1.40] | 0.010 | 0.020 | 0.010 | 30.00 ± 1.00 | " \
+           "+10.00 [+8.00, +12.00] | 0.020 | 0.020 | 20.00 ± 1.00 | +4.00 [+2.00, +6.00] | 0.040 | 0.040 |" in table
