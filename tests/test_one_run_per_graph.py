@@ -13,7 +13,7 @@ from conftest import REPO, VENV_BIN, graph_domain
 from musel_ros.log.reader import read_log
 from musel_ros.run.folder import RunFolder
 
-LEASE_S = 8.0  # longer than a musel-run takes to start (imports, services, task), so "at once" is inside it
+LEASE_S = 12.0  # longer than a musel-run takes to start on a loaded box (8 s was not), so "at once" is inside it
 RUN = ["--n-iter", "60", "--grid", "2", "3", "3", "--eval-every", "20", "--no-progress", "--call-timeout", "10"]
 TIMES = {"train_time", "select_time", "push_time"}
 
