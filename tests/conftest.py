@@ -23,7 +23,7 @@ from pathlib import Path
 import pytest
 
 DOMAINS_PER_WORKER = 8
-MAX_WORKERS = 4            # workers of one session with blocks of their own (-n 2 in pyproject.toml)
+MAX_WORKERS = 4            # workers of one session with blocks of their own (-n 3 in pyproject.toml)
 SESSION_OFFSETS = 3        # x MAX_WORKERS x DOMAINS_PER_WORKER + 1 <= 101, FastDDS's limit for one host
 
 
