@@ -15,9 +15,9 @@ import hashlib
 import itertools
 import json
 import os
-from collections import defaultdict
 import signal
 import sys
+from collections import defaultdict
 from pathlib import Path
 
 import pytest

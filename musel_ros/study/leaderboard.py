@@ -1,8 +1,8 @@
 """Where each strategy stands against MUSEL on each task: the leaderboard of a study (docs/FIELD.md).
 
 Per task, the strategies ranked by RMSE-AUC (lower is better), each with its AUC, its RMSE at MILESTONE iterations
-(where the runs went past it) and its final RMSE (mean ± SEM over seeds) and its difference from MUSEL paired by seed (strategy − musel: positive means worse than MUSEL) with the
-bootstrap 95 % CI, the paired t-test and Wilcoxon p-values of musel_ros.study.paired, and the t-test p-value
+(where the runs went past it) and its final RMSE (mean ± SEM over seeds), and its difference from MUSEL paired by
+seed (strategy − musel: positive means worse than MUSEL) with the bootstrap 95 % CI, the paired t-test and Wilcoxon p-values of musel_ros.study.paired, and the t-test p-value
 adjusted for the comparisons with MUSEL on that task and measure (Holm 1979, "A simple sequentially rejective
 multiple test procedure", Scand. J. Statist. 6: step-down, family-wise error rate). Written as leaderboard.csv
 and leaderboard.md by the study's aggregate step when a task has MUSEL and at least one other strategy.
@@ -54,14 +54,13 @@ def leaderboard_rows(summary: Sequence[dict], aucs: Sequence[dict], paired: Sequ
         board = sorted((a for a in aucs if a["task"] == task), key=lambda a: a["auc_mean"])
         if REFERENCE not in {a["strategy"] for a in board} or len(board) < 2:
             continue
-        final = min(max(r["iteration"] for r in summary if r["task"] == task and r["strategy"] == a["strategy"])
-                    for a in board)
-        evaluated = [{r["iteration"] for r in summary if r["task"] == task and r["strategy"] == a["strategy"]}
-                     for a in board]
-        milestone = MILESTONE if MILESTONE < final and all(MILESTONE in e for e in evaluated) else None
+        evaluations = {a["strategy"]: {r["iteration"]: r for r in summary
+                                       if r["task"] == task and r["strategy"] == a["strategy"]} for a in board}
+        final = min(max(at) for at in evaluations.values())
+        milestone = MILESTONE if MILESTONE < final and all(MILESTONE in at for at in evaluations.values()) else None
         task_rows = []
         for rank, entry in enumerate(board, start=1):
-            at = {r["iteration"]: r for r in summary if r["task"] == task and r["strategy"] == entry["strategy"]}
+            at = evaluations[entry["strategy"]]
             row = {"task": task, "rank": rank, "strategy": entry["strategy"], "n_seeds": entry["n_seeds"],
                    "auc_mean": entry["auc_mean"], "auc_sem": entry["auc_sem"], "milestone_iteration": milestone,
                    "milestone_rmse_mean": at[milestone]["rmse_mean"] if milestone else math.nan,
