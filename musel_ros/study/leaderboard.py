@@ -3,9 +3,10 @@
 Per task, the strategies ranked by RMSE-AUC (lower is better), each with its AUC, its RMSE at MILESTONE iterations
 (where the runs went past it) and its final RMSE (mean ± SEM over seeds), and its difference from MUSEL paired by
 seed (strategy − musel: positive means worse than MUSEL) with the bootstrap 95 % CI, the paired t-test and
-Wilcoxon p-values of musel_ros.study.paired, and the t-test p-value adjusted for the comparisons with MUSEL on that task and measure (Holm 1979, "A simple sequentially rejective
-multiple test procedure", Scand. J. Statist. 6: step-down, family-wise error rate). Written as leaderboard.csv
-and leaderboard.md by the study's aggregate step when a task has MUSEL and at least one other strategy.
+Wilcoxon p-values of musel_ros.study.paired, and the t-test p-value adjusted for the comparisons with MUSEL on that
+task and measure (Holm 1979, "A simple sequentially rejective multiple test procedure", Scand. J. Statist. 6:
+step-down, family-wise error rate). Written as leaderboard.csv and leaderboard.md by the study's aggregate step
+when a task has MUSEL and at least one other strategy.
 """
 from __future__ import annotations
 
