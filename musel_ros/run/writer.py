@@ -87,13 +87,13 @@ class RunWriter:
 
 
 def plot_rmse(evaluations: list[EvaluationRecord], title: str, path, space: TaskSpace) -> None:
-    """Test RMSE vs iteration: in the effects' unit (metres as mm), or units-free for mixed units (musel_ros.units)."""
-    import matplotlib
+    """Test RMSE vs iteration: in the effects' unit (metres as mm), or units-free for mixed units (musel_ros.units).
+    Drawn on a bare Figure (Agg by the file's suffix): no pyplot, whose import and global state every run would pay
+    for (matplotlib's "Embedding in a web application server")."""
+    from matplotlib.figure import Figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig = Figure(figsize=(6, 4))
+    ax = fig.subplots()
     values = [headline(space, e.rmse, e.nrmse) for e in evaluations]
     ax.plot([e.iteration for e in evaluations], [v for v, _ in values], "o-")
     ax.set_xlabel("iteration")
@@ -102,4 +102,3 @@ def plot_rmse(evaluations: list[EvaluationRecord], title: str, path, space: Task
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
-    plt.close(fig)
