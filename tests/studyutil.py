@@ -1,0 +1,51 @@
+"""The tiny real study that the study tests share (tests/test_study.py, tests/test_study_ray.py), and the CLI's
+own code path to run it: scripts/study.py main(argv) in this process."""
+import contextlib
+import csv
+import importlib.util
+import io
+
+import numpy as np
+
+from conftest import REPO
+
+TINY = ["--preset", "quick", "--tasks", "one_sphere", "--strategies", "random", "musel", "--seeds", "2",
+        "--n-iter", "6", "--eval-every", "3", "--grid", "2", "3", "3", "--lp-log-every", "1", "--workers", "2",
+        "--no-progress"]
+RUN_IDS = [f"one_sphere-{s}-s{seed}" for s in ("random", "musel") for seed in (0, 1)]
+
+
+def load_cli():
+    spec = importlib.util.spec_from_file_location("study_cli", REPO / "scripts" / "study.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+CLI = load_cli()
+
+
+def cli(*argv) -> tuple[int, str]:
+    """scripts/study.py main(argv) in this process: (exit status, stdout)."""
+    buffer = io.StringIO()
+    with contextlib.redirect_stdout(buffer):
+        status = CLI.main([str(a) for a in argv])
+    return status, buffer.getvalue()
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def metrics(run_dir):
+    rows = read_csv(run_dir / "metrics.csv")
+    return np.array([int(r["iteration"]) for r in rows]), np.array([float(r["rmse"]) for r in rows])
+
+
+def run_tiny_study(study_dir):
+    """4 runs (random, musel x seeds 0, 1), 6 iterations each, on a 2x3x3 test grid, 2 workers: (study_dir, the
+    CLI's output)."""
+    status, output = cli("run", *TINY, "--study-dir", study_dir)
+    assert status == 0, output
+    return study_dir, output
