@@ -3,8 +3,9 @@ import math
 
 import numpy as np
 import pytest
+from scipy import stats
 
-from musel_ros.run.evaluation import uncertainty_quality
+from musel_ros.run.evaluation import average_ranks, spearman, uncertainty_quality
 
 
 def test_a_calibrated_gaussian_model_gets_the_textbook_values():
@@ -33,3 +34,16 @@ def test_overconfident_model_is_flagged():
     assert quality["within_2_sigma"] == 0.0
     assert quality["nll"] == pytest.approx(8.8137, abs=1e-3)  # 5 std off: 25 / 2 + 0.5 ln(2 pi 1e-4) = 12.5 - 3.6863
     assert math.isnan(quality["sigma_error_spearman"])  # a constant sigma ranks nothing
+
+
+@pytest.mark.parametrize("n, levels", [(2, None), (7, 3), (500, None), (500, 40), (2000, 5)])
+def test_spearman_is_scipys_bitwise_with_and_without_ties(n, levels):
+    """The reference library: scipy.stats' average ranks and Spearman's rho, to the last bit (levels: values drawn
+    from that many distinct ones, so that ties abound)."""
+    rng = np.random.default_rng(n)
+    a, b = rng.standard_normal(n), rng.lognormal(size=n)
+    if levels:
+        a, b = rng.integers(levels, size=n).astype(float), np.round(b, 1)
+    for x in (a, b):
+        assert average_ranks(x).tobytes() == stats.rankdata(x).tobytes()
+    assert np.float64(spearman(a, b)).tobytes() == np.float64(stats.spearmanr(a, b).statistic).tobytes()

@@ -11,13 +11,28 @@ Uncertainty quality, from the predictive mean and std per output and the selecti
 from __future__ import annotations
 
 import numpy as np
-from scipy import stats
 
 from musel_ros.model.scales import grid_spread
 from musel_ros.records import EvaluationRecord
 from musel_ros.run.backend import Backend
 from musel_ros.units import normalised_rmse
 from musel_ros.test_grid import TestGrid
+
+
+def average_ranks(values: np.ndarray) -> np.ndarray:
+    """Ranks 1..n, ties given the mean of the ranks they span (scipy.stats.rankdata's 'average'): exact half-integers,
+    so any correct computation of them is bitwise this one."""
+    _, tie_group, tie_counts = np.unique(values, return_inverse=True, return_counts=True)
+    ends = np.cumsum(tie_counts)  # the rank of each group's last member
+    return (ends - 0.5 * (tie_counts - 1))[tie_group.ravel()].astype(float)
+
+
+def spearman(a: np.ndarray, b: np.ndarray) -> float:
+    """Spearman's rank correlation as scipy.stats.spearmanr computes it, bitwise (tests/test_evaluation.py): the
+    correlation coefficient of the average ranks, taken below the diagonal as scipy takes it (np.corrcoef's matrix
+    is not symmetric to the last bit). Not scipy.stats itself: its import costs every run process about 0.7 s of
+    CPU, for this one number."""
+    return float(np.corrcoef(average_ranks(a), average_ranks(b))[1, 0])
 
 
 def uncertainty_quality(mean: np.ndarray, std: np.ndarray, sigma: np.ndarray, truth: np.ndarray) -> dict[str, float]:
@@ -27,9 +42,9 @@ def uncertainty_quality(mean: np.ndarray, std: np.ndarray, sigma: np.ndarray, tr
     nll = 0.5 * np.log(2 * np.pi * std ** 2) + error ** 2 / (2 * std ** 2)
     norm = np.linalg.norm(error, axis=1)
     ranked = len(error) > 1 and np.ptp(sigma) > 0 and np.ptp(norm) > 0  # a constant ranks nothing
-    spearman = stats.spearmanr(sigma, norm).statistic if ranked else np.nan
+    rank_correlation = spearman(sigma, norm) if ranked else np.nan
     return {"nll": float(np.mean(nll)), "within_1_sigma": float(np.mean(np.abs(error) <= std)),
-            "within_2_sigma": float(np.mean(np.abs(error) <= 2 * std)), "sigma_error_spearman": float(spearman)}
+            "within_2_sigma": float(np.mean(np.abs(error) <= 2 * std)), "sigma_error_spearman": float(rank_correlation)}
 
 
 def evaluate(backend: Backend, grid: TestGrid, iteration: int, n_train: int) -> EvaluationRecord:
