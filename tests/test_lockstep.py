@@ -13,7 +13,7 @@ from conftest import VENV_BIN
 from musel_ros.run.folder import RunFolder
 from musel_ros.run.lockstep import Rendezvous
 
-N_ITER = 40
+N_ITER = 60
 COMMON = {"n_iter": N_ITER, "eval_every": 20, "grid": [2, 3, 3]}
 MEMBERS = [("musel-s0", {"strategy": "musel", "seed": 0}),
            ("md-s1", {"strategy": "md", "seed": 1}),
@@ -62,22 +62,19 @@ def test_a_group_gives_bitwise_the_runs_each_gives_alone(alone, tmp_path):
     assert result.returncode == 0, result.stderr
     for name, _ in MEMBERS:
         experiences, evaluations = recorded(tmp_path / name)
-        assert len(experiences) == N_ITER + 1 and len(evaluations) == 2
+        assert len(experiences) == N_ITER + 1 and len(evaluations) == 3
         assert (experiences, evaluations) == recorded(alone / name), name
         config = RunFolder(tmp_path / name).config()
         assert config["lockstep_group"] == {"size": 3, "runs": [n for n, _ in MEMBERS]}
         assert RunFolder(tmp_path / name).summary()["completed"]
 
 
-def test_a_stopped_group_leaves_runs_that_resume_alone_to_the_uninterrupted_runs(tmp_path):
-    """Ctrl-C after the first evaluation of a 60-iteration group: each run's log up to the stop is bitwise that of
-    the run done alone, and each resumes alone to bitwise the run done alone (its pushes after the resume come from a
-    fresh world, which keeps no memory of earlier pushes: docs/SIMULATION.md, "Determinism")."""
-    common, members = {"n_iter": 60, "eval_every": 20, "grid": [2, 3, 3]}, MEMBERS[:2]
-    for name, run in members:
-        assert musel_run(*solo_args({**common, **run}), "--runs-dir", str(tmp_path / "alone"),
-                         "--run-id", name).returncode == 0
-    spec = write_spec(tmp_path / "spec.yaml", members, common)
+def test_a_stopped_group_leaves_runs_that_resume_alone_to_the_uninterrupted_runs(alone, tmp_path):
+    """Ctrl-C after the first evaluation of a group of two: each run's log up to the stop is bitwise that of the run
+    done alone, and each resumes alone to bitwise the run done alone (its pushes after the resume come from a fresh
+    world, which keeps no memory of earlier pushes: docs/SIMULATION.md, "Determinism")."""
+    members = MEMBERS[:2]
+    spec = write_spec(tmp_path / "spec.yaml", members)
     proc = subprocess.Popen([str(VENV_BIN / "musel-run"), "--group", str(spec), "--runs-dir", str(tmp_path / "group")],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     metrics = [tmp_path / "group" / name / "metrics.csv" for name, _ in members]
@@ -91,12 +88,12 @@ def test_a_stopped_group_leaves_runs_that_resume_alone_to_the_uninterrupted_runs
         assert not RunFolder(stopped).summary()["completed"]
         assert len(RunFolder(stopped).config()["lockstep_group"]["runs"]) == 2
         before, _ = recorded(stopped)
-        alone, _ = recorded(tmp_path / "alone" / name)
-        assert 20 < len(before) < len(alone) and before == alone[:len(before)], name
+        uninterrupted, _ = recorded(alone / name)
+        assert 20 < len(before) < len(uninterrupted) and before == uninterrupted[:len(before)], name
         result = musel_run("--resume", str(stopped), "--no-progress")
         assert result.returncode == 0, result.stderr
         resumed, evaluations = recorded(stopped)
-        assert resumed == alone and len(evaluations) == 3
+        assert resumed == uninterrupted and len(evaluations) == 3
         assert RunFolder(stopped).summary()["completed"]
 
 
