@@ -4,9 +4,12 @@
 Runs `musel-run --in-process` (one sphere, musel, seed 0, 40 iterations, a 3 x 4 x 4 test grid) in a fresh process,
 so that the environment it is given (and the numerics settings the entry point applies) take effect, and prints
 the fingerprint as JSON. tests/test_fingerprint.py compares it with tests/fingerprint.json: the same commit must
-give the same bits on any x86-64 Linux machine (docs/REPRODUCIBILITY.md).
+give the same bits on any x86-64 Linux machine (docs/REPRODUCIBILITY.md). With --pushes (and --write) it also hashes
+the effects of ORDERED_PUSHES random one-sphere pushes made in order in one world, which tests/test_push_memory.py
+compares with the same pushes made in another order.
 
-  scripts/fingerprint.py [--write] [--wrapper CMD]    --write: store the result as tests/fingerprint.json
+  scripts/fingerprint.py [--pushes] [--write] [--wrapper CMD]    --write: store the result (and the pushes' hash)
+                                                                  as tests/fingerprint.json
 """
 from __future__ import annotations
 
@@ -26,6 +29,9 @@ REPO = Path(__file__).resolve().parents[1]
 EXPECTED = REPO / "tests" / "fingerprint.json"
 RUN_ARGS = ("--task", "one_sphere", "--strategy", "musel", "--seed", "0", "--n-iter", "40", "--eval-every", "10",
             "--grid", "3", "4", "4", "--grid-workers", "1")
+# Random one_sphere pushes for the push world's memory test (2 of the 2000 depended on the order before SIM_VERSION 2:
+# docs/SIMULATION.md, "Determinism").
+ORDERED_PUSHES, ORDERED_PUSHES_SEED = 2000, 1
 # The values of every experience that the seed determines (no timings), in a fixed order.
 EXPERIENCE_FIELDS = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effect_dy", "sigma", "min_distance",
                      "learning_progress", "utility")
@@ -70,13 +76,32 @@ def fingerprint(env: dict | None = None, wrapper: tuple[str, ...] = ()) -> dict[
             "n_experiences": str(len(table))}
 
 
+def ordered_inputs() -> np.ndarray:
+    from musel_ros.world.config import WorldConfig
+
+    return WorldConfig().task_space().sample(ORDERED_PUSHES, np.random.default_rng(ORDERED_PUSHES_SEED))
+
+
+def pushed(inputs: np.ndarray) -> np.ndarray:
+    """The effects of pushing inputs in order, in a new one-sphere world."""
+    from musel_ros.world.config import WorldConfig
+    from musel_ros.world.push import PushWorld
+
+    with PushWorld(WorldConfig()) as world:
+        return world.execute(inputs).effects
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--write", action="store_true", help=f"store the fingerprint in {EXPECTED}")
+    parser.add_argument("--pushes", action="store_true",
+                        help=f"also hash {ORDERED_PUSHES} pushes made in order in one world (about a minute)")
     parser.add_argument("--wrapper", default="", help="a command to run the run under, e.g. 'qemu-x86_64 -cpu "
                         "Haswell' (an emulated CPU of another vendor; docs/REPRODUCIBILITY.md)")
     args = parser.parse_args(argv)
     result = {"platform": platform_tag(), **fingerprint(wrapper=tuple(args.wrapper.split()))}
+    if args.pushes or args.write:
+        result["ordered_pushes"] = digest(pushed(ordered_inputs()))
     print(json.dumps(result, indent=2))
     if args.write:
         EXPECTED.write_text(json.dumps(result, indent=2) + "\n")

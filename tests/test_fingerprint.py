@@ -31,7 +31,8 @@ pytestmark = pytest.mark.skipif(platform_tag() != COMMITTED["platform"],
 
 
 def expected() -> dict:
-    return {k: v for k, v in COMMITTED.items() if k != "platform"}
+    """The run's hashes (tests/test_push_memory.py checks the ordered pushes')."""
+    return {k: v for k, v in COMMITTED.items() if k not in ("platform", "ordered_pushes")}
 
 
 @pytest.fixture(scope="module")

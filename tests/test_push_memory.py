@@ -5,17 +5,20 @@ from broadphase pairs that it drops lazily, a history-dependent number of steps 
 could iterate with the arm's island or alone depending on earlier pushes. One constraint solve per step
 (scene.ONE_SOLVE_PER_STEP) removed that (docs/SIMULATION.md, Determinism). Each test failed before it.
 """
-import multiprocessing
-from concurrent.futures import ProcessPoolExecutor
+import json
+import sys
 
 import numpy as np
 import pytest
 
+from conftest import REPO
 from musel_ros.world.config import WorldConfig
 from musel_ros.world.push import PushWorld
 
-N_ORDERED = 2000          # random one_sphere pushes, executed in two orders (2 of them differed before the fix)
-INPUT_SEED, ORDER_SEED = 1, 2
+sys.path.insert(0, str(REPO / "scripts"))
+from fingerprint import EXPECTED, ORDERED_PUSHES, digest, ordered_inputs, platform_tag, pushed  # noqa: E402
+
+ORDER_SEED = 2
 CHAOTIC = (-0.0535, 0.7075, -0.0723)  # one_sphere input where a last-bit difference grows to tenths of a mm
 N_EARLIER = 30            # pushes before the chaotic one (before the fix it differed after 27 of them)
 EARLIER_SEED = 0
@@ -25,26 +28,36 @@ OTHER_TASKS_CHAOTIC = {"two_sphere": (0.0181, 0.5216, -0.1100), "box": (0.4386, 
 N_EARLIER_OTHER_TASKS = 10
 
 
-def executed(config: WorldConfig, inputs: np.ndarray) -> np.ndarray:
-    """The effects of pushing inputs in order, in a new world (module level: runs in a spawned process)."""
-    with PushWorld(config) as world:
-        return world.execute(inputs).effects
-
-
 def differing_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.flatnonzero([x.tobytes() != y.tobytes() for x, y in zip(a, b)])
 
 
+def committed_in_order_digest() -> str | None:
+    """The hash of the in-order pushes' effects in tests/fingerprint.json (scripts/fingerprint.py --write), if it
+    was made on this platform."""
+    committed = json.loads(EXPECTED.read_text())
+    return committed.get("ordered_pushes") if committed["platform"] == platform_tag() else None
+
+
 def test_2000_random_pushes_in_two_orders_give_bitwise_the_same_effects():
-    config = WorldConfig()
-    inputs = config.task_space().sample(N_ORDERED, np.random.default_rng(INPUT_SEED))
-    order = np.random.default_rng(ORDER_SEED).permutation(N_ORDERED)
-    # The two orders run side by side, one world each, in processes of their own.
-    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
-        in_order, permuted = pool.map(executed, [config, config], [inputs, inputs[order]])
+    """The pushes in a random order, in a world of their own, against the same pushes in their own order: as
+    committed (hashed when the fingerprint was written), or made here and now on a platform without one (and on a
+    mismatch, to say which pushes differ)."""
+    inputs = ordered_inputs()
+    order = np.random.default_rng(ORDER_SEED).permutation(ORDERED_PUSHES)
+    permuted = pushed(inputs[order])
+    restored = np.empty_like(permuted)
+    restored[order] = permuted
+    committed = committed_in_order_digest()
+    if committed is not None and digest(restored) == committed:
+        return
+    in_order = pushed(inputs)
     differ = differing_rows(in_order[order], permuted)
-    assert in_order[order].tobytes() == permuted.tobytes(), \
-        f"{len(differ)} of {N_ORDERED} effects depend on the order, e.g. at {inputs[order][differ[:3]].tolist()}"
+    assert len(differ) == 0, \
+        f"{len(differ)} of {ORDERED_PUSHES} effects depend on the order, e.g. at {inputs[order][differ[:3]].tolist()}"
+    assert committed is None or digest(in_order) == committed, \
+        "the pushes agree in both orders but not with the committed ones: physics changed (bump SIM_VERSION and " \
+        "run scripts/fingerprint.py --write)"
 
 
 def effects_fresh_and_after_each_earlier_push(config: WorldConfig, row, earlier: np.ndarray):
