@@ -17,6 +17,7 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
+from rclpy.task import Future
 
 from musel_msgs.msg import LearningProgressSnapshot
 from musel_msgs.srv import Features, Predict, Select, TrainingErrors
@@ -29,6 +30,7 @@ from musel_ros.selection import LearningProgressConfig, Selector, learning_progr
 from musel_ros.strategies import check_request
 
 SNAPSHOT_QUEUE = 10
+DISCOVERY_POLL_S = 0.05  # how often a select waiting for a learner service to be discovered looks again
 MAX_CANDIDATES = 100_000
 
 
@@ -53,7 +55,8 @@ class SelectorNode(Node):
             return self.declare_parameter(name, value, ParameterDescriptor(description=description,
                                                                            read_only=True)).value
 
-        self.learner_timeout = parameter("learner_timeout", 5.0, "seconds to wait for each learner call")
+        self.learner_timeout = parameter("learner_timeout", 5.0, "seconds to wait for each learner call: for its "
+                                          "service to be discovered, then for its answer")
         task_service = parameter("task_service", names.DESCRIBE_TASK_SERVICE,
                                  "DescribeTask service of the sim node")
         predict_service = parameter("predict_service", names.PREDICT_SERVICE, "Predict service of the learner")
@@ -86,8 +89,7 @@ class SelectorNode(Node):
 
     async def _call(self, client, request):
         """Await a learner service with a timeout; raise LearnerUnavailable with the reason."""
-        if not client.service_is_ready():
-            raise LearnerUnavailable(f"{client.srv_name} is not available (is learner_node running?)")
+        await self._until_ready(client)
         future = client.call_async(request)
         timer = self.create_timer(self.learner_timeout, future.cancel, callback_group=self.clients_group)
         try:
@@ -100,6 +102,26 @@ class SelectorNode(Node):
         if not response.success:
             raise LearnerRefused(f"{client.srv_name}: {response.message}")
         return response
+
+    async def _until_ready(self, client):
+        """Wait up to learner_timeout for the learner's service to be discovered: on a graph just started, this
+        node can see the learner's services later than the orchestrator does (each participant discovers on its
+        own), and a refusal then cost the run its reconnects within 0.15 s."""
+        deadline = time.monotonic() + self.learner_timeout
+        while not client.service_is_ready():
+            if time.monotonic() >= deadline:
+                raise LearnerUnavailable(f"{client.srv_name} is not available (is learner_node running?)")
+            await self._sleep(DISCOVERY_POLL_S)
+
+    async def _sleep(self, seconds: float):
+        """Yield to the executor for `seconds` (a one-shot timer's future: no thread blocked)."""
+        woken = Future()
+        timer = self.create_timer(seconds, lambda: woken.done() or woken.set_result(None),
+                                  callback_group=self.clients_group)
+        try:
+            await woken
+        finally:
+            self.destroy_timer(timer)
 
     async def on_select(self, request, response):
         # Refuse a bad request before asking the learner anything (begin checks it again, cheaply).

@@ -2,6 +2,8 @@
 
 The selector awaits the learner inside its service callback, so the graph spins in a MultiThreadedExecutor (with
 a single-threaded one each await costs ~100 ms: the task resumes only on a later executor cycle)."""
+import time
+
 import numpy as np
 import pytest
 from rclpy.executors import MultiThreadedExecutor
@@ -105,6 +107,35 @@ def test_learner_that_is_down_gives_an_answer_in_bounded_time(ros_context):
         g.spin_until(lambda: selector.selector is not None)
         response = select(g)
         assert not response.success and "not available" in response.message
+    finally:
+        g.close()
+
+
+def test_a_learner_that_appears_after_the_select_is_waited_for(ros_context):
+    """A graph just started: this node can discover the learner's services after the orchestrator has (a graph run
+    lost its reconnects so, refused 4 times in 0.15 s). The select waits for them (up to learner_timeout) and
+    reaches the learner, which answers that it has no data yet."""
+    from learner_node.node import LearnerNode
+    from selector_node.node import SelectorNode
+    from sim_node.node import SimNode
+
+    selector = SelectorNode(overrides={"learner_timeout": 10.0}, context=ros_context)
+    g = Graph(ros_context, SimNode(context=ros_context), selector, executor=MultiThreadedExecutor(context=ros_context))
+    learner = None
+    try:
+        g.spin_until(lambda: selector.selector is not None)
+        client = g.client_node.create_client(Select, SELECT)
+        assert client.wait_for_service(timeout_sec=10)
+        answer = client.call_async(Select.Request(strategy="musel", m_cand=M_CAND, k=1, seed=1, run_id="test"))
+        started = time.monotonic()
+        while time.monotonic() - started < 0.5:  # the select is waiting: no learner yet
+            g.executor.spin_once(timeout_sec=0.05)
+        assert not answer.done()
+        learner = LearnerNode(context=ros_context)
+        g.executor.add_node(learner)
+        g.nodes.append(learner)
+        g.spin_until(answer.done, timeout=10.0)
+        assert not answer.result().success and "no training data" in answer.result().message
     finally:
         g.close()
 
