@@ -7,7 +7,8 @@ The nodes' tries run side by side, each node's in turn, alternating two kinds. A
 own: the learner and the selector then wait for a task description, the sim idles. Busy, in a domain where the
 nodes it needs run (the learner: a sim; the selector: a sim and a learner), with a client that keeps calling it
 (the sim: push; the learner: predict 500 rows; the selector: select from 500 candidates), so that the SIGTERM lands
-mid-request. The SIGTERM comes a random 0.3 .. 4 s after the node's start (alone: during its imports and set-up,
+mid-request. One client serves all of a node's busy tries (told of each new instance on its stdin, it gives a new
+learner its data again): 30 client starts fewer. The SIGTERM comes a random 0.3 .. 4 s after the node's start (alone: during its imports and set-up,
 the wait for its task, or idle) or after the client is first served (busy).
 
 The experiment node (`--nodes experiment`, not in the default set) is busy with a run in progress: a client's goal,
@@ -37,8 +38,8 @@ FIRST_DOMAIN = 98                     # default domains: 98 + 2 i (alone) and 99
 EXECUTABLES = {"sim": "sim_node", "learner": "learner_node", "selector": "selector_node",
                "experiment": "experiment_node"}
 DEFAULT_NODES = ("sim", "learner", "selector")
-CLIENT = r"""
-import sys, time
+SERVICE_CLIENT = r"""
+import select, sys
 import numpy as np
 import rclpy
 from musel_msgs.srv import AddExperiences, Predict, Push, Select, Train
@@ -46,46 +47,67 @@ from musel_ros.world.config import WorldConfig
 node_name = sys.argv[1]
 rclpy.init()
 node = rclpy.create_node("sigterm_client")
-if node_name == "experiment":  # a run in progress: a goal far too long to end, served once its feedback comes
-    from rclpy.action import ActionClient
-    from musel_msgs.action import RunExperiment
-    action = ActionClient(node, RunExperiment, "/musel/run_experiment")
-    action.wait_for_server()
-    fed = []
-    while not fed:  # refused while the graph is still coming up (no learner yet)
-        sent = action.send_goal_async(RunExperiment.Goal(n_iter=100000, grid=[2, 3, 3], eval_every=1000,
-                                                         run_id=sys.argv[2]), feedback_callback=fed.append)
-        rclpy.spin_until_future_complete(node, sent)
-        while sent.result().accepted and not fed:
-            rclpy.spin_once(node, timeout_sec=0.1)
-        if not fed:
-            time.sleep(1.0)
-    print("ready", flush=True)
-    rclpy.spin(node)
+clients = {}
 def call(srv, name, request, timeout=5.0):
-    client = node.create_client(srv, name)
+    if name not in clients:
+        clients[name] = node.create_client(srv, name)
+    client = clients[name]
     if not client.wait_for_service(timeout_sec=30):
         return None
     future = client.call_async(request)
     rclpy.spin_until_future_complete(node, future, timeout_sec=timeout)
+    if not future.done():  # the node ended mid-call
+        client.remove_pending_request(future)
+        return None
     return future.result()
 raw = WorldConfig().task_space().sample(8, np.random.default_rng(0))
 effects = np.column_stack([0.1 * np.cos(raw[:, 0]), 0.05 * raw[:, 2]])
-if node_name != "sim":  # the learner and the selector serve once the learner has data
-    call(AddExperiences, "/musel/learner/add_experiences", AddExperiences.Request(
+def give_data():  # the learner serves the learner's and the selector's requests once it has data
+    added = call(AddExperiences, "/musel/learner/add_experiences", AddExperiences.Request(
         rows=len(raw), inputs=raw.ravel().tolist(), effects=effects.ravel().tolist()))
-    call(Train, "/musel/learner/train", Train.Request(rounds=1))
-else:
-    call(Push, "/musel/sim/push", Push.Request(alpha=0.1, pos_x=0.6, pos_y=0.0))
-print("ready", flush=True)
-while True:
+    return added is not None and call(Train, "/musel/learner/train", Train.Request(rounds=1)) is not None
+def request_once():
     if node_name == "sim":
-        call(Push, "/musel/sim/push", Push.Request(alpha=0.1, pos_x=0.6, pos_y=0.0))
-    elif node_name == "learner":
-        call(Predict, "/musel/learner/predict", Predict.Request(rows=500, inputs=np.tile(raw[0], 500).tolist()))
-    else:
-        call(Select, "/musel/selector/select", Select.Request(strategy="musel", m_cand=500, k=1, seed=1,
-                                                               run_id="sigterm"))
+        return call(Push, "/musel/sim/push", Push.Request(alpha=0.1, pos_x=0.6, pos_y=0.0)) is not None
+    if node_name == "learner":
+        return call(Predict, "/musel/learner/predict",
+                    Predict.Request(rows=500, inputs=np.tile(raw[0], 500).tolist())) is not None
+    return call(Select, "/musel/selector/select", Select.Request(strategy="musel", m_cand=500, k=1, seed=1,
+                                                                  run_id="sigterm")) is not None
+# Each line on stdin: a new instance of the node has started. "ready" once a request made after it is answered.
+new_instance, has_data = False, node_name == "sim"
+while True:
+    if select.select([sys.stdin], [], [], 0)[0]:
+        if not sys.stdin.readline():
+            break
+        new_instance = True
+        has_data = has_data and node_name != "learner"  # a new learner has none
+    if not has_data:
+        has_data = give_data()
+    elif request_once() and new_instance:
+        print("ready", flush=True)
+        new_instance = False
+"""
+RUN_CLIENT = r"""
+import sys, time
+import rclpy
+from rclpy.action import ActionClient
+from musel_msgs.action import RunExperiment
+rclpy.init()
+node = rclpy.create_node("sigterm_client")
+action = ActionClient(node, RunExperiment, "/musel/run_experiment")  # a goal far too long to end
+action.wait_for_server()
+fed = []
+while not fed:  # refused while the graph is still coming up (no learner yet)
+    sent = action.send_goal_async(RunExperiment.Goal(n_iter=100000, grid=[2, 3, 3], eval_every=1000,
+                                                     run_id=sys.argv[1]), feedback_callback=fed.append)
+    rclpy.spin_until_future_complete(node, sent)
+    while sent.result().accepted and not fed:
+        rclpy.spin_once(node, timeout_sec=0.1)
+    if not fed:
+        time.sleep(1.0)
+print("ready", flush=True)
+rclpy.spin(node)
 """
 
 
@@ -111,17 +133,21 @@ def stop(processes) -> None:
         process.wait()
 
 
-def one_try(node: str, busy: bool, env: dict, bin_dir: Path, rng: random.Random, latest: float) -> dict:
-    """Start the node (busy: and a client calling it, once the client is served), SIGTERM it after a random delay,
-    and watch it end."""
+def one_try(node: str, busy: bool, env: dict, bin_dir: Path, rng: random.Random, latest: float,
+            client: subprocess.Popen | None) -> dict:
+    """Start the node (busy: once the client, given or started here, is served by it), SIGTERM it after a random
+    delay, and watch it end."""
     run_id = f"sigterm-{os.getpid()}-{rng.randrange(1 << 30)}"
     target = start(bin_dir / EXECUTABLES[node], env, RUNS_DIR_ARGS if node == "experiment" else ())
-    client = None
+    own_client = None
     started = time.monotonic()
     if busy:
-        client = subprocess.Popen([sys.executable, "-c", CLIENT, node, run_id], env=env, stdout=subprocess.PIPE,
-                                  stderr=subprocess.DEVNULL, text=True)
-        client.stdout.readline()  # "ready": the graph serves; the client now calls the node in a loop
+        if client is None:  # the experiment node: a client of this try's own, with this try's goal
+            client = own_client = client_process(RUN_CLIENT, env, run_id)
+        else:
+            client.stdin.write("new instance\n")
+            client.stdin.flush()
+        client.stdout.readline()  # "ready": the node serves; the client now calls it in a loop
         started = time.monotonic()
     delay = rng.uniform(SIGTERM_AFTER_S[0], latest)
     time.sleep(max(0.0, started + delay - time.monotonic()))
@@ -138,8 +164,8 @@ def one_try(node: str, busy: bool, env: dict, bin_dir: Path, rng: random.Random,
             target.wait(timeout=3)
         except subprocess.TimeoutExpired:
             stop([target])
-    if client:
-        stop([client])
+    if own_client:
+        stop([own_client])
     kind = "busy" if busy else "alone"
     print(f"{node} {kind}: SIGTERM after {delay:.2f} s, " +
           ("outlived it" if ended_after is None else f"ended {ended_after:.2f} s later"), flush=True)
@@ -147,17 +173,24 @@ def one_try(node: str, busy: bool, env: dict, bin_dir: Path, rng: random.Random,
             "ended_after_s": ended_after, "survived": ended_after is None, "returncode": target.returncode}
 
 
+def client_process(script: str, env: dict, *args: str) -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-c", script, *args], env=env, stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+
+
 def tries_of(node: str, tries: int, index: int, domains: list[int], bin_dir: Path, seed: int,
              latest: float) -> list[dict]:
     """A node's tries in turn, alternating alone (a domain of its own) and busy (a domain where the nodes its
-    client needs run for all of its busy tries)."""
+    client needs, and a service node's client, run for all of its busy tries)."""
     rng = random.Random(seed * 100 + index)
     alone, busy = node_env(domains[2 * index]), node_env(domains[2 * index + 1])
     others = [start(bin_dir / EXECUTABLES[n], busy) for n in NEEDS[node]]
+    client = None if node == "experiment" else client_process(SERVICE_CLIENT, busy, node)
     try:
-        return [one_try(node, i % 2 == 1, busy if i % 2 else alone, bin_dir, rng, latest) for i in range(tries)]
+        return [one_try(node, i % 2 == 1, busy if i % 2 else alone, bin_dir, rng, latest, client)
+                for i in range(tries)]
     finally:
-        stop(others)
+        stop(others if client is None else [*others, client])
 
 
 def main() -> int:

@@ -1,13 +1,10 @@
 """Helpers for tests that talk to real nodes over DDS in one process."""
 from __future__ import annotations
 
-import os
-import signal
 import time
 
 from rclpy.executors import SingleThreadedExecutor
 
-from musel_ros.log.reader import read_log
 from musel_ros.ros.node_support import wait_for_future
 
 SERVICE_TIMEOUT = 10.0
@@ -46,14 +43,3 @@ class Graph:
         while not predicate():
             assert time.monotonic() < deadline, "condition not reached in time"
             self.executor.spin_once(timeout_sec=0.05)
-
-
-def kill_when(log, count, pid_file, done: list):
-    """SIGKILL the node in pid_file once the run's log holds `count` experiences."""
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline:
-        if log.exists() and len(read_log(log).on("/musel/experience")) >= count:
-            os.kill(int(pid_file.read_text()), signal.SIGKILL)
-            done.append(count)
-            return
-        time.sleep(0.05)

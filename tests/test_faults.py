@@ -6,7 +6,7 @@ import threading
 import numpy as np
 
 from conftest import REPO, VENV_BIN, graph_domain
-from rosutil import kill_when
+from logutil import kill_when
 from musel_ros.run.folder import RunFolder
 
 N_ITER = 120

@@ -9,7 +9,7 @@ import time
 import numpy as np
 
 from conftest import REPO, VENV_BIN, graph_domain
-from musel_ros.log.reader import read_log
+from logutil import wait_for_experiences
 from musel_ros.run.folder import RunFolder
 
 N_ITER = 40
@@ -19,17 +19,13 @@ RUN = ["--n-iter", str(N_ITER), "--grid", "2", "3", "3", "--eval-every", "20", "
 
 def stop_learner(log, pid_file, resume_after: float | None, done: list):
     """SIGSTOP the learner once the log holds 10 experiences; SIGCONT it after resume_after seconds (None: never)."""
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline:
-        if log.exists() and len(read_log(log).on("/musel/experience")) >= 10:
-            pid = int(pid_file.read_text())
-            os.kill(pid, signal.SIGSTOP)
-            done.append(pid)
-            if resume_after is not None:
-                time.sleep(resume_after)
-                os.kill(pid, signal.SIGCONT)
-            return
-        time.sleep(0.05)
+    if wait_for_experiences(log, 10):
+        pid = int(pid_file.read_text())
+        os.kill(pid, signal.SIGSTOP)
+        done.append(pid)
+        if resume_after is not None:
+            time.sleep(resume_after)
+            os.kill(pid, signal.SIGCONT)
 
 
 def run_with_a_stopped_learner(tmp_path, resume_after, reconnect_timeout):

@@ -12,6 +12,7 @@ import yaml
 from rclpy.executors import MultiThreadedExecutor
 
 from conftest import REPO, VENV_BIN, graph_domain
+from logutil import wait_for_experiences
 from musel_ros.world import test_grid as test_grids
 from musel_ros.run.config import RunConfig
 from musel_ros.run.in_process import InProcessBackend
@@ -180,14 +181,9 @@ def test_start_nodes_script_runs_a_short_experiment_across_processes(tmp_path):
 
 def test_ctrl_c_leaves_a_readable_log_with_every_experience(tmp_path):
     process = subprocess.Popen([str(VENV_BIN / "musel-run"), "--in-process", "--n-iter", "100000", "--grid", "2",
-                                "3", "3", "--runs-dir", str(tmp_path), "--no-progress"],
+                                "3", "3", "--runs-dir", str(tmp_path), "--run-id", "stopped", "--no-progress"],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline:
-        logs = list(tmp_path.glob("*/experiences.mcap"))
-        if logs and len(read_log(logs[0]).on("/musel/experience")) >= 20:
-            break
-        time.sleep(0.2)
+    wait_for_experiences(tmp_path / "stopped" / "experiences.mcap", 20)
     process.send_signal(signal.SIGINT)
     out, err = process.communicate(timeout=60)
     assert process.returncode == 130, err

@@ -10,7 +10,7 @@ import time
 import pytest
 
 from conftest import REPO, VENV_BIN, graph_domain
-from musel_ros.log.reader import read_log
+from logutil import wait_for_experiences
 from musel_ros.run.folder import RunFolder
 
 LEASE_S = 12.0  # longer than a musel-run takes to start on a loaded box (8 s was not), so "at once" is inside it
@@ -43,14 +43,8 @@ def musel_run(env, *args, wait=True):
     return subprocess.run(command, env=env, capture_output=True, text=True, timeout=300)
 
 
-def wait_for_experiences(run_dir, count: int):
-    log = run_dir / "experiences.mcap"
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline:
-        if log.exists() and len(read_log(log).on("/musel/experience")) >= count:
-            return
-        time.sleep(0.05)
-    raise AssertionError(f"{run_dir} never reached {count} experiences")
+def wait_for_run(run_dir, count: int):
+    assert wait_for_experiences(run_dir / "experiences.mcap", count), f"{run_dir} never reached {count} experiences"
 
 
 def experiences(run_dir):
@@ -65,7 +59,7 @@ def refusal(result) -> str:
 
 def test_a_second_run_is_refused_in_one_line_and_the_first_is_as_if_alone(graph, tmp_path):
     first = musel_run(graph, *RUN, "--seed", "0", "--runs-dir", str(tmp_path), "--run-id", "first", wait=False)
-    wait_for_experiences(tmp_path / "first", 5)
+    wait_for_run(tmp_path / "first", 5)
     first.send_signal(signal.SIGSTOP)  # hold it mid-run while the second starts (a few seconds of start-up)
     try:
         second = musel_run(graph, *RUN, "--seed", "1", "--runs-dir", str(tmp_path), "--run-id", "second")
@@ -84,7 +78,7 @@ def test_a_second_run_is_refused_in_one_line_and_the_first_is_as_if_alone(graph,
 
 def test_a_killed_holder_blocks_until_its_lease_lapses_and_its_resume_takes_it_back(graph, tmp_path):
     killed = musel_run(graph, *RUN, "--seed", "2", "--runs-dir", str(tmp_path), "--run-id", "killed", wait=False)
-    wait_for_experiences(tmp_path / "killed", 10)
+    wait_for_run(tmp_path / "killed", 10)
     killed.send_signal(signal.SIGKILL)
     killed.wait()
     started = time.monotonic()
@@ -96,7 +90,7 @@ def test_a_killed_holder_blocks_until_its_lease_lapses_and_its_resume_takes_it_b
     assert RunFolder(tmp_path / "killed").summary()["completed"]
 
     again = musel_run(graph, *RUN, "--seed", "4", "--runs-dir", str(tmp_path), "--run-id", "again", wait=False)
-    wait_for_experiences(tmp_path / "again", 10)
+    wait_for_run(tmp_path / "again", 10)
     again.send_signal(signal.SIGKILL)
     again.wait()
     killed_at = time.monotonic()

@@ -3,7 +3,6 @@ and on the graph."""
 import os
 import signal
 import subprocess
-import time
 from collections import Counter
 
 import numpy as np
@@ -11,6 +10,7 @@ import pytest
 import yaml
 
 from conftest import REPO, VENV_BIN, graph_domain
+from logutil import wait_for_experiences
 from musel_ros.log.reader import read_log
 from musel_ros.run.folder import RunFolder
 
@@ -42,11 +42,7 @@ def sigkill_mid_run(command: list[str], run_dir, env=None):
     recoverable chunks."""
     process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
     log = run_dir / "experiences.mcap"
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline:
-        if log.exists() and len(read_log(log).on("/musel/experience")) >= LOGGED_BEFORE_KILL:
-            break
-        time.sleep(0.05)
+    wait_for_experiences(log, LOGGED_BEFORE_KILL)
     process.send_signal(signal.SIGKILL)
     process.wait()
     contents = read_log(log)

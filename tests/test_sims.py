@@ -8,7 +8,7 @@ import pytest
 from rclpy.executors import MultiThreadedExecutor
 
 from conftest import REPO, VENV_BIN, graph_domain
-from rosutil import kill_when
+from logutil import kill_when
 from musel_ros import names
 from musel_ros.ros.params_file import renamed_sections
 from musel_ros.run.config import RunConfig
