@@ -1,4 +1,5 @@
 """The study layer (musel_ros/study/, scripts/study.py): a tiny real study through the CLI's own code path."""
+import dataclasses
 import math
 import shutil
 import subprocess
@@ -11,7 +12,9 @@ import yaml
 
 from conftest import REPO
 from musel_ros.names import LEARNING_PROGRESS_TOPIC
+from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import RunFolder
+from musel_ros.settings import from_dict
 from musel_ros.strategies import PAPER_STRATEGIES
 from musel_ros.study import StudyError, aggregate, analysis, estimate, figures, presets, runner
 from musel_ros.world.config import WorldConfig
@@ -192,6 +195,23 @@ def test_a_completed_run_with_other_settings_is_refused(tiny_study):
     status, _ = cli("run", *TINY[:TINY.index("--n-iter")], "--n-iter", "7", *TINY[TINY.index("--n-iter") + 2:],
                     "--study-dir", study_dir, "--dry-run")
     assert status == 2
+
+
+def test_a_record_made_before_the_failure_settings_existed_counts_as_made_with_their_defaults(tiny_study, tmp_path):
+    """field-one-sphere's records were made before settings, execution_retries, max_failure_share and unsettled
+    existed, when a run did what their defaults do: such a record is reused by a study that asks for the defaults
+    and refused by one that asks for another value."""
+    study_dir, _ = tiny_study
+    old = tmp_path / RUN_IDS[0]
+    shutil.copytree(study_dir / "runs" / RUN_IDS[0], old, ignore=shutil.ignore_patterns("*.mcap"))
+    config = yaml.safe_load((old / "config.yaml").read_text())
+    planned = from_dict(RunConfig, config["run"])
+    for name in ("settings", "execution_retries", "max_failure_share", "unsettled"):
+        del config["run"][name]
+    (old / "config.yaml").write_text(yaml.safe_dump(config))
+    runner.check_finished(old, planned)
+    with pytest.raises(StudyError, match=r"execution_retries=0 \(study: 1\)"):
+        runner.check_finished(old, dataclasses.replace(planned, execution_retries=1))
 
 
 def test_lp_profiles_from_the_lp_snapshots(tiny_study, monkeypatch):

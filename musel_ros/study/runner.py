@@ -61,10 +61,18 @@ def _recorded_run(run_dir: Path) -> dict:
         raise StudyError(f"{run_dir}: unreadable config.yaml ({type(exc).__name__})") from None
 
 
+# Run fields added after runs had been recorded, whose defaults do what the code before them did: runs recorded
+# without them ran with the defaults (settings: none; no execution could fail before execution_retries,
+# max_failure_share and unsettled existed, and a push that hit its settle cap was learned as it is).
+ADDED_WITH_FORMER_BEHAVIOUR = ("settings", "execution_retries", "max_failure_share", "unsettled")
+
+
 def check_finished(run_dir: Path, config: RunConfig) -> None:
     """StudyError when a finished run was made with other settings than this study asks for."""
     recorded = _recorded_run(run_dir)
-    recorded.setdefault("settings", [])  # runs recorded before settings existed ran with none
+    defaults = to_dict(RunConfig())
+    for name in ADDED_WITH_FORMER_BEHAVIOUR:
+        recorded.setdefault(name, defaults[name])
     recorded.pop("grid_workers", None)
     expected = run_record(config)
     diff = [f"{k}={recorded.get(k)!r} (study: {v!r})" for k, v in expected.items() if recorded.get(k) != v]
