@@ -18,7 +18,7 @@ from pathlib import Path
 
 import yaml
 
-from musel_ros import numerics
+from musel_ros import numerics, provenance
 from musel_ros.names import NAMESPACE, ORCHESTRATOR_NODE
 from musel_ros.run.config import RunConfig
 from musel_ros.run.execute import EXIT_FAILED, EXIT_INTERRUPTED, RunOptions, execute, say
@@ -128,8 +128,8 @@ def run_record(config: RunConfig, task_ref, grid, mode: str, command: list | Non
     """The configuration record of a run (config.yaml) before the backend adds its own part; command: what started
     it (default: this process's command line)."""
     return {"run": to_dict(config), "mode": mode, **task_ref.record(), "test_grid": str(grid.path),
-            "test_points": len(grid.inputs), "numerics": numerics.record(), "command": command or sys.argv,
-            "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+            "test_points": len(grid.inputs), "numerics": numerics.record(), "code": provenance.code_record(),
+            "command": command or sys.argv, "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
 
 
 def main(argv=None) -> int:

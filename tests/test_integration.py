@@ -176,6 +176,8 @@ def test_start_nodes_script_runs_a_short_experiment_across_processes(tmp_path):
     assert contents.complete and len(contents.on("/musel/experience")) == 5
     config = yaml.safe_load((run_dir / "config.yaml").read_text())
     assert config["mode"] == "graph" and config["nodes"]["/musel/learner"]["m_train"] == 2000
+    head = subprocess.run(["git", "-C", str(REPO), "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
+    assert config["code"]["commit"] == head and config["code"]["version"] == "0.1.0"  # the code that made it
     assert (run_dir / "rmse.png").stat().st_size > 0 and "stopped" in result.stderr
 
 
