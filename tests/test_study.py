@@ -119,6 +119,29 @@ def test_figures_and_their_csvs(tiny_study):
         assert 0 < float(row["uniform_expected"]) < 6
 
 
+def test_a_study_with_a_peer_draws_the_boundary_counts_of_the_field(tiny_study, tmp_path):
+    """With a peer's logged runs (here the tiny study's random runs, told they are iGS's), boundary_counts_field
+    counts every strategy's selected positions in the band, and boundary_field_paired.csv compares each with MUSEL."""
+    study_dir, _ = tiny_study
+    shutil.copytree(study_dir / "runs", tmp_path / "runs")
+    for config_file in (tmp_path / "runs").glob("one_sphere-random-s*/config.yaml"):
+        config = yaml.safe_load(config_file.read_text())
+        config["run"]["strategy"] = "igs"
+        config_file.write_text(yaml.safe_dump(config))
+    status, _ = cli("figures", "--study-dir", tmp_path)
+    assert status == 0 and (tmp_path / "figures" / "boundary_counts_field.png").stat().st_size > 1000
+    field = read_csv(tmp_path / "figures" / "boundary_counts_field.csv")
+    assert sorted(r["strategy"] for r in field) == ["igs", "musel"]
+    space = WorldConfig().task_space()
+    for row in field:
+        counts = [int(np.sum(analysis.boundary_distance(space, analysis.selected_positions(r)[1])
+                             <= analysis.BOUNDARY_BAND_M))
+                  for r in aggregate.discover_runs(tmp_path)[0] if r.strategy == row["strategy"]]
+        assert float(row["count_mean"]) == pytest.approx(np.mean(counts))
+    paired = read_csv(tmp_path / "figures" / "boundary_field_paired.csv")
+    assert [(r["a"], r["b"], r["n_seeds"]) for r in paired] == [("igs", "musel", "2")]
+
+
 def test_boundary_distance_of_known_points():
     space = WorldConfig().task_space()
     x0, x1, y0, y1 = space.region.bounds

@@ -15,7 +15,7 @@ from musel_ros.strategies import PEER_STRATEGIES, STRATEGIES
 from musel_ros.study import StudyError
 from musel_ros.study.aggregate import (EFFECTS_COLUMNS, RunInfo, completed_runs, effect_rows, require_study,
                                        summarize, write_csv)
-from musel_ros.study.analysis import (BOUNDARY_BAND_M, BOUNDARY_COLUMNS, BOUNDARY_PAIRED_COLUMNS,
+from musel_ros.study.analysis import (BOUNDARY_BAND_M, BOUNDARY_COLUMNS, BOUNDARY_PAIRED_COLUMNS, BOUNDARY_PAIRS,
                                       BOUNDARY_STRATEGIES, HISTOGRAM_BINS, LP_BINS_PER_AXIS, LP_PROFILE_COLUMNS,
                                       LP_PROFILE_REGIONS, boundary_counts, boundary_counts_per_seed, boundary_paired,
                                       lp_profiles, lp_region_bounds, sampling_histogram)
@@ -29,6 +29,7 @@ TWO_SPHERE_COMPARISON = ("random", "md", "musel")                    # Fig. 5
 HISTOGRAM_STRATEGIES = ("random", "musel")                           # Fig. 4
 LP_PROFILE_STRATEGY = "lp"
 FIELD = ("random", "md", "musel", *PEER_STRATEGIES)                 # docs/FIELD.md (issue 21)
+FIELD_BOUNDARY_PAIRS = tuple((s, "musel") for s in FIELD if s != "musel")  # each against MUSEL, as the leaderboard
 VARIANT_STYLES = ("-", "--", ":", "-.")   # a strategy's variants: same colour, another line and marker
 VARIANT_MARKERS = ("o", "s", "^", "v", "D")
 COLORS = {"musel": "black", "random": "tab:gray", "sigma": "tab:red", "lp": "tab:green", "md": "tab:blue",
@@ -141,12 +142,15 @@ def _histogram_figure(study_dir: Path, runs: Sequence[RunInfo], out) -> Path | N
     return path
 
 
-def _boundary_figure(study_dir: Path, runs: Sequence[RunInfo], out, band: float = BOUNDARY_BAND_M) -> Path | None:
-    stem = "boundary_counts"
-    per_seed = boundary_counts_per_seed(runs, band=band)
+def _boundary_figure(study_dir: Path, runs: Sequence[RunInfo], out, band: float = BOUNDARY_BAND_M,
+                     strategies: Sequence[str] = BOUNDARY_STRATEGIES, stem: str = "boundary_counts",
+                     pairs: Sequence[tuple[str, str]] = BOUNDARY_PAIRS,
+                     paired_name: str = "boundary_paired.csv") -> Path | None:
+    """Table 1: samples in the boundary band per checkpoint (random, md, musel), or the same for the field."""
+    per_seed = boundary_counts_per_seed(runs, strategies=strategies, band=band)
     rows = boundary_counts(runs, band=band, per_seed=per_seed)
     if not rows:
-        out(f"figures: {stem} skipped: no runs of {', '.join(BOUNDARY_STRATEGIES)}")
+        out(f"figures: {stem} skipped: no runs of {', '.join(strategies)}")
         return None
     plt = _pyplot()
     tasks = [t for t in TASKS if any(r["task"] == t for r in rows)]
@@ -154,13 +158,13 @@ def _boundary_figure(study_dir: Path, runs: Sequence[RunInfo], out, band: float 
     for ax, task in zip(axes[0], tasks):
         mine = [r for r in rows if r["task"] == task]
         checkpoints = sorted({r["iteration"] for r in mine})
-        strategies = [s for s in BOUNDARY_STRATEGIES if any(r["strategy"] == s for r in mine)]
-        width = 0.8 / len(strategies)
+        drawn = [s for s in strategies if any(r["strategy"] == s for r in mine)]
+        width = 0.8 / len(drawn)
         x = np.arange(len(checkpoints))
-        for j, s in enumerate(strategies):
+        for j, s in enumerate(drawn):
             by = {r["iteration"]: r for r in mine if r["strategy"] == s}
             missing = {"count_mean": math.nan, "count_sem": math.nan}
-            ax.bar(x + (j - (len(strategies) - 1) / 2) * width,
+            ax.bar(x + (j - (len(drawn) - 1) / 2) * width,
                    [by.get(c, missing)["count_mean"] for c in checkpoints], width,
                    yerr=np.nan_to_num([by.get(c, missing)["count_sem"] for c in checkpoints]), capsize=2,
                    color=COLORS.get(s), label=f"{s} (n={max(r['n_seeds'] for r in by.values())})")
@@ -177,7 +181,7 @@ def _boundary_figure(study_dir: Path, runs: Sequence[RunInfo], out, band: float 
     fig.savefig(path, dpi=130)
     plt.close(fig)
     write_csv(path.with_suffix(".csv"), rows, BOUNDARY_COLUMNS)
-    write_csv(path.with_name("boundary_paired.csv"), boundary_paired(per_seed), BOUNDARY_PAIRED_COLUMNS)
+    write_csv(path.with_name(paired_name), boundary_paired(per_seed, pairs), BOUNDARY_PAIRED_COLUMNS)
     return path
 
 
@@ -326,6 +330,9 @@ def make_figures(study_dir: Path, out: Callable[[str], None] = print, band: floa
             _effects_figure(study_dir, runs, task, out))),
         _histogram_figure(study_dir, pushed, out),
         _boundary_figure(study_dir, pushed, out, band),
+        *([_boundary_figure(study_dir, pushed, out, band, FIELD, "boundary_counts_field", FIELD_BOUNDARY_PAIRS,
+                            "boundary_field_paired.csv")]
+          if any(parse_label(r.strategy)[0] in PEER_STRATEGIES for r in pushed) else []),
         *_lp_figures(study_dir, pushed, out),
         _calibration_figure(study_dir, summary, out),
     ]
