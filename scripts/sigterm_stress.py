@@ -6,8 +6,8 @@ systemd and launch send one, then wait).
 The nodes' tries run side by side, each node's in turn, alternating two kinds. Alone, in a ROS domain of its own:
 the learner and the selector then wait for a task description, the sim idles. Busy, in a domain where the nodes it
 needs run (the learner: a sim; the selector: a sim and a learner), with a client that keeps calling it (the sim:
-push; the learner: predict 500 rows; the selector: select from 500 candidates), so that the SIGTERM lands mid-
-request. One client serves all of a node's busy tries (told of each new instance on its stdin, it gives a new
+push; the learner: predict 500 rows; the selector: select from 500 candidates), so that the SIGTERM lands
+mid-request. One client serves all of a node's busy tries (told of each new instance on its stdin, it gives a new
 learner its data again): 30 client starts fewer. The SIGTERM comes a random 0.3 .. 4 s after the node's start
 (alone: during its imports and set-up, the wait for its task, or idle) or after the client is first served (busy).
 
