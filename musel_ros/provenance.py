@@ -1,6 +1,8 @@
 """Which code made a run, for its config.yaml: the package's version and, where the package runs from a git
 checkout, the checkout's commit and whether tracked files differ from it (a run of uncommitted changes cannot be
 made again from its commit alone). An installed package (a wheel, a colcon install) has a version and no commit.
+It is the code of the process that writes the record (musel-run); on the graph the nodes' own code is not in it, and
+a new file not yet added to git does not count as a difference.
 """
 from __future__ import annotations
 
@@ -10,12 +12,13 @@ from pathlib import Path
 
 DISTRIBUTION = "musel_ros"
 PACKAGE_ROOT = Path(__file__).resolve().parent.parent  # the checkout's root when the package runs from one
-GIT_TIMEOUT_S = 10.0
+GIT_TIMEOUT_S = 5.0
 
 
 def _git(root: Path, *args: str) -> str | None:
     try:
-        done = subprocess.run(["git", "-C", str(root), *args], capture_output=True, text=True, timeout=GIT_TIMEOUT_S)
+        done = subprocess.run(["git", "--no-optional-locks", "-C", str(root), *args], capture_output=True, text=True,
+                              timeout=GIT_TIMEOUT_S)  # no index.lock: a user's git commit beside a run must not fail
     except (OSError, subprocess.TimeoutExpired):  # no git, or a git that hangs on a network file system
         return None
     return done.stdout.strip() if done.returncode == 0 else None

@@ -5,6 +5,7 @@ import os
 import signal
 import subprocess
 import time
+from importlib import metadata
 
 import numpy as np
 import pytest
@@ -177,7 +178,7 @@ def test_start_nodes_script_runs_a_short_experiment_across_processes(tmp_path):
     config = yaml.safe_load((run_dir / "config.yaml").read_text())
     assert config["mode"] == "graph" and config["nodes"]["/musel/learner"]["m_train"] == 2000
     head = subprocess.run(["git", "-C", str(REPO), "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
-    assert config["code"]["commit"] == head and config["code"]["version"] == "0.1.0"  # the code that made it
+    assert config["code"]["commit"] == head and config["code"]["version"] == metadata.version("musel_ros")
     assert (run_dir / "rmse.png").stat().st_size > 0 and "stopped" in result.stderr
 
 
@@ -185,7 +186,7 @@ def test_ctrl_c_leaves_a_readable_log_with_every_experience(tmp_path):
     process = subprocess.Popen([str(VENV_BIN / "musel-run"), "--in-process", "--n-iter", "100000", "--grid", "2",
                                 "3", "3", "--runs-dir", str(tmp_path), "--run-id", "stopped", "--no-progress"],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    wait_for_experiences(tmp_path / "stopped" / "experiences.mcap", 20)
+    assert wait_for_experiences(tmp_path / "stopped" / "experiences.mcap", 20), "the run logged no 20 experiences"
     process.send_signal(signal.SIGINT)
     out, err = process.communicate(timeout=60)
     assert process.returncode == 130, err

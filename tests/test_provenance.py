@@ -6,7 +6,7 @@ from musel_ros.provenance import code_record
 
 
 def git(root, *args) -> str:
-    return subprocess.run(["git", "-C", str(root), "-c", "user.name=t", "-c", "user.email=t@t", *args], check=True,
+    return subprocess.run(["git", "-C", str(root), "-c", "user.name=t", "-c", "user.email=t@t", "-c", "commit.gpgsign=false", *args], check=True,
                           capture_output=True, text=True).stdout.strip()
 
 

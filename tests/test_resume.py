@@ -42,7 +42,7 @@ def sigkill_mid_run(command: list[str], run_dir, env=None):
     recoverable chunks."""
     process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
     log = run_dir / "experiences.mcap"
-    wait_for_experiences(log, LOGGED_BEFORE_KILL)
+    assert wait_for_experiences(log, LOGGED_BEFORE_KILL), f"{log} never held {LOGGED_BEFORE_KILL} experiences"
     process.send_signal(signal.SIGKILL)
     process.wait()
     contents = read_log(log)

@@ -230,7 +230,7 @@ def test_a_record_made_before_the_failure_settings_existed_counts_as_made_with_t
     config = yaml.safe_load((old / "config.yaml").read_text())
     planned = from_dict(RunConfig, config["run"])
     for name in ("settings", "execution_retries", "max_failure_share", "unsettled"):
-        del config["run"][name]
+        del config["run"][name]  # as a record made before they existed
     (old / "config.yaml").write_text(yaml.safe_dump(config))
     runner.check_finished(old, planned)
     with pytest.raises(StudyError, match=r"execution_retries=0 \(study: 1\)"):

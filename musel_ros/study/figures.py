@@ -332,7 +332,7 @@ def make_figures(study_dir: Path, out: Callable[[str], None] = print, band: floa
         _boundary_figure(study_dir, pushed, out, band),
         *([_boundary_figure(study_dir, pushed, out, band, FIELD, "boundary_counts_field", FIELD_BOUNDARY_PAIRS,
                             "boundary_field_paired.csv")]
-          if any(parse_label(r.strategy)[0] in PEER_STRATEGIES for r in pushed) else []),
+          if any(r.strategy in PEER_STRATEGIES for r in pushed) else []),  # the peers as published, no variant
         *_lp_figures(study_dir, pushed, out),
         _calibration_figure(study_dir, summary, out),
     ]

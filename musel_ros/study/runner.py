@@ -33,6 +33,7 @@ import numpy as np
 import yaml
 
 from musel_ros.run.config import RunConfig
+from musel_ros.run.failures import UNSETTLED_LEARN
 from musel_ros.run.folder import COMPLETED, RunFolder
 from musel_ros.settings import to_dict
 from musel_ros.study import StudyError
@@ -61,18 +62,18 @@ def _recorded_run(run_dir: Path) -> dict:
         raise StudyError(f"{run_dir}: unreadable config.yaml ({type(exc).__name__})") from None
 
 
-# Run fields added after runs had been recorded, whose defaults do what the code before them did: runs recorded
-# without them ran with the defaults (settings: none; no execution could fail before execution_retries,
-# max_failure_share and unsettled existed, and a push that hit its settle cap was learned as it is).
-ADDED_WITH_FORMER_BEHAVIOUR = ("settings", "execution_retries", "max_failure_share", "unsettled")
+# Run fields added after runs had been recorded, with the value that does what the code before them did: a run
+# recorded without one ran as with this value (settings: none; no execution could fail before execution_retries,
+# max_failure_share and unsettled existed, and a push that hit its settle cap was learned as it is). The values are
+# history, not today's defaults: a later change of a default must not make old records count as made with it.
+FORMER_BEHAVIOUR = {"settings": [], "execution_retries": 0, "max_failure_share": 0.5, "unsettled": UNSETTLED_LEARN}
 
 
 def check_finished(run_dir: Path, config: RunConfig) -> None:
     """StudyError when a finished run was made with other settings than this study asks for."""
     recorded = _recorded_run(run_dir)
-    defaults = to_dict(RunConfig())
-    for name in ADDED_WITH_FORMER_BEHAVIOUR:
-        recorded.setdefault(name, defaults[name])
+    for name, value in FORMER_BEHAVIOUR.items():
+        recorded.setdefault(name, value)
     recorded.pop("grid_workers", None)
     expected = run_record(config)
     diff = [f"{k}={recorded.get(k)!r} (study: {v!r})" for k, v in expected.items() if recorded.get(k) != v]
