@@ -1,0 +1,14 @@
+experiences: 3001
+failed_executions: 0
+completed: true
+final_rmse: 0.024130457295087084
+final_nrmse: 0.21520963989413933
+final_rmse_per_effect:
+  dx:
+    rmse: 0.019210093456333614
+    unit: m
+  dy:
+    rmse: 0.02820514577056765
+    unit: m
+final: RMSE 24.13 mm
+evaluations: 30
