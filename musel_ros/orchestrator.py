@@ -128,7 +128,7 @@ def run_record(config: RunConfig, task_ref, grid, mode: str, command: list | Non
     """The configuration record of a run (config.yaml) before the backend adds its own part; command: what started
     it (default: this process's command line)."""
     return {"run": to_dict(config), "mode": mode, **task_ref.record(), "test_grid": str(grid.path),
-            "test_points": len(grid.inputs), "numerics": numerics.record(), "code": provenance.code_record(),
+            "test_points": len(grid.inputs), "numerics": numerics.record(), "code": provenance.this_process(),
             "command": command or sys.argv, "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
 
 

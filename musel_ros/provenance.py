@@ -6,6 +6,7 @@ a new file not yet added to git does not count as a difference.
 """
 from __future__ import annotations
 
+import functools
 import subprocess
 from importlib import metadata
 from pathlib import Path
@@ -38,3 +39,9 @@ def code_record(root: Path = PACKAGE_ROOT) -> dict:
         record["commit"] = _git(root, "rev-parse", "HEAD")
         record["modified"] = None if status is None else bool(status)
     return record
+
+
+@functools.cache
+def this_process() -> dict:
+    """code_record() of the package this process runs, asked once: a lockstep group records it for each of its runs."""
+    return code_record()
