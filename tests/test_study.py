@@ -138,6 +138,8 @@ def test_a_study_with_a_peer_draws_the_boundary_counts_of_the_field(tiny_study, 
                              <= analysis.BOUNDARY_BAND_M))
                   for r in aggregate.discover_runs(tmp_path)[0] if r.strategy == row["strategy"]]
         assert float(row["count_mean"]) == pytest.approx(np.mean(counts))
+    table_1 = read_csv(tmp_path / "figures" / "boundary_counts.csv")  # the same musel runs, through Table 1's figure
+    assert [r for r in field if r["strategy"] == "musel"] == [r for r in table_1 if r["strategy"] == "musel"]
     paired = read_csv(tmp_path / "figures" / "boundary_field_paired.csv")
     assert [(r["a"], r["b"], r["n_seeds"]) for r in paired] == [("igs", "musel", "2")]
 
