@@ -1,12 +1,12 @@
 """The box task (beyond the paper): a cube pushed with a contact offset, 4 inputs and 3 effects, physical and
 deterministic, run through the unchanged graph and in-process with the same experiences."""
-import os
 import subprocess
 
 import numpy as np
 import pytest
 
 from conftest import REPO, VENV_BIN, graph_domain
+from runutil import musel_run_here
 from musel_ros.run.folder import RunFolder
 from musel_ros.world.config import WorldConfig
 from musel_ros.world.push import PushWorld
@@ -69,8 +69,7 @@ def test_the_box_task_runs_on_the_graph_and_in_process_with_the_same_experiences
                             "-p task:=box", "--", str(VENV_BIN / "musel-run"), *RUN, "--runs-dir", str(tmp_path),
                             "--run-id", "graph"], capture_output=True, text=True, timeout=300)
     assert graph.returncode == 0, graph.stderr
-    alone = subprocess.run([str(VENV_BIN / "musel-run"), "--in-process", *RUN, "--runs-dir", str(tmp_path),
-                            "--run-id", "alone"], capture_output=True, text=True, timeout=300)
+    alone = musel_run_here("--in-process", *RUN, "--runs-dir", tmp_path, "--run-id", "alone")
     assert alone.returncode == 0, alone.stderr
     logged = dataset(tmp_path / "graph")
     assert logged.shape == (1 + 8 * 2, len(COLUMNS))

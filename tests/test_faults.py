@@ -7,6 +7,7 @@ import numpy as np
 
 from conftest import REPO, VENV_BIN, graph_domain
 from logutil import kill_when
+from runutil import musel_run_here
 from musel_ros.run.folder import RunFolder
 
 N_ITER = 120
@@ -41,8 +42,7 @@ def test_killed_learner_and_sim_are_restarted_and_the_run_loses_nothing(tmp_path
     assert err.count("reconnected, state rebuilt from the log") == 2, err
     assert "learner_node exited; restarted" in err and "sim_node exited; restarted" in err
 
-    reference = subprocess.run([str(VENV_BIN / "musel-run"), "--in-process", *RUN, "--runs-dir", str(runs),
-                                "--run-id", "reference"], capture_output=True, text=True, timeout=300)
+    reference = musel_run_here("--in-process", *RUN, "--runs-dir", runs, "--run-id", "reference")
     assert reference.returncode == 0, reference.stderr
     faulty = dataset(runs / "faulty")
     assert faulty.shape == (N_ITER + 1, len(COLUMNS)), "no experience lost or duplicated"

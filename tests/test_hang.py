@@ -10,6 +10,7 @@ import numpy as np
 
 from conftest import REPO, VENV_BIN, graph_domain
 from logutil import wait_for_experiences
+from runutil import musel_run_here
 from musel_ros.run.folder import RunFolder
 
 N_ITER = 40
@@ -56,8 +57,7 @@ def test_a_learner_that_stops_answering_and_continues_costs_nothing(tmp_path):
     status, out, err, runs = run_with_a_stopped_learner(tmp_path, resume_after=5.0, reconnect_timeout=60)
     assert status == 0, err
     assert "did not answer within 3 s" in err and "reconnected, state rebuilt from the log" in err
-    reference = subprocess.run([str(VENV_BIN / "musel-run"), "--in-process", *RUN, "--runs-dir", str(runs),
-                                "--run-id", "reference"], capture_output=True, text=True, timeout=300)
+    reference = musel_run_here("--in-process", *RUN, "--runs-dir", runs, "--run-id", "reference")
     assert reference.returncode == 0, reference.stderr
     columns = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effect_dy")
     stopped, expected = (np.array([[r[c] for c in columns] for r in RunFolder(runs / name).experiences()])

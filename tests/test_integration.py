@@ -14,6 +14,7 @@ from rclpy.executors import MultiThreadedExecutor
 
 from conftest import REPO, VENV_BIN, graph_domain
 from logutil import wait_for_experiences
+from runutil import musel_run_here
 from musel_ros.world import test_grid as test_grids
 from musel_ros.run.config import RunConfig
 from musel_ros.run.in_process import InProcessBackend
@@ -226,7 +227,7 @@ def test_a_run_setting_reaches_the_in_process_selector_and_is_recorded(tmp_path)
     """--settings md_space=metres changes what is selected (so it is not ignored) and config.yaml records it."""
     common = ["--in-process", "--n-iter", "12", "--grid", "2", "3", "3", "--eval-every", "12", "--no-progress"]
     for name, extra in (("default", []), ("metres", ["--settings", "md_space=metres"])):
-        assert run_cli(*common, "--runs-dir", str(tmp_path), "--run-id", name, *extra).returncode == 0
+        assert musel_run_here(*common, "--runs-dir", tmp_path, "--run-id", name, *extra).returncode == 0
     record = yaml.safe_load((tmp_path / "metres" / "config.yaml").read_text())
     assert record["run"]["settings"] == ["md_space=metres"] and record["learning_progress"]["md_space"] == "metres"
     default, metres = (np.array([[r["alpha"], r["pos_x"], r["pos_y"]] for r in RunFolder(tmp_path / n).experiences()])

@@ -10,6 +10,7 @@ import pytest
 import yaml
 
 from conftest import VENV_BIN
+from runutil import musel_run_here
 from musel_ros.run.folder import RunFolder
 from musel_ros.run.lockstep import Rendezvous
 
@@ -52,7 +53,7 @@ def recorded(run_dir):
 def alone(tmp_path_factory):
     runs = tmp_path_factory.mktemp("alone")
     for name, run in MEMBERS:
-        result = musel_run(*solo_args({**COMMON, **run}), "--runs-dir", str(runs), "--run-id", name)
+        result = musel_run_here(*solo_args({**COMMON, **run}), "--runs-dir", runs, "--run-id", name)
         assert result.returncode == 0, result.stderr
     return runs
 

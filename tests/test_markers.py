@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 from rosbags.highlevel import AnyReader
 
-from conftest import REPO, VENV_BIN
+from conftest import REPO
+from runutil import musel_run_here
 from musel_ros import names
 from musel_ros.records import ExecutionRecord, IterationRecord
 from musel_ros.ros.markers import header_at, iteration_markers
@@ -21,14 +22,11 @@ SECOND_SPHERE = ("second_dx", "second_dy")
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
-    import subprocess
-
     runs = tmp_path_factory.mktemp("runs")
-    result = subprocess.run(
-        [str(VENV_BIN / "musel-run"), "--in-process", "--task", "two_sphere", "--n-iter", str(N_ITER), "--k", str(K),
-         "--m-cand", str(M_CAND), "--marker-candidates", str(SHOWN), "--eval-every", "6", "--grid", "2", "3", "3",
-         "--lp-log-every", "4", "--runs-dir", str(runs), "--run-id", "viz", "--no-progress"],
-        capture_output=True, text=True, timeout=300)
+    result = musel_run_here(
+        "--in-process", "--task", "two_sphere", "--n-iter", N_ITER, "--k", K, "--m-cand", M_CAND,
+        "--marker-candidates", SHOWN, "--eval-every", "6", "--grid", "2", "3", "3", "--lp-log-every", "4",
+        "--runs-dir", runs, "--run-id", "viz", "--no-progress")
     assert result.returncode == 0, result.stderr
     messages = {}
     with AnyReader([runs / "viz" / "experiences.mcap"]) as reader:

@@ -11,6 +11,7 @@ import pytest
 
 from conftest import REPO, VENV_BIN, graph_domain
 from logutil import wait_for_experiences
+from runutil import musel_run_here
 from musel_ros.run.folder import RunFolder
 
 LEASE_S = 12.0  # longer than a musel-run takes to start on a loaded box (8 s was not), so "at once" is inside it
@@ -69,7 +70,7 @@ def test_a_second_run_is_refused_in_one_line_and_the_first_is_as_if_alone(graph,
     assert line.startswith("musel-run: error:") and "in use by musel-run first (pid" in line and " since " in line
     assert not (tmp_path / "second").exists()  # it touched nothing
     assert first.wait(timeout=300) == 0, first.stderr.read()
-    alone = musel_run(graph, "--in-process", *RUN, "--seed", "0", "--runs-dir", str(tmp_path), "--run-id", "alone")
+    alone = musel_run_here("--in-process", *RUN, "--seed", "0", "--runs-dir", tmp_path, "--run-id", "alone")
     assert alone.returncode == 0, alone.stderr
     assert experiences(tmp_path / "first") == experiences(tmp_path / "alone")
     # The first run gave the graph back when it ended: a new run starts at once.

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from conftest import REPO, VENV_BIN, graph_domain
+from runutil import musel_run_here
 from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import RunFolder
 from musel_ros.task import EffectDimension, InputDimension, TaskSpace
@@ -41,8 +42,7 @@ def test_the_example_is_a_task_with_its_own_shape_and_checked_inputs():
 @pytest.fixture(scope="module")
 def in_process(tmp_path_factory):
     runs = tmp_path_factory.mktemp("runs")
-    result = subprocess.run([str(VENV_BIN / "musel-run"), "--in-process", *RUN, "--runs-dir", str(runs), "--run-id",
-                             "arm"], capture_output=True, text=True, timeout=300)
+    result = musel_run_here("--in-process", *RUN, "--runs-dir", runs, "--run-id", "arm")
     assert result.returncode == 0, result.stderr
     return runs / "arm"
 

@@ -11,6 +11,7 @@ import yaml
 
 from conftest import REPO, VENV_BIN, graph_domain
 from logutil import wait_for_experiences
+from runutil import musel_run_here
 from musel_ros.log.reader import read_log
 from musel_ros.run.folder import RunFolder
 
@@ -33,7 +34,7 @@ def dataset(run_dir):
 @pytest.fixture(scope="module")
 def uninterrupted(tmp_path_factory):
     runs = tmp_path_factory.mktemp("uninterrupted")
-    assert musel_run(*RUN, "--runs-dir", str(runs), "--run-id", "ref").returncode == 0
+    assert musel_run_here(*RUN, "--runs-dir", runs, "--run-id", "ref").returncode == 0
     return runs / "ref"
 
 

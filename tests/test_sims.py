@@ -1,5 +1,4 @@
 """k pushes across N sim nodes: the same experiences as one sim, and nothing lost when one of them dies mid-run."""
-import os
 import subprocess
 import threading
 
@@ -9,6 +8,7 @@ from rclpy.executors import MultiThreadedExecutor
 
 from conftest import REPO, VENV_BIN, graph_domain
 from logutil import kill_when
+from runutil import musel_run_here
 from musel_ros import names
 from musel_ros.ros.params_file import renamed_sections
 from musel_ros.run.config import RunConfig
@@ -161,8 +161,7 @@ def test_a_sim_killed_mid_run_has_its_pushes_redone_on_the_other(tmp_path):
     assert killed == [25], "the sim was killed while the run was going"
     assert "/musel/sim_1 failed mid-batch" in err, err
 
-    reference = subprocess.run([str(VENV_BIN / "musel-run"), "--in-process", *run, "--runs-dir", str(runs),
-                                "--run-id", "reference"], capture_output=True, text=True, timeout=300)
+    reference = musel_run_here("--in-process", *run, "--runs-dir", runs, "--run-id", "reference")
     assert reference.returncode == 0, reference.stderr
     got = dataset(RunFolder(runs / "two-sims").experiences())
     assert got.shape[0] == 1 + n_iter * k, "no experience lost or duplicated"
