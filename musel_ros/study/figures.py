@@ -112,7 +112,9 @@ def _histogram_figure(study_dir: Path, runs: Sequence[RunInfo], out) -> Path | N
     norm = LogNorm(vmin=positive.min(), vmax=positive.max())
     cmap = plt.get_cmap("viridis").with_extremes(bad="black")
     x0, x1, y0, y1 = space.region.bounds
-    fig, axes = plt.subplots(1, len(groups), figsize=(5.2 * len(groups), 5.0), squeeze=False)
+    fig, axes = plt.subplots(1, len(groups), figsize=(5.2 * len(groups), 5.0), squeeze=False, sharey=True,
+                             layout="constrained")  # constrained: no panel's labels over its neighbour's
+    axes[0][0].set_ylabel("pos_y [m]")
     rows = []
     for ax, (s, (h, xe, ye)) in zip(axes[0], histograms.items()):
         image = ax.pcolormesh(xe, ye, np.ma.masked_equal(h, 0).T, norm=norm, cmap=cmap, shading="flat")
@@ -126,7 +128,6 @@ def _histogram_figure(study_dir: Path, runs: Sequence[RunInfo], out) -> Path | N
         ax.set_ylim(y0, y1)
         ax.set_aspect("equal")
         ax.set_xlabel("pos_x [m]")
-        ax.set_ylabel("pos_y [m]")
         ax.set_title(f"{s}: {len(groups[s])} seeds, iterations >= 1", fontsize=10)
         for i in range(len(xe) - 1):
             for j in range(len(ye) - 1):
