@@ -1,12 +1,13 @@
 """musel-run's own code in the test's process, for the reference runs a test compares a graph run, a lockstep group
-or a resumed run with.
+or a resumed run with, and for in-process resumes.
 
 `musel_run_here(*argv)` calls musel_ros.orchestrator.main(argv): the options, the run and the folder of
 `musel-run ARGV`, without a new interpreter importing torch, gpytorch, pybullet and matplotlib for each run (about
 3 s of CPU, most of a short reference run's cost). The test processes carry the pinned numerics as every musel-run
 does (the venv's site hook), so the run is the one a `musel-run` process gives, as the tests that compare it with
 one (graph, group, resume) check. Tests of the command itself (its exit codes and lines, signals, SIGKILL) start it
-as a process.
+as a process, and so do runs of a task with state of its own loaded from a file (tests/tasks/flaky.py): a process
+loads a task file once (musel_ros.tasks.load_task), so two runs here would share that state.
 """
 from __future__ import annotations
 

@@ -12,7 +12,6 @@ import pytest
 import yaml
 
 from conftest import REPO, VENV_BIN, graph_domain
-from runutil import musel_run_here
 from musel_ros.records import ExecutionRecord
 from musel_ros.run.config import RunConfig
 from musel_ros.run.failures import (MIN_ATTEMPTS, UNSETTLED_REASON, FailureCount, TooManyFailures,
@@ -171,9 +170,9 @@ def test_in_a_lockstep_group_runs_that_fail_differently_run_as_alone(tmp_path):
     assert len(counts) > 1, "the seeds' runs learned different numbers of rows"
     assert np.array_equal(table(tmp_path / "group" / "s0-again"), table(tmp_path / "group" / "s0"), equal_nan=True)
     for seed in (0, 1, 2):
-        alone = musel_run_here("--in-process", "--task", FLAKY_SPEC, "--seed", seed, "--n-iter", "12", "--k", "2",
-                               "--eval-every", "12", "--no-progress", "--runs-dir", tmp_path / "alone", "--run-id",
-                               f"s{seed}")
+        alone = musel_run("--in-process", "--task", FLAKY_SPEC, "--seed", str(seed), "--n-iter", "12", "--k", "2",
+                          "--eval-every", "12", "--no-progress", "--runs-dir", str(tmp_path / "alone"), "--run-id",
+                          f"s{seed}")  # a process per run: FLAKY remembers, and a process loads a task file once
         assert alone.returncode == 0, alone.stderr
         assert np.array_equal(table(tmp_path / "group" / f"s{seed}"), table(tmp_path / "alone" / f"s{seed}"),
                               equal_nan=True)

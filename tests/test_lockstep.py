@@ -91,7 +91,7 @@ def test_a_stopped_group_leaves_runs_that_resume_alone_to_the_uninterrupted_runs
         before, _ = recorded(stopped)
         uninterrupted, _ = recorded(alone / name)
         assert 20 < len(before) < len(uninterrupted) and before == uninterrupted[:len(before)], name
-        result = musel_run("--resume", str(stopped), "--no-progress")
+        result = musel_run_here("--resume", stopped, "--no-progress")
         assert result.returncode == 0, result.stderr
         resumed, evaluations = recorded(stopped)
         assert resumed == uninterrupted and len(evaluations) == 3

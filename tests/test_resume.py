@@ -58,7 +58,7 @@ def killed(tmp_path_factory):
 
 
 def test_resume_after_sigkill_gives_the_uninterrupted_dataset(uninterrupted, killed):
-    result = musel_run("--resume", str(killed))
+    result = musel_run_here("--resume", killed)
     assert result.returncode == 0, result.stderr
     assert "resumed after iteration" in result.stderr
     assert len(RunFolder(killed).log_segments()) == 2
@@ -114,7 +114,7 @@ def test_the_study_reads_every_log_segment_of_a_resumed_run(uninterrupted, kille
     from musel_ros.study.analysis import lp_profiles, selected_positions
 
     if len(RunFolder(killed).log_segments()) < 2:
-        assert musel_run("--resume", str(killed)).returncode == 0
+        assert musel_run_here("--resume", killed).returncode == 0
     study = tmp_path / "study"
     (study / "runs").mkdir(parents=True)
     for name, run in (("resumed", killed), ("reference", uninterrupted)):
@@ -134,11 +134,11 @@ def test_an_evaluation_lost_to_the_interruption_is_redone(tmp_path):
     runs = tmp_path / "runs"
     args = ["--in-process", "--n-iter", "20", "--grid", "2", "3", "3", "--eval-every", "10", "--seed", "2",
             "--no-progress", "--runs-dir", str(runs)]
-    assert musel_run(*args, "--run-id", "reference").returncode == 0
-    assert musel_run(*args, "--run-id", "cut").returncode == 0
+    assert musel_run_here(*args, "--run-id", "reference").returncode == 0
+    assert musel_run_here(*args, "--run-id", "cut").returncode == 0
     metrics = (runs / "cut" / "metrics.csv").read_text().splitlines()
     (runs / "cut" / "metrics.csv").write_text("\n".join(metrics[:-1]) + "\n")  # the evaluation at 20 was lost
-    result = musel_run("--resume", str(runs / "cut"))
+    result = musel_run_here("--resume", runs / "cut")
     assert result.returncode == 0, result.stderr
     cut, reference = (RunFolder(runs / name).evaluations() for name in ("cut", "reference"))
     assert [e.iteration for e in cut] == [10, 20]
