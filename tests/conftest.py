@@ -1,6 +1,5 @@
 """Test isolation: ROS domains of our own on loopback, and a private cache directory for test grids; the order the
-workers take the test files in; and, at the end, the machine's CPU over the session (busy, idle, steal), which says
-whether a slow run needed more CPU or got less of it.
+workers take the test files in; and the suite's CPU accounting (tests/cpu_accounting.py, registered here).
 
 The suite runs in pytest-xdist workers (gw0, gw1, ...; pyproject.toml), each a process with its own block of
 DOMAINS_PER_WORKER domain ids: the first for the nodes a test spins in this process, the others, in turn, for the
@@ -22,6 +21,8 @@ from collections import defaultdict
 from pathlib import Path
 
 import pytest
+
+import cpu_accounting
 
 DOMAINS_PER_WORKER = 8
 MAX_WORKERS = 4            # workers of one session with blocks of their own (-n 3 in pyproject.toml)
@@ -61,12 +62,18 @@ os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
 REPO = Path(__file__).resolve().parents[1]
 VENV_BIN = Path(sys.executable).parent
 FILE_SECONDS = Path(__file__).with_name("file_seconds.json")
-CPU_AT_START = pytest.StashKey[dict | None]()
 
 
 def pytest_addoption(parser):
     parser.addoption("--record-file-seconds", action="store_true",
                      help=f"write each test file's seconds (setup, call, teardown) to {FILE_SECONDS.name}")
+    parser.addoption("--record-cpu", metavar="FILE", default=None,
+                     help="write each test's and each file's CPU (its process's and its children's) to FILE as JSON "
+                          "(tests/cpu_accounting.py)")
+
+
+def pytest_configure(config):
+    config.pluginmanager.register(cpu_accounting, "cpu_accounting")
 
 
 def test_file(nodeid: str) -> str:
@@ -92,30 +99,6 @@ def pytest_sessionfinish(session):
     if session.config.getoption("record_file_seconds") and not hasattr(session.config, "workerinput"):
         costs = {name: round(s, 1) for name, s in sorted(_file_seconds.items(), key=lambda kv: -kv[1])}
         FILE_SECONDS.write_text(json.dumps(costs, indent=1) + "\n")
-
-
-def machine_cpu_seconds() -> dict[str, float] | None:
-    """The whole machine's CPU time so far by state, from /proc/stat's first line (None where there is none)."""
-    try:
-        fields = Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:9]
-    except OSError:
-        return None
-    user, nice, system, idle, iowait, irq, softirq, steal = (int(f) / os.sysconf("SC_CLK_TCK") for f in fields)
-    return {"busy": user + nice + system + irq + softirq, "idle": idle + iowait, "steal": steal}
-
-
-def pytest_sessionstart(session):
-    session.config.stash[CPU_AT_START] = machine_cpu_seconds()
-
-
-def pytest_terminal_summary(terminalreporter, config):
-    """The machine's CPU over the session, everything on it counted: the suite's time is CPU-bound, so this says
-    whether a slow run needed more CPU or had less of it (other load, steal)."""
-    start, end = config.stash.get(CPU_AT_START, None), machine_cpu_seconds()
-    if start and end and not hasattr(config, "workerinput"):
-        used = {state: end[state] - start[state] for state in end}
-        terminalreporter.write_line(f"machine CPU during the session ({os.cpu_count()} cores): "
-                                    + ", ".join(f"{state} {seconds:.0f} s" for state, seconds in used.items()))
 
 
 @pytest.fixture(scope="session", autouse=True)
