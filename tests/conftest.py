@@ -73,7 +73,8 @@ def pytest_addoption(parser):
 
 
 def pytest_configure(config):
-    config.pluginmanager.register(cpu_accounting, "cpu_accounting")
+    if not config.pluginmanager.has_plugin("cpu_accounting"):  # also given as -p cpu_accounting
+        config.pluginmanager.register(cpu_accounting, "cpu_accounting")
 
 
 def test_file(nodeid: str) -> str:

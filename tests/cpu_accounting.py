@@ -2,11 +2,11 @@
 
 - Every session ends with the machine's CPU over it, from /proc/stat (busy, idle, steal): a slow run then says
   whether it needed more CPU or got less of it (other load, a slow hour of the machine).
-- `pytest --record-cpu FILE` writes each test's CPU as JSON: its process's own and its children's (getrusage:
-  the nodes, runs and groups it started and waited for), setup, call and teardown summed, per test and per file,
-  costliest first. Workers hand their numbers to the controller in the reports' user_properties. A process that
-  no ancestor of the test waited for is not counted (start_nodes.sh's nodes often are not), so for the graph tests
-  the record is a lower bound; the machine line counts everything.
+- `pytest --record-cpu FILE` writes each test's CPU as JSON: its process's (every thread of the worker) and its
+  children's (getrusage: the nodes, runs and groups reaped while it ran, nearly always its own), setup, call and
+  teardown summed, per test and per file, costliest first. Workers hand their numbers to the controller in the
+  reports' user_properties. A process that no ancestor of the test waited for is not counted (start_nodes.sh's
+  nodes often are not), so for the graph tests the record is a lower bound; the machine line counts everything.
 
 tests/conftest.py registers this module as a plugin.
 """
@@ -29,9 +29,9 @@ def machine_cpu_seconds() -> dict[str, float] | None:
     """The whole machine's CPU time so far by state, from /proc/stat's first line (None where there is none)."""
     try:
         fields = Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:9]
-    except OSError:
+        user, nice, system, idle, iowait, irq, softirq, steal = (int(f) / os.sysconf("SC_CLK_TCK") for f in fields)
+    except (OSError, ValueError):  # no /proc, or a first line of another form
         return None
-    user, nice, system, idle, iowait, irq, softirq, steal = (int(f) / os.sysconf("SC_CLK_TCK") for f in fields)
     return {"busy": user + nice + system + irq + softirq, "idle": idle + iowait, "steal": steal}
 
 

@@ -1,37 +1,51 @@
-"""musel-run's own code in the test's process, for the reference runs a test compares a graph run, a lockstep group
-or a resumed run with, and for in-process resumes.
+"""musel-run's own code in the test's process, for the in-process reference runs a test compares a graph run, a
+lockstep group or a resumed run with, and for in-process resumes.
 
-`musel_run_here(*argv)` calls musel_ros.orchestrator.main(argv): the options, the run and the folder of
-`musel-run ARGV`, without a new interpreter importing torch, gpytorch, pybullet and matplotlib for each run (about
-3 s of CPU, most of a short reference run's cost). The test processes carry the pinned numerics as every musel-run
-does (the venv's site hook), so the run is the one a `musel-run` process gives, as the tests that compare it with
-one (graph, group, resume) check. Tests of the command itself (its exit codes and lines, signals, SIGKILL) start it
-as a process, and so do runs of a task with state of its own loaded from a file (tests/tasks/flaky.py): a process
-loads a task file once (musel_ros.tasks.load_task), so two runs here would share that state.
+`musel_run_here(*argv)` calls musel_ros.orchestrator.main(argv), the code of `musel-run ARGV`, without a new
+interpreter importing torch, gpytorch, pybullet and matplotlib for each run (about 3 s of CPU, most of a short
+reference run's cost). The test processes carry the pinned numerics as every musel-run does (the venv's site hook).
+The tests that compare such a run with one made in a process of its own (graph nodes, groups, a SIGKILLed run's
+first rows) would fail if a run depended on its process's history.
+
+Not for: tests of the command itself (its exit codes and lines, signals, SIGKILL), graph runs (they would init
+rclpy in the test's process), and runs of a task with state of its own loaded from a file (tests/tasks/flaky.py): a
+process loads a task file once (musel_ros.tasks.load_task), so two runs here would share that state. Those start
+musel-run as a process.
 """
 from __future__ import annotations
 
 import contextlib
 import io
 import subprocess
+import sys
 
 import torch
 
 from musel_ros import orchestrator
+from musel_ros.run.execute import EXIT_INTERRUPTED
 
 
 def musel_run_here(*argv) -> subprocess.CompletedProcess:
-    """main(argv) with its output captured, as subprocess.run would give it (returncode, stdout, stderr); the torch
-    thread count it sets (one, as learner_node) is given back afterwards."""
+    """main(argv) with its Python output captured (returncode, stdout, stderr, as subprocess.run gives them; what C
+    libraries write to the file descriptors is not captured). sys.argv is musel-run's for the call, as config.yaml
+    records it; the torch thread count main sets (one, as learner_node) is given back afterwards. A Ctrl-C during
+    the run stops the test session, as it would with the run in a process of its own."""
     args = [str(a) for a in argv]
     out, err = io.StringIO(), io.StringIO()
-    threads = torch.get_num_threads()
+    threads, saved_argv = torch.get_num_threads(), sys.argv
+    sys.argv = ["musel-run", *args]
     try:
         with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
             try:
                 status = orchestrator.main(args)
-            except SystemExit as exc:  # a usage error: argparse exits
-                status = exc.code if isinstance(exc.code, int) else 1
+            except SystemExit as exc:  # a usage error: argparse exits with its status and has written its line
+                status = exc.code if isinstance(exc.code, int) else 0 if exc.code is None else 1
+    except BaseException as exc:
+        exc.add_note(f"musel-run {' '.join(args)} wrote:\n{err.getvalue()}")
+        raise
     finally:
+        sys.argv = saved_argv
         torch.set_num_threads(threads)
+    if status == EXIT_INTERRUPTED:
+        raise KeyboardInterrupt
     return subprocess.CompletedProcess(["musel-run", *args], status, out.getvalue(), err.getvalue())

@@ -130,19 +130,19 @@ def test_the_study_reads_every_log_segment_of_a_resumed_run(uninterrupted, kille
 
 
 def test_an_evaluation_lost_to_the_interruption_is_redone(tmp_path):
-    """A run stopped between an evaluation iteration's push and its evaluation: --resume evaluates it first."""
-    runs = tmp_path / "runs"
-    args = ["--in-process", "--n-iter", "20", "--grid", "2", "3", "3", "--eval-every", "10", "--seed", "2",
-            "--no-progress", "--runs-dir", str(runs)]
-    assert musel_run_here(*args, "--run-id", "reference").returncode == 0
-    assert musel_run_here(*args, "--run-id", "cut").returncode == 0
-    metrics = (runs / "cut" / "metrics.csv").read_text().splitlines()
-    (runs / "cut" / "metrics.csv").write_text("\n".join(metrics[:-1]) + "\n")  # the evaluation at 20 was lost
-    result = musel_run_here("--resume", runs / "cut")
+    """A run stopped between an evaluation iteration's push and its evaluation: --resume evaluates it first, and
+    gives the evaluation the run had made."""
+    cut = tmp_path / "runs" / "cut"
+    assert musel_run_here("--in-process", "--n-iter", "20", "--grid", "2", "3", "3", "--eval-every", "10", "--seed",
+                          "2", "--no-progress", "--runs-dir", cut.parent, "--run-id", cut.name).returncode == 0
+    lost = RunFolder(cut).evaluations()[-1]
+    metrics = (cut / "metrics.csv").read_text().splitlines()
+    (cut / "metrics.csv").write_text("\n".join(metrics[:-1]) + "\n")  # the evaluation at 20 was lost
+    result = musel_run_here("--resume", cut)
     assert result.returncode == 0, result.stderr
-    cut, reference = (RunFolder(runs / name).evaluations() for name in ("cut", "reference"))
-    assert [e.iteration for e in cut] == [10, 20]
-    assert cut[-1].rmse == reference[-1].rmse  # the same model, evaluated after the replay
+    redone = RunFolder(cut).evaluations()
+    assert [e.iteration for e in redone] == [10, 20] and lost.iteration == 20
+    assert redone[-1].rmse == lost.rmse  # the same model, evaluated after the replay
 
 
 def test_a_graph_run_sigkilled_and_resumed_on_the_same_graph_gives_the_uninterrupted_dataset(uninterrupted, tmp_path):
