@@ -1,5 +1,6 @@
-"""musel-run's own code in the test's process, for the in-process reference runs a test compares a graph run, a
-lockstep group or a resumed run with, and for in-process resumes.
+"""musel-run in a test: as a process of its own (`musel_run`, as a user runs it), or its own code in the test's
+process (`musel_run_here`), for the in-process reference runs a test compares a graph run, a lockstep group or a
+resumed run with, and for in-process resumes.
 
 `musel_run_here(*argv)` calls musel_ros.orchestrator.main(argv), the code of `musel-run ARGV`, without a new
 interpreter importing torch, gpytorch, pybullet and matplotlib for each run (about 3 s of CPU, most of a short
@@ -10,7 +11,7 @@ first rows) would fail if a run depended on its process's history.
 Not for: tests of the command itself (its exit codes and lines, signals, SIGKILL), graph runs (they would init
 rclpy in the test's process), and runs of a task with state of its own loaded from a file (tests/tasks/flaky.py): a
 process loads a task file once (musel_ros.tasks.load_task), so two runs here would share that state. Those start
-musel-run as a process.
+musel_run.
 """
 from __future__ import annotations
 
@@ -21,8 +22,18 @@ import sys
 
 import torch
 
+from conftest import VENV_BIN
 from musel_ros import orchestrator
 from musel_ros.run.execute import EXIT_INTERRUPTED
+
+
+RUN_TIMEOUT_S = 300
+
+
+def musel_run(*args, timeout: float = RUN_TIMEOUT_S, **kwargs) -> subprocess.CompletedProcess:
+    """`musel-run ARGS` as a process of its own, its output captured (kwargs: subprocess.run's, e.g. env)."""
+    return subprocess.run([str(VENV_BIN / "musel-run"), *map(str, args)], capture_output=True, text=True,
+                          timeout=timeout, **kwargs)
 
 
 def musel_run_here(*argv) -> subprocess.CompletedProcess:

@@ -12,6 +12,7 @@ import pytest
 import yaml
 
 from conftest import REPO, VENV_BIN, graph_domain
+from runutil import musel_run
 from musel_ros.records import ExecutionRecord
 from musel_ros.run.config import RunConfig
 from musel_ros.run.failures import (MIN_ATTEMPTS, UNSETTLED_REASON, FailureCount, TooManyFailures,
@@ -25,10 +26,6 @@ import flaky  # noqa: E402
 FLAKY_SPEC = str(REPO / "tests" / "tasks" / "flaky.py") + ":FLAKY"
 RUN = ["--n-iter", "30", "--k", "2", "--eval-every", "15", "--seed", "1", "--no-progress"]
 COLUMNS = ("iteration", "u", "v", "effect_y", "sigma", "failed", "attempt")
-
-
-def musel_run(*args, timeout=300):
-    return subprocess.run([str(VENV_BIN / "musel-run"), *args], capture_output=True, text=True, timeout=timeout)
 
 
 def table(run_dir):

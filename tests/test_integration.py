@@ -14,7 +14,7 @@ from rclpy.executors import MultiThreadedExecutor
 
 from conftest import REPO, VENV_BIN, graph_domain
 from logutil import wait_for_experiences
-from runutil import musel_run_here
+from runutil import musel_run, musel_run_here
 from musel_ros.world import test_grid as test_grids
 from musel_ros.run.config import RunConfig
 from musel_ros.run.in_process import InProcessBackend
@@ -152,11 +152,6 @@ def test_a_peer_strategy_selects_on_the_graph_as_in_process(strategy, small_grid
     assert len(on_graph) == count and selected.sum() >= config.n_iter and np.all(distances[selected] > 0)
 
 
-def run_cli(*args, env=None, timeout=300):
-    return subprocess.run([str(VENV_BIN / "musel-run"), *args], capture_output=True, text=True, timeout=timeout,
-                          env=env or os.environ.copy())
-
-
 def error_lines(stderr):
     return [line for line in stderr.splitlines() if line.strip() and "pybullet build time" not in line]
 
@@ -208,14 +203,14 @@ def test_ctrl_c_leaves_a_readable_log_with_every_experience(tmp_path):
     (["--task", "three_sphere"], "task must be one of"),
 ])
 def test_bad_options_exit_non_zero_with_one_line(args, words):
-    result = run_cli("--in-process", *args)
+    result = musel_run("--in-process", *args)
     lines = error_lines(result.stderr)
     assert result.returncode == 2 and len(lines) == 1 and words in lines[0], result.stderr
 
 
 def test_missing_nodes_are_named_in_one_line(tmp_path):
     env = dict(os.environ, ROS_DOMAIN_ID=graph_domain())
-    result = run_cli("--n-iter", "1", "--grid", "2", "3", "3", "--wait-timeout", "1", "--runs-dir", str(tmp_path),
+    result = musel_run("--n-iter", "1", "--grid", "2", "3", "3", "--wait-timeout", "1", "--runs-dir", str(tmp_path),
                      "--no-progress", env=env)
     lines = error_lines(result.stderr)
     assert result.returncode == 1 and len(lines) == 1, result.stderr

@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from conftest import VENV_BIN
-from runutil import musel_run_here
+from runutil import musel_run, musel_run_here
 from musel_ros.run.folder import RunFolder
 from musel_ros.run.lockstep import Rendezvous
 
@@ -20,11 +20,6 @@ MEMBERS = [("musel-s0", {"strategy": "musel", "seed": 0}),
            ("md-s1", {"strategy": "md", "seed": 1}),
            ("random-s2", {"strategy": "random", "seed": 2, "settings": ["sigma_source=latent"]})]
 TIMES = {"train_time", "select_time", "push_time"}
-
-
-def musel_run(*args, **kwargs):
-    return subprocess.run([str(VENV_BIN / "musel-run"), *args], capture_output=True, text=True, timeout=300,
-                          **kwargs)
 
 
 def solo_args(run: dict) -> list[str]:

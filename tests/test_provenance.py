@@ -6,8 +6,9 @@ from musel_ros.provenance import code_record
 
 
 def git(root, *args) -> str:
-    return subprocess.run(["git", "-C", str(root), "-c", "user.name=t", "-c", "user.email=t@t", "-c", "commit.gpgsign=false", *args], check=True,
-                          capture_output=True, text=True).stdout.strip()
+    identity = ["-c", "user.name=t", "-c", "user.email=t@t", "-c", "commit.gpgsign=false"]
+    return subprocess.run(["git", "-C", str(root), *identity, *args], check=True, capture_output=True,
+                          text=True).stdout.strip()
 
 
 def test_a_checkout_gives_its_commit_and_whether_tracked_files_differ(tmp_path):
@@ -27,4 +28,3 @@ def test_a_folder_inside_a_checkout_or_outside_any_has_no_commit(tmp_path):
     (tmp_path / "venv" / "site-packages").mkdir(parents=True)
     assert code_record(tmp_path / "venv" / "site-packages")["commit"] is None
     assert code_record(tmp_path.parent)["commit"] is None
-

@@ -11,7 +11,7 @@ import yaml
 
 from conftest import REPO, VENV_BIN, graph_domain
 from logutil import wait_for_experiences
-from runutil import musel_run_here
+from runutil import musel_run, musel_run_here
 from musel_ros.log.reader import read_log
 from musel_ros.run.folder import RunFolder
 
@@ -20,11 +20,6 @@ RUN = ["--in-process", "--n-iter", str(N_ITER), "--grid", "2", "3", "3", "--eval
        "--no-progress"]
 COLUMNS = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effect_dy")
 LOGGED_BEFORE_KILL = 12  # experiences a run has logged when it is SIGKILLed
-
-
-def musel_run(*args, **kwargs):
-    return subprocess.run([str(VENV_BIN / "musel-run"), *args], capture_output=True, text=True, timeout=300,
-                          **kwargs)
 
 
 def dataset(run_dir):
