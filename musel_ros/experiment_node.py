@@ -36,7 +36,8 @@ from musel_ros import names
 from musel_ros.orchestrator import CALL_TIMEOUT_S, WAIT_TIMEOUT_S, recorded_run, run_graph
 from musel_ros.records import EvaluationRecord, IterationRecord
 from musel_ros.ros.convert import RecordCodec
-from musel_ros.ros.node_support import declare_settings, end_process, refuse_undeclared_parameters, run_node
+from musel_ros.ros.node_support import (ask_async, declare_settings, end_process, refuse_undeclared_parameters,
+                                        run_node)
 from musel_ros.run.backend import Stoppable
 from musel_ros.run.config import RunConfig
 from musel_ros.run.execute import EXIT_DONE, EXIT_INTERRUPTED, RunOptions, outcome
@@ -138,6 +139,7 @@ class ExperimentNode(Node):
                                          callback_group=MutuallyExclusiveCallbackGroup())
         self._release = self.create_client(Lease, names.RELEASE_GRAPH_SERVICE,
                                            callback_group=MutuallyExclusiveCallbackGroup())
+        self._probe_timers = ReentrantCallbackGroup()  # a probe's call timeouts, whatever else the node runs
         self._server = ActionServer(self, RunExperiment, names.RUN_EXPERIMENT_ACTION, execute_callback=self._execute,
                                     goal_callback=self._on_goal, cancel_callback=lambda _: CancelResponse.ACCEPT,
                                     callback_group=ReentrantCallbackGroup())
@@ -174,10 +176,15 @@ class ExperimentNode(Node):
         if not self._lease.wait_for_service(timeout_sec=self.settings.lease_check_timeout):
             return f"no learner on the graph ({names.ACQUIRE_GRAPH_SERVICE} is not available)"
         probe = Lease.Request(run_id=f"probe-{uuid.uuid4().hex}", holder=f"{CLIENT} (checking a goal)")
-        answer = await self._lease.call_async(probe)
+        # Asked again while unanswered (node_support.ask_async): taking and giving back one run id is idempotent.
+        timeout = self.settings.call_timeout
+        answer = await ask_async(self, self._lease, probe, timeout, self._probe_timers)
+        if answer is None:
+            return f"{names.ACQUIRE_GRAPH_SERVICE} did not answer within {timeout:g} s"
         if not answer.success:
             return answer.message
-        await self._release.call_async(probe)
+        if await ask_async(self, self._release, probe, timeout, self._probe_timers) is None:
+            return f"{names.RELEASE_GRAPH_SERVICE} did not answer within {timeout:g} s"
         return ""
 
     def _free(self) -> None:

@@ -27,7 +27,7 @@ from musel_msgs.srv import AddExperiences, DescribeTask, Execute, Lease, Predict
 from musel_ros import names
 from musel_ros.records import ExecutionRecord, SelectionRecord, TrainingRecord
 from musel_ros.ros.convert import from_snapshot_message, from_training_status
-from musel_ros.ros.node_support import flat, wait_for_future
+from musel_ros.ros.node_support import ask, flat, wait_for_future
 from musel_ros.ros.task_client import task_space_from_description
 from musel_ros.run.backend import ServiceError
 from musel_ros.task import execute_timeout
@@ -67,7 +67,7 @@ class GraphBackend:
         self.describe_clients = [node.create_client(DescribeTask, names.task_node_services(i)[0]) for i in range(sims)]
         self.rotation = list(range(sims))  # the sims that take pushes; a failed one leaves until the next rebuild
         self.wait_until_ready(wait_timeout, every_sim=True)
-        descriptions = [self._answer(client, self._send(client, DescribeTask.Request())).description
+        descriptions = [self._checked(client, self._query(client, DescribeTask.Request())).description
                         for client in self.describe_clients]
         for name, other in zip(self.sim_names[1:], descriptions[1:]):
             if other.config_hash != descriptions[0].config_hash:
@@ -101,19 +101,15 @@ class GraphBackend:
     def _fetch_parameters(self) -> dict:
         result = {}
         for name in map(names.node_path, (*names.NODES, *self.sim_names[1:])):
-            values = {}
             listing = self.node.create_client(ListParameters, f"{name}/list_parameters")
             getter = self.node.create_client(GetParameters, f"{name}/get_parameters")
-            future = listing.call_async(ListParameters.Request())
-            if wait_for_future(self.executor, future, self.call_timeout):
-                parameter_names = sorted(future.result().result.names)
-                future = getter.call_async(GetParameters.Request(names=parameter_names))
-                if wait_for_future(self.executor, future, self.call_timeout):
-                    values = {n: parameter_value_to_python(v)
-                              for n, v in zip(parameter_names, future.result().values)}
-            self.node.destroy_client(listing)
-            self.node.destroy_client(getter)
-            result[name] = values
+            try:
+                parameter_names = sorted(self._query(listing, ListParameters.Request()).result.names)
+                answer = self._query(getter, GetParameters.Request(names=parameter_names))
+            finally:
+                self.node.destroy_client(listing)
+                self.node.destroy_client(getter)
+            result[name] = {n: parameter_value_to_python(v) for n, v in zip(parameter_names, answer.values)}
         return result
 
     def attach(self, writer) -> None:
@@ -163,7 +159,19 @@ class GraphBackend:
                 client.remove_pending_request(future)
                 why = "went away" if not client.service_is_ready() else f"did not answer within {timeout:g} s"
                 raise ServiceError(f"{client.srv_name} {why}")
-        response = future.result()
+        return self._checked(client, future.result())
+
+    def _query(self, client, request):
+        """The answer to a call that changes nothing (node_support.ask: asked again while unanswered), or
+        ServiceError after the call timeout."""
+        response = ask(self.executor, client, request, self.call_timeout)
+        if response is None:
+            raise ServiceError(f"{client.srv_name} did not answer within {self.call_timeout:g} s")
+        return response
+
+    @staticmethod
+    def _checked(client, response):
+        """The response, or ServiceError with the node's message when it refused."""
         if not response.success:
             raise ServiceError(f"{client.srv_name} refused: {response.message}",
                                unavailable=response.message.startswith(names.UNAVAILABLE),

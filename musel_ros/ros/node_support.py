@@ -99,6 +99,16 @@ def flat(values) -> array.array:
     return array.array("d", np.ascontiguousarray(values, dtype=np.float64).tobytes())
 
 
+ASK_AGAIN_AFTER_S = 3.0
+"""Seconds a call that changes nothing (DescribeTask, a node's parameter services) may go unanswered before it is
+sent again. On a graph just started, the answer can be lost: the client sees the service once its own endpoints
+have matched the server's, but the server's response writer may not have matched the client's reader yet, and
+Fast DDS waits only 100 ms for that before it drops the answer (ros2/rmw_fastrtps#390, ros2/ros2#1253). CI lost
+the selector's DescribeTask answer so on a loaded 2-core box, and the graph never became ready. Such a call
+changes nothing, so asking again is safe."""
+DISCOVERY_STEP_S = 0.1  # [s] spin granularity while a client discovers its service
+
+
 def wait_for_future(executor, future, timeout: float | None = None, step: float = 0.5) -> bool:
     """Spin `executor` until `future` is done or `timeout` seconds passed; True when done.
 
@@ -112,6 +122,40 @@ def wait_for_future(executor, future, timeout: float | None = None, step: float 
             return False
         executor.spin_once(timeout_sec=left)
     return future.done()
+
+
+def ask(executor, client, request, timeout: float, wait_step: float = DISCOVERY_STEP_S):
+    """The answer to a call that changes nothing, sent again every ASK_AGAIN_AFTER_S seconds while unanswered (an
+    answer lost in discovery), or None after `timeout` seconds. A client just made discovers the service first."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if not client.service_is_ready():
+            executor.spin_once(timeout_sec=wait_step)
+            continue
+        future = client.call_async(request)
+        if wait_for_future(executor, future, min(ASK_AGAIN_AFTER_S, deadline - time.monotonic())):
+            return future.result()
+        client.remove_pending_request(future)
+    return None
+
+
+async def ask_async(node: Node, client, request, timeout: float, callback_group=None):
+    """`ask` from inside a node's coroutine call back (the node's executor spins; nothing blocks): the answer, or
+    None after `timeout` seconds. A request sent before the client discovered the service is lost as well, and
+    asked again the same way."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        future = client.call_async(request)
+        timer = node.create_timer(min(ASK_AGAIN_AFTER_S, deadline - time.monotonic()), future.cancel,
+                                  callback_group=callback_group)
+        try:
+            response = await future
+        finally:
+            node.destroy_timer(timer)
+        if not future.cancelled():
+            return response
+        client.remove_pending_request(future)
+    return None
 
 
 def refuse_undeclared_parameters(node: Node):

@@ -2,6 +2,7 @@
 task's node (every node that samples or encodes inputs must agree with it)."""
 from __future__ import annotations
 
+import time
 from typing import Callable
 
 import numpy as np
@@ -9,7 +10,7 @@ from rclpy.node import Node
 
 from musel_msgs.msg import EffectDimension, InputDimension, TaskDescription
 from musel_msgs.srv import DescribeTask
-from musel_ros.ros.node_support import flat
+from musel_ros.ros.node_support import ASK_AGAIN_AFTER_S, flat
 from musel_ros.task import TaskSpace, checked_execution_time
 
 
@@ -48,15 +49,17 @@ class TaskDescriptionClient:
 
     Nodes that sample or encode inputs must agree with the task on the input space, so they take it from the task's
     node instead of rebuilding it from their own parameters. Until it arrives, `space` is None and the node logs
-    what it waits for every `log_period` seconds."""
+    what it waits for every `log_period` seconds. A call unanswered for `answer_timeout` seconds is given up and
+    sent again (node_support.ASK_AGAIN_AFTER_S says why)."""
 
     def __init__(self, node: Node, service: str, on_ready: Callable[[TaskSpace, object], None],
-                 retry_period: float = 0.2, log_period: float = 5.0):
+                 retry_period: float = 0.2, log_period: float = 5.0, answer_timeout: float = ASK_AGAIN_AFTER_S):
         self._node, self._service, self._on_ready = node, service, on_ready
         self._client = node.create_client(DescribeTask, service)
         self._future = None
+        self._sent_at = 0.0
         self.space: TaskSpace | None = None
-        self._log_period = log_period
+        self._log_period, self._answer_timeout = log_period, answer_timeout
         self._timer = node.create_timer(retry_period, self._poll)
         self._poll()
 
@@ -66,11 +69,19 @@ class TaskDescriptionClient:
         self._node.get_logger().info(f"waiting for the task description from {self._service} "
                                      "(is the task's node, e.g. sim_node, running?)",
                                      throttle_duration_sec=self._log_period)
+        if self._future is not None and time.monotonic() - self._sent_at > self._answer_timeout:
+            self._node.get_logger().warning(f"no answer from {self._service} within {self._answer_timeout:g} s: "
+                                            "asking again")
+            self._client.remove_pending_request(self._future)
+            self._future = None
         if self._future is None and self._client.service_is_ready():
             self._future = self._client.call_async(DescribeTask.Request())
+            self._sent_at = time.monotonic()
             self._future.add_done_callback(self._received)
 
     def _received(self, future):
+        if future is not self._future:  # a call given up (remove_pending_request) that was answered after all
+            return
         response = future.result()
         self._future = None
         if response is None or not response.success:
