@@ -2,7 +2,8 @@
 
 On a loaded machine Fast DDS can drop a service's answer when the server's response writer has not yet matched the
 client's reader (musel_ros.ros.node_support.ASK_AGAIN_AFTER_S). The servers here leave requests unanswered, which
-is what a client sees of such a loss: the nodes' TaskDescriptionClient and the orchestrator's `ask` must ask again."""
+is what a client sees of such a loss: the nodes' TaskDescriptionClient, and node_support's `ask` (the orchestrator)
+and `ask_async` (experiment_node's lease probe), must ask again."""
 import threading
 import time
 

@@ -146,8 +146,8 @@ async def ask_async(node: Node, client, request, timeout: float, callback_group=
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
         future = client.call_async(request)
-        timer = node.create_timer(min(ASK_AGAIN_AFTER_S, deadline - time.monotonic()), future.cancel,
-                                  callback_group=callback_group)
+        left = max(0.0, deadline - time.monotonic())  # a timer's period must not be negative
+        timer = node.create_timer(min(ASK_AGAIN_AFTER_S, left), future.cancel, callback_group=callback_group)
         try:
             response = await future
         finally:
