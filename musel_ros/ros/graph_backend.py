@@ -27,7 +27,7 @@ from musel_msgs.srv import AddExperiences, DescribeTask, Execute, Lease, Predict
 from musel_ros import names
 from musel_ros.records import ExecutionRecord, SelectionRecord, TrainingRecord
 from musel_ros.ros.convert import from_snapshot_message, from_training_status
-from musel_ros.ros.node_support import ask, flat, wait_for_future
+from musel_ros.ros.node_support import DISCOVERY_STEP_S, ask, flat, wait_for_future
 from musel_ros.ros.task_client import task_space_from_description
 from musel_ros.run.backend import ServiceError
 from musel_ros.task import execute_timeout
@@ -46,7 +46,6 @@ PUBLISHED = {names.EXPERIENCE_TOPIC: Experience, names.EVALUATION_TOPIC: Evaluat
              names.SCENE_TOPIC: MarkerArray, names.MARKERS_TOPIC: MarkerArray, names.LP_MARKERS_TOPIC: MarkerArray}
 QUEUE = 100
 LATCHED_QOS = QoSProfile(depth=LATCHED[names.SCENE_TOPIC]["depth"], durability=DurabilityPolicy.TRANSIENT_LOCAL)
-WAIT_STEP = 0.1  # [s] spin granularity while waiting for services
 CALL_POLL = 1.0  # [s] how often a pending call checks that its server is still there
 
 
@@ -130,7 +129,7 @@ class GraphBackend:
         clients = {client.srv_name: client for client in [*self.clients.values(), *sim_clients]}
         sims = {client.srv_name for client in sim_clients}
         while True:
-            self.executor.spin_once(timeout_sec=WAIT_STEP)
+            self.executor.spin_once(timeout_sec=DISCOVERY_STEP_S)
             missing = [name for name, client in clients.items() if not client.service_is_ready()]
             enough = not missing or (not every_sim and set(missing) < sims)
             if enough or time.monotonic() > deadline:

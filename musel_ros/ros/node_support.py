@@ -124,13 +124,13 @@ def wait_for_future(executor, future, timeout: float | None = None, step: float 
     return future.done()
 
 
-def ask(executor, client, request, timeout: float, wait_step: float = DISCOVERY_STEP_S):
+def ask(executor, client, request, timeout: float):
     """The answer to a call that changes nothing, sent again every ASK_AGAIN_AFTER_S seconds while unanswered (an
     answer lost in discovery), or None after `timeout` seconds. A client just made discovers the service first."""
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
         if not client.service_is_ready():
-            executor.spin_once(timeout_sec=wait_step)
+            executor.spin_once(timeout_sec=DISCOVERY_STEP_S)
             continue
         future = client.call_async(request)
         if wait_for_future(executor, future, min(ASK_AGAIN_AFTER_S, deadline - time.monotonic())):
