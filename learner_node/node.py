@@ -1,4 +1,5 @@
-"""learner_node: owns the SVDKL effect model and its training set (paper Sec. 3.2-3.3).
+"""learner_node: owns the effect model and its training set (paper Sec. 3.2-3.3): the paper's SVDKL, an exact GP or
+the family chosen from the data (parameter `model`, musel_ros.model.families).
 
 Services add experiences, train rounds, predict with sigma, give the deep kernel's features (for LCMD and BAIT),
 report training-set errors (for learning progress),
@@ -20,9 +21,9 @@ from musel_msgs.msg import TrainingStatus
 from musel_msgs.srv import AddExperiences, Checkpoint, Features, Lease, Predict, Reset, Train, TrainingErrors
 from musel_ros import names
 from musel_ros.lease import DEFAULT_TIMEOUT_S, GraphLease
-from musel_ros.model import checkpoints
+from musel_ros.model import checkpoints, families
 from musel_ros.model.config import ModelConfig
-from musel_ros.model.effect_model import EffectModel
+from musel_ros.model.family import EffectLearner
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, end_process, flat,
                                         refuse_undeclared_parameters, rows, run_node, serve)
@@ -56,7 +57,7 @@ class LearnerNode(Node):
         refuse_undeclared_parameters(self)
         self.lease = GraphLease(float(lease_timeout))
         torch.set_num_threads(threads)
-        self.model: EffectModel | None = None
+        self.model: EffectLearner | None = None
         self.rounds = 0
         self.status_publisher = self.create_publisher(TrainingStatus, f"~/{names.TRAINING_STATUS}", STATUS_QUEUE)
         self.task = TaskDescriptionClient(self, task_service, self._on_task)
@@ -64,7 +65,8 @@ class LearnerNode(Node):
     def _on_task(self, space, description):
         """Services appear only now: a client that sees them can rely on the model being ready."""
         self.space = space  # the task's, for the sizes of requests
-        self.model = EffectModel(space, self.config)
+        self.config = self.config.for_task(description.task)  # the family of `model: default` for this task
+        self.model = families.build(space, self.config)
         for srv, name, callback in [
             (AddExperiences, names.ADD_EXPERIENCES, self.on_add_experiences),
             (Train, names.TRAIN, self.on_train),
@@ -78,8 +80,8 @@ class LearnerNode(Node):
             (Lease, names.RELEASE_GRAPH, self.on_release),
         ]:
             serve(self, srv, f"~/{name}", callback)
-        self.get_logger().info(f"task {description.task} (config {description.config_hash}): model ready, "
-                               f"seed {self.config.seed}")
+        self.get_logger().info(f"task {description.task} (config {description.config_hash}): model "
+                               f"{self.config.model} ready, seed {self.config.seed}")
 
     def on_acquire(self, request, response):
         holder = self.lease.acquire(request.run_id, request.holder or f"run {request.run_id}")
@@ -112,10 +114,13 @@ class LearnerNode(Node):
             self.rounds += 1
             status = TrainingStatus(round=self.rounds, n_samples=self.model.n_samples,
                                     samples_trained=result.samples_trained, loss=result.loss,
-                                    wall_time=result.wall_time, incident=result.incident)
+                                    wall_time=result.wall_time, incident=result.incident, family=result.family,
+                                    choice=result.choice)
             self.status_publisher.publish(status)
             if result.incident:
                 self.get_logger().warning(f"round {self.rounds}: {result.incident}")
+            if result.choice:
+                self.get_logger().info(f"round {self.rounds}: {result.choice}")
         response.status = status
         response.message = status.incident
 
@@ -146,7 +151,7 @@ class LearnerNode(Node):
             spread = rows(request.effect_spread, 1, self.space.effect_dim, "effect_spread")[0]
         self.config = dataclasses.replace(self.config, seed=request.seed)
         scales = resolve_scales(self.space, self.config, spread)
-        self.model, self.rounds = EffectModel(self.space, self.config, scales), 0
+        self.model, self.rounds = families.build(self.space, self.config, scales), 0
         response.message = f"empty model with seed {request.seed}, effect scales {scales.describe(self.space)}"
 
     def on_save(self, request, response):
@@ -158,7 +163,7 @@ class LearnerNode(Node):
     def on_load(self, request, response):
         self.lease.admit(request.run_id)
         path = checkpoints.for_loading(self.checkpoint_dir, request.path)
-        model = EffectModel.load(path)
+        model = families.load(path)
         if model.task_space != self.space:
             raise ValueError(f"{path} was trained on a different task space than the sim node serves")
         self.model, self.config = model, model.config

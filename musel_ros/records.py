@@ -36,6 +36,8 @@ class TrainingRecord:
     loss: float
     wall_time: float
     incident: str
+    family: str = ""   # the model family that serves after the round ('' in logs from before families)
+    choice: str = ""   # '' or the auto family's decision of the round, with its scores
 
 
 @dataclass(frozen=True)

@@ -55,3 +55,46 @@ def for_loading(directory: str | Path, name: str) -> Path:
     if not is_checkpoint(target):
         raise ValueError(f"{target} is not a MUSEL checkpoint (it does not start with the checkpoint header)")
     return target
+
+
+# ------------------------------------------------------------------------------------------------- the file format
+FORMAT = 4             # 4: {"format", "family", "config", "effect_scales", "task_space", "model": the family's state}
+SVDKL_FORMATS = (2, 3)  # the SVDKL's earlier files: its state at the top level (2: a push task's space), still loaded
+
+
+def write(path, model) -> None:
+    """MAGIC, then the model's family, configuration, effect scales, task space and state (torch.save)."""
+    import dataclasses
+    import io
+
+    import torch
+
+    buffer = io.BytesIO()
+    torch.save({"format": FORMAT, "family": model.family, "config": dataclasses.asdict(model.config),
+                "effect_scales": {"scale": model.scales.scale.tolist(), "noise_std": model.scales.noise_std.tolist(),
+                                  "source": list(model.scales.source)},
+                "task_space": model.task_space.description(), "model": model.state()}, buffer)
+    with open(path, "wb") as f:
+        f.write(MAGIC + buffer.getvalue())
+
+
+def read(path) -> dict:
+    """The checkpoint's contents in format 4's layout; ValueError for a file that is not one of our checkpoints
+    (checked before torch reads it), a damaged one or one of an unknown format."""
+    import io
+
+    import torch
+
+    with open(path, "rb") as f:
+        data = f.read()
+    if not data.startswith(MAGIC):
+        raise ValueError(f"{path}: not an effect-model checkpoint (no checkpoint header)")
+    try:
+        state = torch.load(io.BytesIO(data[len(MAGIC):]), weights_only=True)
+    except Exception as exc:  # noqa: BLE001: torch's unpickler raises many types on a damaged file
+        raise ValueError(f"{path}: a damaged checkpoint ({type(exc).__name__}: {exc})") from None
+    if not isinstance(state, dict) or state.get("format") not in (FORMAT, *SVDKL_FORMATS):
+        raise ValueError(f"{path}: not an effect-model checkpoint of format {FORMAT}")
+    if state["format"] in SVDKL_FORMATS:
+        state = {**state, "family": "svdkl", "model": state}
+    return state

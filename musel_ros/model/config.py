@@ -1,4 +1,8 @@
-"""Settings of the SVDKL effect model, without torch: the learner node's parameters and a run's record read them."""
+"""Settings of the learner's models, without torch: the learner node's parameters and a run's record read them.
+
+`model` names the family (musel_ros.model.family); the other settings belong to one family each (FAMILY_SETTINGS)
+or to all, and a setting of another family than the one chosen is refused, so that a misspelt plan fails at once
+instead of running a model that ignores it."""
 from __future__ import annotations
 
 import dataclasses
@@ -11,11 +15,22 @@ NOISE_FLOOR = 1e-4                    # lower bound of the likelihood noise vari
 JITTER_GROWTH = 10.0                  # each retry after a failed Cholesky multiplies the diagonal jitter by this
 ELBO_IMPLEMENTATIONS = ("fused", "gpytorch")
 SIGMA_SOURCES = ("predictive", "latent")
+SVDKL, EXACT_GP, AUTO, DEFAULT = "svdkl", "exact_gp", "auto", "default"
+FAMILIES = (SVDKL, EXACT_GP, AUTO)
+PAPER_TASKS = ("one_sphere", "two_sphere")  # the tasks whose default model is the paper's SVDKL
+KERNELS = ("matern52", "rbf")
+# The settings that only one family reads (the rest: every family); auto reads them all.
+FAMILY_SETTINGS = {
+    SVDKL: ("hidden_sizes", "n_inducing", "learning_rate", "m_train", "batch_size", "elbo", "cholesky_jitter"),
+    EXACT_GP: ("kernel", "exact_noise_floor", "refit_growth", "refit_iterations", "exact_max_samples",
+               "fourier_features"),
+    AUTO: ("auto_every", "auto_window", "auto_min_scored", "auto_exact_max"),
+}
 
 
 @dataclass(frozen=True)
 class ModelConfig:
-    """Sizes and optimiser settings of the SVDKL model; defaults are the paper's (Sec. 4.1) where it gives them.
+    """The model family and its settings; the SVDKL's defaults are the paper's (Sec. 4.1) where it gives them.
 
     batch_size=64 is our choice (the paper gives none). Each Adam step costs about the same at 64 or 256 samples (the
     cost is per tensor operation), so fewer, larger batches would be faster per round, but at the fixed lr a round
@@ -23,6 +38,8 @@ class ModelConfig:
     with 64. With the fused objective a round over m_train=2000 samples (32 steps of 64) fits its 50 ms budget.
     """
 
+    model: str = setting(DEFAULT, f"model family: {' | '.join(FAMILIES)}, or {DEFAULT}: {SVDKL} on the paper's "
+                                  f"tasks ({', '.join(PAPER_TASKS)}), {AUTO} on every other (docs/MODEL.md)")
     hidden_sizes: tuple[int, ...] = setting((32, 64, 32), "MLP widths after the 4-d input (the last: feature dim)")
     n_inducing: int = setting(20, "M: inducing points per output GP, learned in feature space")
     learning_rate: float = setting(5e-3, "Adam learning rate")
@@ -40,6 +57,22 @@ class ModelConfig:
     # predictive std of y (latent variance plus likelihood noise). latent reads it as the std of f alone.
     sigma_source: str = setting("predictive", f"sigma(x): {' | '.join(SIGMA_SOURCES)} (predictive: latent + "
                                               "likelihood noise, the paper's total uncertainty; latent: f only)")
+    kernel: str = setting("matern52", f"exact_gp: ARD kernel, {' | '.join(KERNELS)}")
+    exact_noise_floor: float = setting(1e-6, "exact_gp: lower bound of the noise variance per effect, in units of "
+                                             "the effect's scale squared (1e-6: a std of 0.1 % of the scale)")
+    refit_growth: float = setting(0.1, "exact_gp: refit the hyperparameters when the training set has grown by "
+                                       "this share since the last fit (in between: posterior updates)")
+    refit_iterations: int = setting(50, "exact_gp: most L-BFGS iterations of one hyperparameter fit")
+    exact_max_samples: int = setting(4000, "exact_gp: the GP conditions on at most the latest this many samples "
+                                           "(bounds its n^3 time and n^2 memory)")
+    fourier_features: int = setting(256, "exact_gp: random Fourier features per effect that stand for its kernel "
+                                         "in LCMD and BAIT")
+    auto_every: int = setting(10, "auto: rounds between two decisions")
+    auto_window: int = setting(50, "auto: a family's score is its error on the latest this many experiences, "
+                                   "each predicted before any family learned it")
+    auto_min_scored: int = setting(10, "auto: scored experiences before the first decision (until then: exact_gp)")
+    auto_exact_max: int = setting(1500, "auto: above this many samples exact_gp is no longer offered (its refits "
+                                        "grow as n^3; scripts/bench_families.py)")
     seed: int = setting(0, "seed of the initial weights, inducing points, tie-breaking and minibatch order")
 
     def group_key(self) -> ModelConfig:
@@ -70,3 +103,40 @@ class ModelConfig:
             raise ValueError(f"sigma_source must be one of {', '.join(SIGMA_SOURCES)}, got {self.sigma_source!r}")
         if self.elbo not in ELBO_IMPLEMENTATIONS:
             raise ValueError(f"elbo must be one of {ELBO_IMPLEMENTATIONS}, got {self.elbo!r}")
+        if self.model not in (*FAMILIES, DEFAULT):
+            raise ValueError(f"model must be one of {', '.join((*FAMILIES, DEFAULT))}, got {self.model!r}")
+        if self.kernel not in KERNELS:
+            raise ValueError(f"kernel must be one of {', '.join(KERNELS)}, got {self.kernel!r}")
+        if not (0 < self.exact_noise_floor < 1e-2):
+            raise ValueError(f"exact_noise_floor must be in (0, 0.01) (scaled variance), got {self.exact_noise_floor}")
+        if not self.refit_growth >= 0:
+            raise ValueError(f"refit_growth must be >= 0 (0: refit every round), got {self.refit_growth}")
+        for name in ("refit_iterations", "exact_max_samples", "fourier_features", "auto_every", "auto_window",
+                     "auto_min_scored"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
+        if self.auto_exact_max < 0:
+            raise ValueError(f"auto_exact_max must be >= 0 (0: never exact_gp), got {self.auto_exact_max}")
+        if self.model in (SVDKL, EXACT_GP):
+            self.check_applies()
+
+    def check_applies(self) -> None:
+        """ValueError naming a setting changed from its default that the chosen family does not read."""
+        defaults = ModelConfig()
+        for family, names in FAMILY_SETTINGS.items():
+            if family == self.model:
+                continue
+            for name in names:
+                if getattr(self, name) != getattr(defaults, name):
+                    raise ValueError(f"setting {name} applies to model {family}, not to {self.model}")
+
+    def for_task(self, task_name: str) -> ModelConfig:
+        """This config with `model` resolved for the task (default: svdkl on the paper's tasks, else auto); its
+        settings then checked against that family."""
+        if self.model != DEFAULT:
+            return self
+        family = SVDKL if task_name in PAPER_TASKS else AUTO
+        resolved = dataclasses.replace(self, model=family)
+        if family == SVDKL:
+            resolved.check_applies()
+        return resolved

@@ -2,77 +2,23 @@
 numerically guarded steps, prediction with sigma (Sec. 3.3) and checkpoints. See the musel_ros.model docstring."""
 from __future__ import annotations
 
-import dataclasses
-import io
 import math
 import os
 import threading
-from dataclasses import dataclass
 
 import numpy as np
 import torch
 
-from musel_ros.model.checkpoints import MAGIC
-from musel_ros.model.config import ModelConfig
+from musel_ros.model import checkpoints
+from musel_ros.model.config import SVDKL, ModelConfig
+from musel_ros.model.family import Prediction, RoundResult, TrainingData, prediction_in_units  # noqa: F401 (API)
 from musel_ros.model.gp import DTYPE, EffectGP, build_feature_extractor, build_likelihood, set_task_noises
-from musel_ros.model.group import ModelGroup, RoundResult  # noqa: F401 (RoundResult: part of this API)
+from musel_ros.model.group import ModelGroup
 from musel_ros.model.scales import EffectScales
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.task import TaskSpace, as_rows
-from musel_ros.world.config import push_task_space
 
 _GLOBAL_TORCH_RNG = threading.Lock()  # held while a model seeds and draws from torch's one global RNG
-INITIAL_CAPACITY = 256                # training-set rows preallocated; doubled when full
-CHECKPOINT_FORMAT = 3  # 2: the file starts with musel_ros.model.checkpoints.MAGIC; 3: any task's TaskSpace
-PUSH_TASK_FORMAT = 2   # its task_space is the push tasks' (alpha range, polygon, disks): still loaded
-
-
-@dataclass(frozen=True)
-class Prediction:
-    """Predictive mean and total std (latent + noise) per effect output, N x (effect outputs) each, and the
-    paper's sigma(x) = sqrt of the summed variances of the outputs (push tasks: sqrt(var_dx + var_dy) [m]), N."""
-
-    mean: np.ndarray
-    std: np.ndarray
-    sigma: np.ndarray
-
-
-class _TrainingSet:
-    """Growing training set: raw inputs, effects and counts (numpy, for callers) and the model's tensors (encoded
-    inputs, scaled effects), preallocated and doubled when full so that `append` costs O(new rows)."""
-
-    def __init__(self, task_space: TaskSpace, effect_scale: np.ndarray):
-        self._task_space = task_space
-        self._effect_scale = effect_scale  # per effect dimension
-        self.size = 0
-        self.raw = np.empty((INITIAL_CAPACITY, task_space.input_dim))
-        self.effects = np.empty((INITIAL_CAPACITY, task_space.effect_dim))
-        self.counts = np.zeros(INITIAL_CAPACITY, dtype=np.int64)
-        self.model_inputs = torch.empty(INITIAL_CAPACITY, task_space.encoded_dim, dtype=DTYPE)
-        self.model_targets = torch.empty(INITIAL_CAPACITY, task_space.effect_dim, dtype=DTYPE)
-
-    def append(self, raw: np.ndarray, effects: np.ndarray, counts: np.ndarray | None = None) -> None:
-        new = len(raw)
-        if self.size + new > len(self.raw):
-            self._grow(max(2 * len(self.raw), self.size + new))
-        rows = slice(self.size, self.size + new)
-        self.raw[rows] = raw
-        self.effects[rows] = effects
-        self.counts[rows] = 0 if counts is None else counts
-        self.model_inputs[rows] = torch.from_numpy(self._task_space.encode(raw)).to(DTYPE)
-        self.model_targets[rows] = torch.from_numpy(effects / self._effect_scale).to(DTYPE)
-        self.size += new
-
-    def _grow(self, capacity: int) -> None:
-        def grown(old, allocate):
-            new = allocate((capacity, *old.shape[1:]), dtype=old.dtype)
-            new[:self.size] = old[:self.size]
-            return new
-        self.raw = grown(self.raw, np.empty)
-        self.effects = grown(self.effects, np.empty)
-        self.counts = grown(self.counts, np.zeros)
-        self.model_inputs = grown(self.model_inputs, torch.empty)
-        self.model_targets = grown(self.model_targets, torch.empty)
 
 
 class EffectModel:
@@ -88,6 +34,8 @@ class EffectModel:
     order. Training itself draws no random numbers, so the same seed, data and calls give identical predictions, and
     a checkpoint (which holds the Generator's state and Adam's moments) continues exactly as the original would.
     """
+
+    family = SVDKL
 
     def __init__(self, task_space: TaskSpace, config: ModelConfig = ModelConfig(), scales: EffectScales | None = None):
         """scales: each effect's scale (musel_ros.model.scales); None: resolved from the task and config alone."""
@@ -109,7 +57,7 @@ class EffectModel:
         self._gp = EffectGP(initial_inducing).to(DTYPE)
         self._likelihood = build_likelihood(task_space.effect_dim).to(DTYPE)
         set_task_noises(self._likelihood, self.scales.scaled_noise_variance())
-        self._data = _TrainingSet(task_space, self.scales.scale)
+        self._data = TrainingData(task_space, self.scales.scale, DTYPE)
         self._mean_initialised = False
         self.group: ModelGroup | None = None
         self._row = 0
@@ -143,12 +91,7 @@ class EffectModel:
 
         Only shape and finiteness are checked: the model does not restrict where it is trained or queried.
         """
-        space = self.task_space
-        raw = as_rows(raw, space.input_dim, "inputs", space.columns)
-        effects = as_rows(effects, space.effect_dim, "effects", "(" + ", ".join(space.effect_names) + ")")
-        if len(raw) != len(effects):
-            raise ValueError(f"got {len(raw)} input rows but {len(effects)} effect rows; they must pair up")
-        self._data.append(raw, effects)
+        self._data.add(raw, effects)
 
     # ------------------------------------------------------------------------------------------------- training
     def train_round(self) -> RoundResult:
@@ -238,14 +181,8 @@ class EffectModel:
 
     def prediction(self, mean: torch.Tensor, variance: torch.Tensor) -> Prediction:
         """A Prediction in the effects' units from the N x (effect dims) scaled predictive mean and variance."""
-        scale = self.scales.scale
-        variance = variance.clamp_min(0.0).numpy().astype(float) * scale ** 2
-        if self.config.sigma_source == "latent":
-            noise = self._likelihood.task_noises.detach().numpy().astype(float) * scale ** 2
-            sigma = np.sqrt(np.clip(variance - noise, 0.0, None).sum(axis=1))
-        else:
-            sigma = np.sqrt(variance.sum(axis=1))
-        return Prediction(mean=mean.numpy().astype(float) * scale, std=np.sqrt(variance), sigma=sigma)
+        return prediction_in_units(mean, variance, self._likelihood.task_noises, self.scales.scale,
+                                   self.config.sigma_source)
 
     def errors(self, mean: torch.Tensor) -> np.ndarray:
         """||y_hat - y|| (effect units) per training sample from the scaled predictive mean at the training inputs."""
@@ -262,59 +199,32 @@ class EffectModel:
         return self.group.predict_scaled([self._row], [model_inputs])[0]
 
     # ------------------------------------------------------------------------------------------------- checkpoints
+    def state(self) -> dict:
+        """Parameters, Adam state, training set, counts and the Generator state: what a checkpoint holds of it."""
+        return {"features": self._features.state_dict(), "gp": self._gp.state_dict(),
+                "likelihood": self._likelihood.state_dict(), "optimizer": self.optimizer_state(),
+                **self._data.state(), "rng_state": self._rng.bit_generator.state,
+                "mean_initialised": self._mean_initialised}
+
+    def load_state(self, state: dict) -> None:
+        self._features.load_state_dict(state["features"])  # copies into the views of the flat parameter
+        self._gp.load_state_dict(state["gp"])
+        self._likelihood.load_state_dict(state["likelihood"])
+        self.group.optimizer.load_state_dict(state["optimizer"], self._row)
+        self._data.load_state(state)
+        self._rng.bit_generator.state = state["rng_state"]
+        self._mean_initialised = state["mean_initialised"]
+
+    def describe(self) -> str:
+        return f"SVDKL, M = {self.config.n_inducing}, features {self.config.hidden_sizes[-1]}"
+
     def save(self, path: str | os.PathLike) -> None:
-        """Write MAGIC, then parameters, Adam state, training set, counts and the Generator state (torch.save)."""
-        n = self.n_samples
-        buffer = io.BytesIO()
-        torch.save({
-            "format": CHECKPOINT_FORMAT,
-            "config": dataclasses.asdict(self.config),
-            "effect_scales": {"scale": self.scales.scale.tolist(), "noise_std": self.scales.noise_std.tolist(),
-                              "source": list(self.scales.source)},
-            "task_space": self.task_space.description(),
-            "features": self._features.state_dict(),
-            "gp": self._gp.state_dict(),
-            "likelihood": self._likelihood.state_dict(),
-            "optimizer": self.optimizer_state(),
-            "raw_inputs": torch.from_numpy(self._data.raw[:n].copy()),
-            "effects": torch.from_numpy(self._data.effects[:n].copy()),
-            "training_counts": torch.from_numpy(self._data.counts[:n].copy()),
-            "rng_state": self._rng.bit_generator.state,
-            "mean_initialised": self._mean_initialised,
-        }, buffer)
-        with open(path, "wb") as f:
-            f.write(MAGIC + buffer.getvalue())
+        """The model's checkpoint (musel_ros.model.checkpoints)."""
+        checkpoints.write(path, self)
 
     @classmethod
-    def load(cls, path: str | os.PathLike) -> EffectModel:
-        """A model that predicts and continues training exactly as the saved one would; ValueError for a file that
-        is not one of our checkpoints (checked before torch reads it) or a damaged one."""
-        with open(path, "rb") as f:
-            data = f.read()
-        if not data.startswith(MAGIC):
-            raise ValueError(f"{path}: not an EffectModel checkpoint (no checkpoint header)")
-        try:
-            state = torch.load(io.BytesIO(data[len(MAGIC):]), weights_only=True)
-        except Exception as exc:  # noqa: BLE001: torch's unpickler raises many types on a damaged file
-            raise ValueError(f"{path}: a damaged checkpoint ({type(exc).__name__}: {exc})") from None
-        if not isinstance(state, dict) or state.get("format") not in (CHECKPOINT_FORMAT, PUSH_TASK_FORMAT):
-            raise ValueError(f"{path}: not an EffectModel checkpoint of format {CHECKPOINT_FORMAT}")
-        space = state["task_space"]
-        if state["format"] == PUSH_TASK_FORMAT:
-            task_space = push_task_space(tuple(space["alpha_range"]), space["polygon"].numpy(),
-                                         space["excluded_disks"].numpy())
-        else:
-            task_space = TaskSpace.from_description(space)
-        config = ModelConfig(**state["config"])
-        # Older checkpoints have no effect_scales; their config sets effect_scale and initial_noise_std, which give
-        # the same scales.
-        scales = state.get("effect_scales")
-        model = cls(task_space, config, EffectScales(**scales) if scales else resolve_scales(task_space, config))
-        model._features.load_state_dict(state["features"])  # copies into the views of the flat parameter
-        model._gp.load_state_dict(state["gp"])
-        model._likelihood.load_state_dict(state["likelihood"])
-        model.group.optimizer.load_state_dict(state["optimizer"], model._row)
-        model._data.append(state["raw_inputs"].numpy(), state["effects"].numpy(), state["training_counts"].numpy())
-        model._rng.bit_generator.state = state["rng_state"]
-        model._mean_initialised = state["mean_initialised"]
-        return model
+    def load(cls, path) -> EffectModel:
+        """The checkpoint's model (musel_ros.model.families.load); ValueError for one of another family."""
+        from musel_ros.model import families
+
+        return families.load(path, cls.family)

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
 from typing import TYPE_CHECKING, Callable, Sequence
 
 import numpy as np
@@ -20,22 +19,11 @@ from linear_operator.utils.errors import NotPSDError
 
 from musel_ros.model.config import JITTER_GROWTH
 from musel_ros.model.elbo import OBJECTIVES
+from musel_ros.model.family import RoundResult
 from musel_ros.model.optim import FlatAdam
 
 if TYPE_CHECKING:
     from musel_ros.model.effect_model import EffectModel
-
-
-@dataclass(frozen=True)
-class RoundResult:
-    """One training round. loss: mean negative ELBO per sample over the round's minibatches (effects in metres);
-    samples_trained: how many samples the epoch visited; wall_time [s]: the round's share of the group's time
-    (the whole time for a model alone); incident: the numerical trouble that was handled ('' if none)."""
-
-    loss: float
-    samples_trained: int
-    wall_time: float
-    incident: str
 
 
 class ModelGroup:

@@ -35,7 +35,8 @@ def to_message(record) -> Encoded:
     if isinstance(record, TrainingRecord):
         return Encoded(TRAINING_STATUS_TOPIC, TrainingStatus(
             round=record.round, n_samples=record.n_samples, samples_trained=record.samples_trained,
-            loss=record.loss, wall_time=record.wall_time, incident=record.incident))
+            loss=record.loss, wall_time=record.wall_time, incident=record.incident, family=record.family,
+            choice=record.choice))
     if isinstance(record, LearningProgressRecord):
         return Encoded(LEARNING_PROGRESS_TOPIC, LearningProgressSnapshot(
             iteration=record.round, bins=list(record.bins), learning_progress=flat(record.learning_progress),
@@ -44,7 +45,8 @@ def to_message(record) -> Encoded:
 
 
 def from_training_status(msg: TrainingStatus) -> TrainingRecord:
-    return TrainingRecord(msg.round, msg.n_samples, msg.samples_trained, msg.loss, msg.wall_time, msg.incident)
+    return TrainingRecord(msg.round, msg.n_samples, msg.samples_trained, msg.loss, msg.wall_time, msg.incident,
+                          getattr(msg, "family", ""), getattr(msg, "choice", ""))  # absent in older logs
 
 
 def from_snapshot_message(msg: LearningProgressSnapshot) -> LearningProgressRecord:

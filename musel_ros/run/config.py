@@ -142,7 +142,9 @@ class RunConfig:
         return label(self.strategy, self.settings)
 
     def model_config(self) -> ModelConfig:
-        return dataclasses.replace(ModelConfig(seed=self.seed), **split_overrides(self.settings)[0])
+        """The learner's settings for this run, its family resolved for the task (ModelConfig.for_task)."""
+        return dataclasses.replace(ModelConfig(seed=self.seed), **split_overrides(self.settings)[0]).for_task(
+            self.task)
 
     def progress_config(self) -> LearningProgressConfig:
         return dataclasses.replace(LearningProgressConfig(), **split_overrides(self.settings)[1])

@@ -5,8 +5,9 @@ import dataclasses
 
 import numpy as np
 
+from musel_ros.model import families
 from musel_ros.model.config import ModelConfig
-from musel_ros.model.effect_model import EffectModel, Prediction, RoundResult
+from musel_ros.model.family import Prediction, RoundResult
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.records import SelectionRecord, TrainingRecord
 from musel_ros.run.backend import Sink
@@ -61,7 +62,8 @@ class InProcessBackend:
 
     def reset(self, seed: int) -> None:
         config = dataclasses.replace(self.model_config, seed=seed)
-        self.model = EffectModel(self.task_space, config, resolve_scales(self.task_space, config, self.effect_spread))
+        self.model = families.build(self.task_space, config,
+                                    resolve_scales(self.task_space, config, self.effect_spread))
         self.selector = Selector(self.task_space, self.progress_config)
         self.rounds = 0
 
@@ -75,7 +77,7 @@ class InProcessBackend:
         result = self._train_round()
         self.rounds += 1
         return TrainingRecord(self.rounds, self.model.n_samples, result.samples_trained, result.loss,
-                              result.wall_time, result.incident)
+                              result.wall_time, result.incident, result.family, result.choice)
 
     def select(self, strategy, m_cand, k, seed, shown=0) -> SelectionRecord:
         pending = self.selector.begin(strategy, m_cand, k, seed, self.rounds, self.model.inputs,

@@ -18,7 +18,7 @@ import time
 import traceback
 from typing import Callable, Sequence
 
-from musel_ros.model.group import ModelGroup
+from musel_ros.model import families
 from musel_ros.run.config import RunConfig
 from musel_ros.run.execute import EXIT_FAILED, RunOptions, execute
 from musel_ros.run.in_process import InProcessBackend
@@ -118,7 +118,7 @@ class LockstepGroup:
         self.rendezvous = Rendezvous(len(configs))
         self.backends: list[MemberBackend] = []
         self._out = out
-        self._model_group: ModelGroup | None = None
+        self._model_group = None
         self._rounds, self._started = 0, time.monotonic()
         for member, config in enumerate(configs):
             self.backends.append(MemberBackend(self, member, config))
@@ -127,12 +127,13 @@ class LockstepGroup:
         for backend in self.backends:
             backend.close()
 
-    def _group_of(self, members: Sequence[int]) -> ModelGroup:
-        """The ModelGroup of these members' current models, formed anew when a model was replaced (reset) or a
-        member left (forming moves parameters and Adam state as they are, so results do not change)."""
+    def _group_of(self, members: Sequence[int]):
+        """The group of these members' current models (musel_ros.model.families.group: SVDKL models batched),
+        formed anew when a model was replaced (reset) or a member left (forming moves parameters and Adam state as
+        they are, so results do not change)."""
         models = [self.backends[m].model for m in members]
         if self._model_group is None or [id(m) for m in self._model_group.models] != [id(m) for m in models]:
-            self._model_group = ModelGroup(models)
+            self._model_group = families.group(models)
         return self._model_group
 
     def train(self, posted: dict) -> dict:

@@ -42,6 +42,7 @@ def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, pr
         if resume.evaluate_first:  # the interruption came between that iteration's push and its evaluation
             sink(evaluate(backend, grid, resume.iteration, n_experiences))
     latest = "not yet measured"
+    serving = None  # the model family auto last said it serves
     bar = tqdm(total=config.n_iter, initial=first - 1, desc=f"{config.task} {config.strategy} seed {config.seed}",
                unit="it", disable=not progress, smoothing=0.05)
     for iteration in range(first, config.n_iter + 1):
@@ -65,6 +66,9 @@ def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, pr
                              chosen.inputs, outcomes))
         if status.incident:
             bar.write(f"iteration {iteration}: {status.incident}")
+        if status.choice and status.family != serving:  # auto's decisions, said when the family changes
+            bar.write(f"iteration {iteration}: {status.choice}")
+            serving = status.family
         if config.evaluates_at(iteration):
             evaluation = evaluate(backend, grid, iteration, n_experiences)
             latest = rmse_text(space, evaluation.rmse, evaluation.rmse_per_output, evaluation.nrmse)
