@@ -106,6 +106,19 @@ class ExactGPModel:
         return lengthscale, values[outputs * dim:outputs * (dim + 1)], \
             values[outputs * (dim + 1):] + self.config.exact_noise_floor
 
+    def set_hyperparameters(self, lengthscale, outputscale, noise) -> None:
+        """Fix the hyperparameters (E x D lengthscales, E outputscales, E noise variances, scaled units) as if a
+        fit at the present size had found them: the schedule refits once the set has grown by refit_growth."""
+        outputs = self.task_space.effect_dim
+        lengthscale = np.broadcast_to(np.asarray(lengthscale, dtype=float), (outputs, self.task_space.encoded_dim))
+        noise = np.broadcast_to(np.asarray(noise, dtype=float), (outputs,)) - self.config.exact_noise_floor
+        if not (np.all(lengthscale > 0) and np.all(np.asarray(outputscale) > 0) and np.all(noise > 0)):
+            raise ValueError(f"lengthscales and outputscales must be > 0 and noise above the floor "
+                             f"{self.config.exact_noise_floor:g}")
+        self.raw = torch.from_numpy(np.log(np.concatenate([lengthscale.reshape(-1), np.broadcast_to(
+            np.asarray(outputscale, dtype=float), (outputs,)), noise])))
+        self.fitted_at, self._posterior = max(self.n_samples, 1), None
+
     def _conditioning(self) -> slice:
         """The samples the GP conditions on: all, or the latest exact_max_samples (a bound on memory and time)."""
         n = self.n_samples

@@ -62,8 +62,8 @@ class InProcessBackend:
 
     def reset(self, seed: int) -> None:
         config = dataclasses.replace(self.model_config, seed=seed)
-        self.model = families.build(self.task_space, config,
-                                    resolve_scales(self.task_space, config, self.effect_spread))
+        self.model = families.build(self.task_space, config, resolve_scales(self.task_space, config, self.effect_spread),
+                                    task_name=self.world.name)
         self.selector = Selector(self.task_space, self.progress_config)
         self.rounds = 0
 

@@ -1,0 +1,107 @@
+"""Model families behind the learner (musel_ros.model.families): a family is named by one setting, settings of
+another family are refused, `default` resolves by task, auto scores each family on experiences it has not learned,
+and lockstep groups of the families that do not batch give bitwise the runs alone."""
+from __future__ import annotations
+
+import subprocess
+
+import numpy as np
+import pytest
+import yaml
+
+from conftest import REPO, VENV_BIN
+from runutil import musel_run, musel_run_here
+from musel_ros.model import families
+from musel_ros.model.auto import AutoModel
+from musel_ros.model.config import ModelConfig
+from musel_ros.run.config import RunConfig
+from musel_ros.run.folder import RunFolder
+from test_exact_gp import SPACE, data
+
+PLANAR = str(REPO / "examples" / "planar_arm.py") + ":TASK"
+
+
+@pytest.mark.parametrize("settings, words", [
+    ({"model": "gp"}, "model must be one of svdkl, exact_gp, auto, default"),
+    ({"model": "exact_gp", "n_inducing": 50}, "setting n_inducing applies to model svdkl, not to exact_gp"),
+    ({"model": "svdkl", "kernel": "rbf"}, "setting kernel applies to model exact_gp, not to svdkl"),
+    ({"model": "exact_gp", "auto_window": 5}, "setting auto_window applies to model auto, not to exact_gp"),
+    ({"model": "exact_gp", "kernel": "laplace"}, "kernel must be one of matern52, rbf"),
+])
+def test_a_bad_family_or_a_setting_of_another_family_is_refused(settings, words):
+    with pytest.raises(ValueError, match=words):
+        ModelConfig(**settings)
+
+
+def test_default_is_svdkl_on_the_paper_tasks_and_auto_on_any_other():
+    assert RunConfig(task="one_sphere").model_config().model == "svdkl"
+    assert RunConfig(task="two_sphere").model_config().model == "svdkl"
+    assert RunConfig(task="box").model_config().model == "auto"
+    assert RunConfig(task=PLANAR).model_config().model == "auto"
+    assert RunConfig(task=PLANAR, settings=("kernel=rbf",)).model_config().kernel == "rbf"  # auto reads them all
+    with pytest.raises(ValueError, match="kernel applies to model exact_gp, not to svdkl"):
+        RunConfig(task="one_sphere", settings=("kernel=rbf",))
+
+
+def test_musel_run_refuses_an_unknown_family_in_one_line():
+    result = musel_run_here("--in-process", "--task", PLANAR, "--settings", "model=gp")
+    assert result.returncode == 2
+    assert result.stderr.strip().splitlines() == [
+        "musel-run: error: model must be one of svdkl, exact_gp, auto, default, got 'gp'"]
+
+
+def test_the_learner_node_refuses_an_unknown_family_in_one_line():
+    process = subprocess.run([str(VENV_BIN / "learner_node"), "--ros-args", "-p", "model:=gp"], capture_output=True,
+                             text=True, timeout=60)
+    assert process.returncode != 0
+    lines = [line for line in process.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and "model must be one of" in lines[0], process.stderr
+
+
+def test_auto_scores_each_family_on_experiences_it_had_not_learned_and_serves_the_better():
+    model = AutoModel(SPACE, ModelConfig(model="auto", auto_every=1, auto_min_scored=1))
+    raw, effects = data(40, 20)
+    model.add(raw[:30], effects[:30])
+    model.train_round()
+    expected = {}
+    for family, member in model.members.items():  # a second path: each member's own prediction, before the add
+        error = (member.predict(raw[30:]).mean - effects[30:]) / model.scales.scale
+        expected[family] = np.mean(error ** 2, axis=1)
+    model.add(raw[30:], effects[30:])
+    result = model.train_round()
+    for family, squared in expected.items():
+        assert np.allclose([s for s, _ in model.scores[family]], squared, rtol=1e-12)
+    best = min(expected, key=lambda family: expected[family].mean())
+    assert model.serving == result.family == best
+    assert result.choice.startswith(f"auto: {best} (held-out scaled MSE over the latest 10")
+    assert np.array_equal(model.predict(raw[:5]).mean, model.members[best].predict(raw[:5]).mean)
+
+
+def test_auto_drops_the_exact_gp_above_its_size_limit():
+    model = families.build(SPACE, ModelConfig(model="auto", auto_exact_max=20))
+    raw, effects = data(30, 21)
+    model.add(raw[:20], effects[:20])
+    assert model.train_round().family == "exact_gp"
+    model.add(raw[20:], effects[20:])
+    assert model.train_round().family == "svdkl"
+    assert list(model.members) == ["svdkl"]
+
+
+def test_a_lockstep_group_of_exact_and_auto_runs_gives_bitwise_the_runs_alone(tmp_path):
+    common = {"task": PLANAR, "n_iter": 25, "eval_every": 25, "grid": [4, 4]}
+    members = [("auto-s0", {"strategy": "musel", "seed": 0}),
+               ("auto-s1", {"strategy": "lcmd", "seed": 1})]
+    spec = tmp_path / "spec.yaml"
+    spec.write_text(yaml.safe_dump({"runs": [{"run_id": name, "run": {**common, **run}} for name, run in members]}))
+    result = musel_run("--group", str(spec), "--runs-dir", str(tmp_path / "group"))
+    assert result.returncode == 0, result.stderr
+    for name, run in members:
+        alone = musel_run_here("--in-process", "--no-progress", "--task", PLANAR, "--n-iter", "25", "--eval-every",
+                               "25", "--grid", "4", "4", "--strategy", run["strategy"], "--seed", str(run["seed"]),
+                               "--runs-dir", tmp_path / "alone", "--run-id", name)
+        assert alone.returncode == 0, alone.stderr
+        grouped, single = RunFolder(tmp_path / "group" / name), RunFolder(tmp_path / "alone" / name)
+        times = {"train_time", "select_time", "push_time"}
+        assert [repr({k: v for k, v in e.items() if k not in times}) for e in grouped.experiences()] == \
+            [repr({k: v for k, v in e.items() if k not in times}) for e in single.experiences()]  # NaN == NaN
+        assert [e.rmse for e in grouped.evaluations()] == [e.rmse for e in single.evaluations()]
