@@ -94,7 +94,7 @@ def test_objective_equals_gpytorchs_marginal_likelihood_and_its_gradient_finite_
     model = ExactGPModel(SPACE, ModelConfig(model="exact_gp"))
     raw_inputs, effects = data(35, 5)
     model.add(raw_inputs, effects)
-    x = model.data.model_inputs[:35]
+    x = model._data.model_inputs[:35]
     y, _ = model._targets(slice(0, 35))
     params = torch.log(torch.tensor([0.5, 1.2, 0.8, 0.9, 0.6, 1.4, 1.3, 0.7, 2e-3, 5e-3], dtype=torch.float64))
     total, grad, each = model._objective(params, x, y)

@@ -22,8 +22,8 @@ KERNELS = ("matern52", "rbf")
 # The settings that only one family reads (the rest: every family); auto reads them all.
 FAMILY_SETTINGS = {
     SVDKL: ("hidden_sizes", "n_inducing", "learning_rate", "m_train", "batch_size", "elbo", "cholesky_jitter"),
-    EXACT_GP: ("kernel", "exact_noise_floor", "refit_growth", "refit_iterations", "exact_max_samples",
-               "fourier_features"),
+    EXACT_GP: ("kernel", "exact_noise_floor", "refit_growth", "refit_iterations", "fit_max_samples",
+               "exact_max_samples", "fourier_features"),
     AUTO: ("auto_every", "auto_window", "auto_min_scored", "auto_exact_max"),
 }
 
@@ -63,6 +63,8 @@ class ModelConfig:
     refit_growth: float = setting(0.1, "exact_gp: refit the hyperparameters when the training set has grown by "
                                        "this share since the last fit (in between: posterior updates)")
     refit_iterations: int = setting(50, "exact_gp: most L-BFGS iterations of one hyperparameter fit")
+    fit_max_samples: int = setting(500, "exact_gp: a fit of the hyperparameters sees at most this many samples, "
+                                        "evenly spread over the conditioning set (bounds its n^3 cost)")
     exact_max_samples: int = setting(4000, "exact_gp: the GP conditions on at most the latest this many samples "
                                            "(bounds its n^3 time and n^2 memory)")
     fourier_features: int = setting(256, "exact_gp: random Fourier features per effect that stand for its kernel "
@@ -111,7 +113,7 @@ class ModelConfig:
             raise ValueError(f"exact_noise_floor must be in (0, 0.01) (scaled variance), got {self.exact_noise_floor}")
         if not self.refit_growth >= 0:
             raise ValueError(f"refit_growth must be >= 0 (0: refit every round), got {self.refit_growth}")
-        for name in ("refit_iterations", "exact_max_samples", "fourier_features", "auto_every", "auto_window",
+        for name in ("refit_iterations", "fit_max_samples", "exact_max_samples", "fourier_features", "auto_every", "auto_window",
                      "auto_min_scored"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")

@@ -11,7 +11,8 @@ import torch
 
 from musel_ros.model import checkpoints
 from musel_ros.model.config import SVDKL, ModelConfig
-from musel_ros.model.family import Prediction, RoundResult, TrainingData, prediction_in_units  # noqa: F401 (API)
+from musel_ros.model.family import (Prediction, RoundResult, TrainingData, TrainingSetViews,  # noqa: F401 (API)
+                                    prediction_in_units)
 from musel_ros.model.gp import DTYPE, EffectGP, build_feature_extractor, build_likelihood, set_task_noises
 from musel_ros.model.group import ModelGroup
 from musel_ros.model.scales import EffectScales
@@ -21,7 +22,7 @@ from musel_ros.task import TaskSpace, as_rows
 _GLOBAL_TORCH_RNG = threading.Lock()  # held while a model seeds and draws from torch's one global RNG
 
 
-class EffectModel:
+class EffectModel(TrainingSetViews):
     """SVDKL model of a task's effects (paper Sec. 3.2, 4.1) with prioritized training and numerically guarded steps.
 
     Callers pass raw input rows and effect rows as the TaskSpace describes them; the model encodes the inputs with
@@ -67,25 +68,6 @@ class EffectModel:
             "objective misses parameters"
 
     # ------------------------------------------------------------------------------------------------- data
-    @property
-    def n_samples(self) -> int:
-        return self._data.size
-
-    @property
-    def inputs(self) -> np.ndarray:
-        """N raw training input rows, insertion order (a copy)."""
-        return self._data.raw[:self.n_samples].copy()
-
-    @property
-    def effects(self) -> np.ndarray:
-        """N training effect rows, insertion order (a copy)."""
-        return self._data.effects[:self.n_samples].copy()
-
-    @property
-    def training_counts(self) -> np.ndarray:
-        """N: the epochs each training sample has been trained in, insertion order (a copy)."""
-        return self._data.counts[:self.n_samples].copy()
-
     def add(self, raw, effects) -> None:
         """Append experiences: N raw input rows and N effect rows of the task; one row may be 1-d.
 

@@ -23,7 +23,8 @@ import torch
 
 from musel_ros.model import checkpoints
 from musel_ros.model.config import JITTER_GROWTH, ModelConfig
-from musel_ros.model.family import EXACT_GP, Prediction, RoundResult, TrainingData, prediction_in_units
+from musel_ros.model.family import (EXACT_GP, Prediction, RoundResult, TrainingData, TrainingSetViews,
+                                    prediction_in_units)
 from musel_ros.model.scales import EffectScales
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.model.stationary import (covariance, fourier_basis, fourier_features, log_diagonal_sum, positive,
@@ -45,7 +46,7 @@ FIT_TOLERANCE_CHANGE = 1e-7  # ... or when the objective or the step changes les
 FOURIER_SEED_OFFSET = 7919  # the features' random basis comes from a Generator of seed + this, apart from the rest
 
 
-class ExactGPModel:
+class ExactGPModel(TrainingSetViews):
     """One exact GP per effect output of a task (module docstring); the same calls as EffectModel."""
 
     family = EXACT_GP
@@ -55,7 +56,7 @@ class ExactGPModel:
         self.task_space = task_space
         self.config = config
         self.scales = scales if scales is not None else resolve_scales(task_space, config)
-        self.data = TrainingData(task_space, self.scales.scale)
+        self._data = TrainingData(task_space, self.scales.scale)
         outputs, dim = task_space.effect_dim, task_space.encoded_dim
         noise = np.maximum(self.scales.scaled_noise_variance() - config.exact_noise_floor, config.exact_noise_floor)
         self.initial = torch.cat([torch.full((outputs * dim,), math.log(INITIAL_LENGTHSCALE), dtype=DTYPE),
@@ -68,25 +69,8 @@ class ExactGPModel:
         self._posterior: dict | None = None  # the factor, weights and mean of the conditioning set
 
     # ------------------------------------------------------------------------------------------------- data
-    @property
-    def n_samples(self) -> int:
-        return self.data.size
-
-    @property
-    def inputs(self) -> np.ndarray:
-        return self.data.raw[:self.n_samples].copy()
-
-    @property
-    def effects(self) -> np.ndarray:
-        return self.data.effects[:self.n_samples].copy()
-
-    @property
-    def training_counts(self) -> np.ndarray:
-        """N: the rounds each sample has been in the conditioning set of."""
-        return self.data.counts[:self.n_samples].copy()
-
     def add(self, raw, effects) -> None:
-        self.data.add(raw, effects)
+        self._data.add(raw, effects)
 
     # ------------------------------------------------------------------------------------------------- hyperparameters
     def _bounds(self) -> tuple[torch.Tensor, torch.Tensor]:
@@ -126,7 +110,7 @@ class ExactGPModel:
 
     def _targets(self, rows: slice) -> tuple[torch.Tensor, torch.Tensor]:
         """E x n centred scaled targets of the rows and the E means taken off."""
-        y = self.data.model_targets[rows].mT.to(DTYPE)
+        y = self._data.model_targets[rows].mT.to(DTYPE)
         mean = y.mean(-1)
         return y - mean[:, None], mean
 
@@ -180,8 +164,7 @@ class ExactGPModel:
         the initial values (cold), and keep each output's better one (the outputs' objectives are separate): a warm
         start alone stays in the optimum of a few samples (a lengthscale shorter than the data's), which a cold
         start leaves. '' or what went wrong (the last good hyperparameters are then kept)."""
-        rows = self._conditioning()
-        x, (y, _) = self.data.model_inputs[rows].to(DTYPE), self._targets(rows)
+        x, y = self._fit_set()
         fits = [self._minimise(start, x, y) for start in (self.raw, self.initial)]
         fits = [fit for fit in fits if fit is not None]
         if not fits:
@@ -195,6 +178,17 @@ class ExactGPModel:
                     best[index] = raw[index]
         self.raw = best
         return ""
+
+    def _fit_set(self) -> tuple[torch.Tensor, torch.Tensor]:
+        """The inputs and centred targets a fit sees: the conditioning set, or fit_max_samples of it evenly spread
+        over its order (every experience period alike), which bounds a fit's O(n^3) cost while the posterior
+        still conditions on every sample."""
+        rows = self._conditioning()
+        index = np.arange(rows.start, rows.stop)
+        if len(index) > self.config.fit_max_samples:
+            index = index[np.linspace(0, len(index) - 1, self.config.fit_max_samples).round().astype(int)]
+        y = self._data.model_targets[index].mT.to(DTYPE)
+        return self._data.model_inputs[index].to(DTYPE), y - y.mean(-1, keepdim=True)
 
     def _minimise(self, start: torch.Tensor, x: torch.Tensor, y: torch.Tensor
                   ) -> tuple[torch.Tensor, torch.Tensor] | None:
@@ -236,7 +230,7 @@ class ExactGPModel:
             self.fitted_at, self._posterior = n, None
         incidents.append(self._condition())
         rows = self._conditioning()
-        self.data.counts[rows] += 1
+        self._data.counts[rows] += 1
         incident = "; ".join(i for i in incidents if i)
         return RoundResult(loss=self._posterior["loss"] + self.log_scale(), samples_trained=rows.stop - rows.start,
                            wall_time=time.perf_counter() - started, incident=incident, family=self.family)
@@ -245,7 +239,7 @@ class ExactGPModel:
         """Bring the posterior up to the conditioning set: a block update of the factor for rows added since (the
         hyperparameters unchanged), a full factorisation after a fit or when the window moved."""
         rows = self._conditioning()
-        x = self.data.model_inputs[rows].to(DTYPE)
+        x = self._data.model_inputs[rows].to(DTYPE)
         y, mean = self._targets(rows)
         posterior, incident = self._posterior, ""
         with torch.no_grad():
@@ -315,8 +309,8 @@ class ExactGPModel:
         errors = np.empty(self.n_samples)
         errors[rows] = np.linalg.norm(residual * self.scales.scale, axis=1)
         if rows.start:
-            errors[:rows.start] = np.linalg.norm(self.predict(self.data.raw[:rows.start]).mean
-                                                 - self.data.effects[:rows.start], axis=1)
+            errors[:rows.start] = np.linalg.norm(self.predict(self._data.raw[:rows.start]).mean
+                                                 - self._data.effects[:rows.start], axis=1)
         return errors
 
     def features(self, raw) -> np.ndarray:
@@ -326,7 +320,7 @@ class ExactGPModel:
         return fourier_features(self.encoded(raw).numpy(), self.basis, lengthscale.numpy(), outputscale.numpy())
 
     def encoded(self, raw) -> torch.Tensor:
-        return self.data.encode(raw).to(DTYPE)
+        return self._data.encode(raw).to(DTYPE)
 
     def log_scale(self) -> float:
         return float(np.log(self.scales.scale).sum())
@@ -339,12 +333,12 @@ class ExactGPModel:
 
     # ------------------------------------------------------------------------------------------------- checkpoints
     def state(self) -> dict:
-        return {"raw": self.raw.clone(), "fitted_at": self.fitted_at, **self.data.state()}
+        return {"raw": self.raw.clone(), "fitted_at": self.fitted_at, **self._data.state()}
 
     def load_state(self, state: dict) -> None:
         self.raw = state["raw"].to(DTYPE)
         self.fitted_at = int(state["fitted_at"])
-        self.data.load_state(state)
+        self._data.load_state(state)
         self._posterior = None
 
     def save(self, path) -> None:

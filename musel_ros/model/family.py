@@ -66,6 +66,32 @@ class EffectLearner(Protocol):
     def save(self, path) -> None: ...
 
 
+class TrainingSetViews:
+    """The training set's views that every family with its own set (`self._data`, a TrainingData) answers alike."""
+
+    _data: TrainingData
+
+    @property
+    def n_samples(self) -> int:
+        return self._data.size
+
+    @property
+    def inputs(self) -> np.ndarray:
+        """N raw training input rows, insertion order (a copy)."""
+        return self._data.raw[:self.n_samples].copy()
+
+    @property
+    def effects(self) -> np.ndarray:
+        """N training effect rows, insertion order (a copy)."""
+        return self._data.effects[:self.n_samples].copy()
+
+    @property
+    def training_counts(self) -> np.ndarray:
+        """N: the rounds each training sample has been trained in (SVDKL: its epochs; exact GP: the rounds it was
+        conditioned on), insertion order (a copy)."""
+        return self._data.counts[:self.n_samples].copy()
+
+
 def prediction_in_units(mean: torch.Tensor, variance: torch.Tensor, noise: torch.Tensor, scale: np.ndarray,
                         sigma_source: str) -> Prediction:
     """A Prediction in the effects' units from N x E scaled predictive means, variances (noise included) and noise
