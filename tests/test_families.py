@@ -38,9 +38,12 @@ def test_default_is_svdkl_on_the_paper_tasks_and_auto_on_any_other():
     assert RunConfig(task="two_sphere").model_config().model == "svdkl"
     assert RunConfig(task="box").model_config().model == "auto"
     assert RunConfig(task=PLANAR).model_config().model == "auto"
-    assert RunConfig(task=PLANAR, settings=("kernel=rbf",)).model_config().kernel == "rbf"  # auto reads them all
+    assert RunConfig(task=PLANAR, settings=("auto_kernels=rbf",)).model_config().auto_kernels == ("rbf",)
+    assert RunConfig(task=PLANAR, settings=("refit_growth=0.2",)).model_config().refit_growth == 0.2  # auto's GPs
     with pytest.raises(ValueError, match="kernel applies to model exact_gp, not to svdkl"):
         RunConfig(task="one_sphere", settings=("kernel=rbf",))
+    with pytest.raises(ValueError, match=r"kernel applies to model exact_gp, not to auto \(auto's exact GPs take"):
+        RunConfig(task=PLANAR, settings=("kernel=rbf",))
 
 
 def test_musel_run_refuses_an_unknown_family_in_one_line():
@@ -79,9 +82,10 @@ def test_auto_scores_each_family_on_experiences_it_had_not_learned_and_serves_th
 
 def test_auto_drops_the_exact_gp_above_its_size_limit():
     model = families.build(SPACE, ModelConfig(model="auto", auto_exact_max=20))
+    assert list(model.members) == ["svdkl", "exact_gp/matern52", "exact_gp/rbf"]
     raw, effects = data(30, 21)
     model.add(raw[:20], effects[:20])
-    assert model.train_round().family == "exact_gp"
+    assert model.train_round().family == "exact_gp/matern52"
     model.add(raw[20:], effects[20:])
     assert model.train_round().family == "svdkl"
     assert list(model.members) == ["svdkl"]

@@ -1,7 +1,8 @@
 """AutoModel: the learner's family chosen from the data, re-decided as the data grows (ModelConfig.model = auto).
 
-It trains an SVDKL (musel_ros.model.effect_model) and an exact GP (musel_ros.model.exact_gp) side by side on the
-same experiences and serves, for predictions, sigma, features and the LP's training errors, the one whose held-out
+It trains an SVDKL (musel_ros.model.effect_model) and an exact GP (musel_ros.model.exact_gp) per kernel of
+`auto_kernels` (Matern 5/2 and RBF: the rougher and the smoother textbook prior) side by side on the same
+experiences and serves, for predictions, sigma, features and the LP's training errors, the one whose held-out
 error is lower. Held out: each new experience is predicted by both families before either learns it (the
 prequential error, Dawid 1984), so the score costs no extra execution and no refit, and it measures each family as
 the run actually uses it, online, after the rounds it has had. (A k-fold cross-validation would refit the SVDKL k
@@ -9,9 +10,9 @@ times per decision, each to a state its online training never reaches.) The scor
 error on the latest `auto_window` scored experiences, each effect divided by its scale, so that effects of
 different units weigh alike; the mean negative log predictive density is kept beside it for the record.
 
-The decision is made every `auto_every` rounds once `auto_min_scored` experiences are scored (exact_gp serves
-until then: on a few samples a GP is the textbook choice); a tie keeps the family that serves. Above
-`auto_exact_max` samples the exact GP is dropped (its refits grow as n^3) and the SVDKL serves. Everything is
+The decision is made every `auto_every` rounds once `auto_min_scored` experiences are scored (the first exact GP
+serves until then: on a few samples a GP is the textbook choice); a tie keeps the member that serves. Above
+`auto_exact_max` samples the exact GPs are dropped (their refits grow as n^3) and the SVDKL serves. Everything is
 deterministic for a seed; each decision is said in the round's `choice` (logged with the round).
 """
 from __future__ import annotations
@@ -29,7 +30,11 @@ from musel_ros.model.scales import EffectScales
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.task import TaskSpace
 
-MEMBERS = (EXACT_GP, SVDKL)  # in order of preference on a tie before any decision
+
+
+def exact_name(kernel: str) -> str:
+    """A member exact GP's name, as rounds report the member that serves: exact_gp/matern52."""
+    return f"{EXACT_GP}/{kernel}"
 
 
 def member_config(config: ModelConfig, family: str) -> ModelConfig:
@@ -41,7 +46,7 @@ def member_config(config: ModelConfig, family: str) -> ModelConfig:
 
 
 class AutoModel:
-    """An SVDKL and an exact GP on the same data, serving the one with the lower held-out error (module docstring)."""
+    """An SVDKL and exact GPs on the same data, serving the one with the lower held-out error (module docstring)."""
 
     family = AUTO
 
@@ -55,8 +60,10 @@ class AutoModel:
         self.scales = scales if scales is not None else resolve_scales(task_space, config)
         self.members = {SVDKL: EffectModel(task_space, member_config(config, SVDKL), self.scales)}
         if config.auto_exact_max > 0:
-            self.members[EXACT_GP] = ExactGPModel(task_space, member_config(config, EXACT_GP), self.scales)
-        self.serving = EXACT_GP if EXACT_GP in self.members else SVDKL
+            for kernel in config.auto_kernels:
+                self.members[exact_name(kernel)] = ExactGPModel(
+                    task_space, dataclasses.replace(member_config(config, EXACT_GP), kernel=kernel), self.scales)
+        self.serving = next(iter(self._exact()), SVDKL)
         self.rounds = 0
         # Per member: the squared scaled error and the negative log predictive density of each scored experience.
         self.scores: dict[str, list[tuple[float, float]]] = {family: [] for family in self.members}
@@ -104,7 +111,7 @@ class AutoModel:
     # ------------------------------------------------------------------------------------------------- training
     def train_round(self) -> RoundResult:
         started = time.perf_counter()
-        if EXACT_GP in self.members and self.n_samples > self.config.auto_exact_max:
+        if self._exact() and self.n_samples > self.config.auto_exact_max:
             self._drop_exact()
         results = {family: member.train_round() for family, member in self.members.items()}
         self.rounds += 1
@@ -135,9 +142,13 @@ class AutoModel:
         each = ", ".join(f"{family} {mse:.3g} (NLPD {nlpd:.3g})" for family, (mse, nlpd, _) in scores.items())
         return f"auto: {best} (held-out scaled MSE over the latest {scored}: {each})"
 
+    def _exact(self) -> list[str]:
+        return [name for name in self.members if name != SVDKL]
+
     def _drop_exact(self) -> None:
-        del self.members[EXACT_GP]
-        self.scores.pop(EXACT_GP)
+        for name in self._exact():
+            del self.members[name]
+            self.scores.pop(name)
         self.serving = SVDKL
 
     # ------------------------------------------------------------------------------------------------- prediction
@@ -161,7 +172,7 @@ class AutoModel:
                 "members": {family: member.state() for family, member in self.members.items()}}
 
     def load_state(self, state: dict) -> None:
-        if EXACT_GP not in state["members"] and EXACT_GP in self.members:
+        if set(state["members"]) == {SVDKL}:
             self._drop_exact()
         for family, member in self.members.items():
             member.load_state(state["members"][family])

@@ -24,8 +24,9 @@ FAMILY_SETTINGS = {
     SVDKL: ("hidden_sizes", "n_inducing", "learning_rate", "m_train", "batch_size", "elbo", "cholesky_jitter"),
     EXACT_GP: ("kernel", "exact_noise_floor", "refit_growth", "refit_iterations", "fit_max_samples",
                "exact_max_samples", "fourier_features"),
-    AUTO: ("auto_every", "auto_window", "auto_min_scored", "auto_exact_max"),
+    AUTO: ("auto_every", "auto_window", "auto_min_scored", "auto_exact_max", "auto_kernels"),
 }
+NOT_READ_BY_AUTO = ("kernel",)  # auto's exact GPs take their kernels from auto_kernels
 
 
 @dataclass(frozen=True)
@@ -69,6 +70,8 @@ class ModelConfig:
                                            "(bounds its n^3 time and n^2 memory)")
     fourier_features: int = setting(256, "exact_gp: random Fourier features per effect that stand for its kernel "
                                          "in LCMD and BAIT")
+    auto_kernels: tuple[str, ...] = setting(KERNELS, "auto: one exact GP per kernel of this list competes with "
+                                                     "the SVDKL")
     auto_every: int = setting(10, "auto: rounds between two decisions")
     auto_window: int = setting(50, "auto: a family's score is its error on the latest this many experiences, "
                                    "each predicted before any family learned it")
@@ -119,26 +122,29 @@ class ModelConfig:
                 raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
         if self.auto_exact_max < 0:
             raise ValueError(f"auto_exact_max must be >= 0 (0: never exact_gp), got {self.auto_exact_max}")
-        if self.model in (SVDKL, EXACT_GP):
+        object.__setattr__(self, "auto_kernels", tuple(self.auto_kernels))
+        if not set(self.auto_kernels) <= set(KERNELS) or len(set(self.auto_kernels)) != len(self.auto_kernels):
+            raise ValueError(f"auto_kernels must be distinct kernels of {', '.join(KERNELS)}, got "
+                             f"{','.join(self.auto_kernels)}")
+        if self.model in FAMILIES:
             self.check_applies()
 
     def check_applies(self) -> None:
         """ValueError naming a setting changed from its default that the chosen family does not read."""
         defaults = ModelConfig()
-        for family, names in FAMILY_SETTINGS.items():
-            if family == self.model:
-                continue
-            for name in names:
-                if getattr(self, name) != getattr(defaults, name):
-                    raise ValueError(f"setting {name} applies to model {family}, not to {self.model}")
+        unread = NOT_READ_BY_AUTO if self.model == AUTO else \
+            [name for family, names in FAMILY_SETTINGS.items() if family != self.model for name in names]
+        for name in unread:
+            if getattr(self, name) != getattr(defaults, name):
+                owner = next(family for family, names in FAMILY_SETTINGS.items() if name in names)
+                hint = " (auto's exact GPs take auto_kernels)" if self.model == AUTO else ""
+                raise ValueError(f"setting {name} applies to model {owner}, not to {self.model}{hint}")
 
     def for_task(self, task_name: str) -> ModelConfig:
         """This config with `model` resolved for the task (default: svdkl on the paper's tasks, else auto); its
         settings then checked against that family."""
         if self.model != DEFAULT:
             return self
-        family = SVDKL if task_name in PAPER_TASKS else AUTO
-        resolved = dataclasses.replace(self, model=family)
-        if family == SVDKL:
-            resolved.check_applies()
+        resolved = dataclasses.replace(self, model=SVDKL if task_name in PAPER_TASKS else AUTO)
+        resolved.check_applies()
         return resolved

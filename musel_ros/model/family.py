@@ -35,8 +35,8 @@ class RoundResult:
     """One training round. loss: mean negative objective per sample (the ELBO, or the marginal likelihood; effects
     in their units); samples_trained: how many samples the round used; wall_time [s]: the round's share of its
     group's time (the whole time for a model alone); incident: the numerical trouble that was handled ('' if
-    none); family: the family whose predictions the model serves after the round; choice: '' or, when auto
-    decided anew, the choice and its scores."""
+    none); family: the model that serves predictions after the round (auto: its member, e.g. exact_gp/rbf);
+    choice: '' or, when auto decided anew, the choice and its scores."""
 
     loss: float
     samples_trained: int

@@ -25,12 +25,14 @@ from musel_ros.settings import DOC_KEY, from_dict
 def declare_settings(node: Node, cls, overrides: dict | None = None):
     """Declare every field of a settings dataclass as a read-only ROS parameter and build the settings from them.
 
-    Tuple fields become double arrays. overrides replace defaults (e.g. from tests) without touching types."""
+    Tuple fields become integer, double or string arrays. overrides replace defaults (e.g. from tests) without
+    touching types."""
     values = {}
     for f in dataclasses.fields(cls):
         default = (overrides or {}).get(f.name, f.default)
-        if isinstance(default, tuple):  # an INTEGER_ARRAY when every element is an int, else a DOUBLE_ARRAY
-            default = [v if all(isinstance(e, int) for e in default) else float(v) for v in default]
+        if isinstance(default, tuple):  # INTEGER_ARRAY, STRING_ARRAY where every element is one, else DOUBLE_ARRAY
+            kept = all(isinstance(e, int) for e in default) or all(isinstance(e, str) for e in default)
+            default = [v if kept else float(v) for v in default]
         descriptor = ParameterDescriptor(description=f.metadata.get(DOC_KEY, ""), read_only=True)
         values[f.name] = node.declare_parameter(f.name, default, descriptor).value
     return from_dict(cls, values)
