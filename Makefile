@@ -22,6 +22,7 @@ run-in-process: setup
 bench: setup
 	$(PY) scripts/bench_sim.py --paper-grid
 	$(PY) scripts/bench_learner.py
+	$(PY) scripts/bench_family_cost.py
 	$(PY) scripts/bench_services.py
 	bash scripts/start_nodes.sh --domain-id auto -- $(PY) scripts/bench_loop.py
 	$(PY) scripts/bench_study.py

@@ -14,7 +14,9 @@ recommended 'grad' and 'll' kernels take gradients of a scalar network output wi
 The learner here has no output layer: its MLP maps inputs to the feature space, where one GP per effect (an RBF
 kernel) takes over. The kernel closest to 'll' (the linear kernel on the last layer's inputs) is therefore the
 library's 'linear' kernel on the learned features phi(x) (EffectModel.features), which is what the GPs see. No
-random sketch ('rp') is needed at 32 features, so a selection is deterministic.
+random sketch ('rp') is needed at 32 features, so a selection is deterministic. On the exact-GP family the features
+are random Fourier features of its fitted kernels (ExactGPModel.features), whose linear kernel approximates the
+sum of the effects' kernels: the same reading, the family's own kernel.
 """
 from __future__ import annotations
 

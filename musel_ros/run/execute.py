@@ -180,7 +180,8 @@ def _run_with_reconnects(backend, config, grid, writer, folder, resumption, opti
 
 def _summarize(folder: RunFolder, writer: RunWriter | None, status: int, space: TaskSpace) -> None:
     """summary.yaml: the final RMSE over all effects (in their unit, where they share one), units-free and per
-    effect with its unit (musel_ros.units), and the same in words."""
+    effect with its unit (musel_ros.units), and the same in words; the model that served the last round and
+    auto's last decision."""
     evaluations = writer.evaluations if writer else []
     n_experiences, n_failed = (writer.experiences, writer.failed) if writer else (0, 0)
     last = evaluations[-1] if evaluations else None
@@ -191,7 +192,9 @@ def _summarize(folder: RunFolder, writer: RunWriter | None, status: int, space: 
                           "final_nrmse": last.nrmse if last else math.nan,
                           "final_rmse_per_effect": {d.name: {"rmse": float(r), "unit": d.unit} for d, r in
                                                     zip(space.effects, last.rmse_per_output)} if last else {},
-                          "final": words, "evaluations": len(evaluations)})
+                          "final": words, "evaluations": len(evaluations),
+                          "model": writer.serving if writer else "",
+                          "model_choice": writer.last_choice if writer else ""})
     print(f"{PROGRAM}: {outcome(status, n_experiences, words, n_failed)}; results in {folder.path}")
 
 

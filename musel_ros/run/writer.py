@@ -13,7 +13,7 @@ from typing import Any, Callable, NamedTuple, Protocol
 from musel_ros.log.reader import dimension_names
 from musel_ros.log.writer import McapWriter
 from musel_ros.names import SCENE_TOPIC
-from musel_ros.records import EvaluationRecord, ExperienceRecord, LearningProgressRecord, SceneRecord
+from musel_ros.records import EvaluationRecord, ExperienceRecord, LearningProgressRecord, SceneRecord, TrainingRecord
 from musel_ros.run.folder import RunFolder
 from musel_ros.task import TaskSpace
 from musel_ros.units import headline
@@ -58,6 +58,7 @@ class RunWriter:
         self.lp_log_every = lp_log_every
         self.scene: SceneRecord | None = None
         self.observers: list[Callable[[Any], None]] = []  # called with every record once it is written
+        self.serving, self.last_choice = "", ""  # the model that served the last round; auto's last decision
 
     def __call__(self, record):
         if isinstance(record, LearningProgressRecord) and record.round % self.lp_log_every:
@@ -72,6 +73,9 @@ class RunWriter:
         if isinstance(record, ExperienceRecord):
             self.failed += record.failed
             self.experiences += not record.failed
+        if isinstance(record, TrainingRecord):
+            self.serving = record.family or self.serving
+            self.last_choice = record.choice or self.last_choice
         if isinstance(record, EvaluationRecord):
             self.evaluations.append(record)
             self.folder.append_metrics(record, time.monotonic() - self.started)
