@@ -3,6 +3,7 @@ another family are refused, `default` resolves by task, auto scores each family 
 and lockstep groups of the families that do not batch give bitwise the runs alone."""
 from __future__ import annotations
 
+import signal
 import subprocess
 
 import numpy as np
@@ -10,6 +11,7 @@ import pytest
 import yaml
 
 from conftest import REPO, VENV_BIN
+from logutil import wait_for_experiences
 from runutil import musel_run, musel_run_here
 from musel_ros.model import families
 from musel_ros.model.auto import AutoModel
@@ -91,21 +93,50 @@ def test_auto_drops_the_exact_gp_above_its_size_limit():
     assert list(model.members) == ["svdkl"]
 
 
-def test_a_lockstep_group_of_exact_and_auto_runs_gives_bitwise_the_runs_alone(tmp_path):
-    common = {"task": PLANAR, "n_iter": 25, "eval_every": 25, "grid": [4, 4]}
-    members = [("auto-s0", {"strategy": "musel", "seed": 0}),
-               ("auto-s1", {"strategy": "lcmd", "seed": 1})]
+N_ITER = 40
+COMMON = ["--task", PLANAR, "--n-iter", str(N_ITER), "--eval-every", str(N_ITER), "--grid", "4", "4"]
+MEMBERS = [("musel-s0", {"strategy": "musel", "seed": 0}), ("lcmd-s1", {"strategy": "lcmd", "seed": 1})]
+TIMES = {"train_time", "select_time", "push_time"}
+
+
+def recorded(run_dir):
+    """Every experience but its wall times, as text (NaN equals NaN), and the evaluations' RMSE."""
+    folder = RunFolder(run_dir)
+    return [repr({k: v for k, v in e.items() if k not in TIMES}) for e in folder.experiences()], \
+        [e.rmse for e in folder.evaluations()]
+
+
+@pytest.fixture(scope="module")
+def alone(tmp_path_factory):
+    """auto runs of the planar arm (its default model), each alone."""
+    runs = tmp_path_factory.mktemp("alone")
+    for name, run in MEMBERS:
+        result = musel_run_here("--in-process", "--no-progress", *COMMON, "--strategy", run["strategy"], "--seed",
+                                str(run["seed"]), "--runs-dir", runs, "--run-id", name)
+        assert result.returncode == 0, result.stderr
+    return runs
+
+
+def test_a_lockstep_group_of_auto_runs_gives_bitwise_the_runs_alone(alone, tmp_path):
+    common = {"task": PLANAR, "n_iter": N_ITER, "eval_every": N_ITER, "grid": [4, 4]}
     spec = tmp_path / "spec.yaml"
-    spec.write_text(yaml.safe_dump({"runs": [{"run_id": name, "run": {**common, **run}} for name, run in members]}))
-    result = musel_run("--group", str(spec), "--runs-dir", str(tmp_path / "group"))
+    spec.write_text(yaml.safe_dump({"runs": [{"run_id": name, "run": {**common, **run}} for name, run in MEMBERS]}))
+    result = musel_run("--group", str(spec), "--runs-dir", str(tmp_path))
     assert result.returncode == 0, result.stderr
-    for name, run in members:
-        alone = musel_run_here("--in-process", "--no-progress", "--task", PLANAR, "--n-iter", "25", "--eval-every",
-                               "25", "--grid", "4", "4", "--strategy", run["strategy"], "--seed", str(run["seed"]),
-                               "--runs-dir", tmp_path / "alone", "--run-id", name)
-        assert alone.returncode == 0, alone.stderr
-        grouped, single = RunFolder(tmp_path / "group" / name), RunFolder(tmp_path / "alone" / name)
-        times = {"train_time", "select_time", "push_time"}
-        assert [repr({k: v for k, v in e.items() if k not in times}) for e in grouped.experiences()] == \
-            [repr({k: v for k, v in e.items() if k not in times}) for e in single.experiences()]  # NaN == NaN
-        assert [e.rmse for e in grouped.evaluations()] == [e.rmse for e in single.evaluations()]
+    for name, _ in MEMBERS:
+        assert recorded(tmp_path / name) == recorded(alone / name)
+
+
+def test_an_auto_run_killed_and_resumed_gives_the_uninterrupted_run(alone, tmp_path):
+    """The replay of a resume redoes auto's held-out scores and decisions: the same run as uninterrupted."""
+    name, run = MEMBERS[0]
+    process = subprocess.Popen([str(VENV_BIN / "musel-run"), "--in-process", "--no-progress", *COMMON, "--strategy",
+                                run["strategy"], "--seed", str(run["seed"]), "--runs-dir", str(tmp_path), "--run-id",
+                                name], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    assert wait_for_experiences(tmp_path / name / "experiences.mcap", 12)
+    process.send_signal(signal.SIGKILL)
+    process.wait()
+    result = musel_run_here("--resume", tmp_path / name)
+    assert result.returncode == 0, result.stderr
+    assert "resumed after iteration" in result.stderr
+    assert recorded(tmp_path / name) == recorded(alone / name)
