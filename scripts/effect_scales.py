@@ -29,6 +29,7 @@ ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = {"planar_arm": "examples/planar_arm.py:TASK", "throw": "examples/throw.py:TASK"}
 DEFAULTS = "defaults"
 ACCEPTED_RATIO = 1.05  # the defaults' final NRMSE may exceed the best setting's by 5 % (issue 22)
+MODEL = "model=svdkl"  # the family measured: the scales matter most to the SVDKL, whose priors are in scaled units
 
 
 def run_group(task: str, setting: str, seeds, n_iter: int, runs_dir: Path) -> dict[int, dict]:
@@ -36,7 +37,7 @@ def run_group(task: str, setting: str, seeds, n_iter: int, runs_dir: Path) -> di
     tag = setting.replace("=", "-")
     runs = [{"run_id": f"{tag}-s{seed}",
              "run": {"task": task, "strategy": "musel", "seed": seed, "n_iter": n_iter, "eval_every": n_iter,
-                     "settings": [] if setting == DEFAULTS else [setting]}} for seed in seeds]
+                     "settings": [MODEL] if setting == DEFAULTS else [MODEL, setting]}} for seed in seeds]
     spec = runs_dir / f"{tag}.yaml"
     spec.write_text(yaml.safe_dump({"runs": runs}))
     done = subprocess.run([str(Path(sys.executable).with_name("musel-run")), "--group", str(spec), "--runs-dir",

@@ -191,3 +191,20 @@ def test_checkpoint_round_trip_predicts_and_continues_identically(tmp_path):
             m.train_round()
         assert np.array_equal(loaded.predict(test).std, model.predict(test).std)
         assert np.array_equal(loaded.training_errors(), model.training_errors())
+
+
+def test_above_exact_max_samples_the_gp_conditions_on_the_latest_ones():
+    """A run never outgrows the exact GP: past exact_max_samples it conditions on the latest samples (and the
+    errors of the older ones are predictions)."""
+    model = ExactGPModel(SPACE, ModelConfig(model="exact_gp", exact_max_samples=20))
+    raw, effects = data(30, 13)
+    model.add(raw, effects)
+    assert model.train_round().samples_trained == 20
+    latest = ExactGPModel(SPACE, ModelConfig(model="exact_gp"))
+    latest.add(raw[10:], effects[10:])
+    latest.train_round()
+    test = SPACE.sample(10, np.random.default_rng(14))
+    assert np.array_equal(model.predict(test).mean, latest.predict(test).mean)
+    errors = model.training_errors()
+    assert len(errors) == 30
+    assert np.allclose(errors[:10], np.linalg.norm(latest.predict(raw[:10]).mean - effects[:10], axis=1))

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 import time
+from dataclasses import dataclass
 
 import numpy as np
 import torch
@@ -46,6 +47,22 @@ FIT_TOLERANCE_CHANGE = 1e-7  # ... or when the objective or the step changes les
 FOURIER_SEED_OFFSET = 7919  # the features' random basis comes from a Generator of seed + this, apart from the rest
 
 
+@dataclass(frozen=True)
+class Posterior:
+    """The GP conditioned on rows start..stop of the training set: their encoded inputs x (n x D), the Cholesky
+    factor of K + diagonal I (E x n x n), the diagonal added (noise and any jitter, E), the weights
+    (K + diagonal I)^-1 (y - mean) (E x n), the means taken off (E), and the objective per sample (scaled units)."""
+
+    start: int
+    stop: int
+    x: torch.Tensor
+    factor: torch.Tensor
+    diagonal: torch.Tensor
+    weights: torch.Tensor
+    mean: torch.Tensor
+    loss: float
+
+
 class ExactGPModel(TrainingSetViews):
     """One exact GP per effect output of a task (module docstring); the same calls as EffectModel."""
 
@@ -66,7 +83,7 @@ class ExactGPModel(TrainingSetViews):
         self.basis = fourier_basis(config.kernel, config.fourier_features, dim, outputs,
                                    np.random.default_rng(config.seed + FOURIER_SEED_OFFSET))
         self.fitted_at = 0          # training-set size at the last hyperparameter fit (0: never fitted)
-        self._posterior: dict | None = None  # the factor, weights and mean of the conditioning set
+        self._posterior: Posterior | None = None
 
     # ------------------------------------------------------------------------------------------------- data
     def add(self, raw, effects) -> None:
@@ -232,7 +249,7 @@ class ExactGPModel(TrainingSetViews):
         rows = self._conditioning()
         self._data.counts[rows] += 1
         incident = "; ".join(i for i in incidents if i)
-        return RoundResult(loss=self._posterior["loss"] + self.log_scale(), samples_trained=rows.stop - rows.start,
+        return RoundResult(loss=self._posterior.loss + self.log_scale(), samples_trained=rows.stop - rows.start,
                            wall_time=time.perf_counter() - started, incident=incident, family=self.family)
 
     def _condition(self) -> str:
@@ -243,9 +260,9 @@ class ExactGPModel(TrainingSetViews):
         y, mean = self._targets(rows)
         posterior, incident = self._posterior, ""
         with torch.no_grad():
-            if posterior is not None and posterior["start"] == rows.start and posterior["stop"] <= rows.stop:
+            if posterior is not None and posterior.start == rows.start and posterior.stop <= rows.stop:
                 factor = self._extended(posterior, x)
-                diagonal = posterior["diagonal"]
+                diagonal = posterior.diagonal
             else:
                 factor, diagonal, incident = self._factor(x, self.raw)
             if factor is None:  # the new block was not positive definite: factor it all, with jitter
@@ -253,22 +270,21 @@ class ExactGPModel(TrainingSetViews):
             weights = torch.cholesky_solve(y.unsqueeze(-1), factor).squeeze(-1)
             loss = float((0.5 * (y * weights).sum() + log_diagonal_sum(factor).sum()) / y.shape[-1]
                          + 0.5 * LOG_2PI * y.shape[0])
-        self._posterior = {"start": rows.start, "stop": rows.stop, "factor": factor, "diagonal": diagonal,
-                           "weights": weights, "mean": mean, "x": x, "loss": loss}
+        self._posterior = Posterior(rows.start, rows.stop, x, factor, diagonal, weights, mean, loss)
         return incident
 
-    def _extended(self, posterior: dict, x: torch.Tensor) -> torch.Tensor | None:
+    def _extended(self, posterior: Posterior, x: torch.Tensor) -> torch.Tensor | None:
         """The factor of the conditioning set from the old one and the new rows:
         [[L, 0], [B, C]] with L B^T = K_old,new and C C^T = K_new,new + noise I - B B^T (None if that fails)."""
-        old = posterior["stop"] - posterior["start"]
-        factor = posterior["factor"]
+        old = posterior.stop - posterior.start
+        factor = posterior.factor
         if old == len(x):
             return factor
         lengthscale, outputscale, _ = self.hyperparameters()
         cross = covariance(self.config.kernel, x[:old], x[old:], lengthscale, outputscale)       # E x n x m
         block = torch.linalg.solve_triangular(factor, cross, upper=False).mT                      # E x m x n
         new = covariance(self.config.kernel, x[old:], None, lengthscale, outputscale)
-        new = new + posterior["diagonal"][:, None, None] * torch.eye(len(x) - old, dtype=DTYPE) - block @ block.mT
+        new = new + posterior.diagonal[:, None, None] * torch.eye(len(x) - old, dtype=DTYPE) - block @ block.mT
         corner, info = torch.linalg.cholesky_ex(new)
         if bool(info.any()):
             return None
@@ -281,17 +297,17 @@ class ExactGPModel(TrainingSetViews):
         posterior = self._current()
         lengthscale, outputscale, noise = self.hyperparameters()
         with torch.no_grad():
-            cross = covariance(self.config.kernel, posterior["x"], x, lengthscale, outputscale)   # E x n x N
-            mean = posterior["mean"][:, None] + (cross * posterior["weights"][:, :, None]).sum(1)
-            solved = torch.linalg.solve_triangular(posterior["factor"], cross, upper=False)
+            cross = covariance(self.config.kernel, posterior.x, x, lengthscale, outputscale)   # E x n x N
+            mean = posterior.mean[:, None] + (cross * posterior.weights[:, :, None]).sum(1)
+            solved = torch.linalg.solve_triangular(posterior.factor, cross, upper=False)
             latent = (outputscale[:, None] - (solved * solved).sum(1)).clamp_min(0.0)
         return mean.mT, (latent + noise[:, None]).mT, noise.expand(len(x), -1)
 
-    def _current(self) -> dict:
+    def _current(self) -> Posterior:
         if self.n_samples == 0:
             raise RuntimeError("the model has no training data yet: add() experiences before predicting")
         rows = self._conditioning()
-        if self._posterior is None or (self._posterior["start"], self._posterior["stop"]) != (rows.start, rows.stop):
+        if self._posterior is None or (self._posterior.start, self._posterior.stop) != (rows.start, rows.stop):
             self._condition()  # predictions always condition on every sample added so far
         return self._posterior
 
@@ -305,7 +321,7 @@ class ExactGPModel(TrainingSetViews):
         if self.n_samples == 0:
             return np.zeros(0)
         posterior, rows = self._current(), self._conditioning()
-        residual = (posterior["diagonal"][:, None] * posterior["weights"]).mT.numpy()
+        residual = (posterior.diagonal[:, None] * posterior.weights).mT.numpy()
         errors = np.empty(self.n_samples)
         errors[rows] = np.linalg.norm(residual * self.scales.scale, axis=1)
         if rows.start:
