@@ -140,3 +140,15 @@ def test_an_auto_run_killed_and_resumed_gives_the_uninterrupted_run(alone, tmp_p
     assert result.returncode == 0, result.stderr
     assert "resumed after iteration" in result.stderr
     assert recorded(tmp_path / name) == recorded(alone / name)
+
+
+def test_an_experiment_goal_naming_an_unknown_family_is_refused_with_musel_runs_line():
+    from musel_msgs.action import RunExperiment
+    from musel_ros.experiment_node import GOAL_FIELDS, GoalRefused, goal_run
+
+    defaults = RunConfig(task=PLANAR)
+    goal = RunExperiment.Goal(sims=1, **{name: getattr(defaults, name) for name in GOAL_FIELDS
+                                         if name not in ("grid", "settings")})
+    goal.settings = ["model=gp"]
+    with pytest.raises(GoalRefused, match="^model must be one of svdkl, exact_gp, auto, default, got 'gp'$"):
+        goal_run(goal)
