@@ -5,7 +5,8 @@ figure.
 Each (task, strategy, seed, model) is a real in-process musel-run (default settings but `--settings model=...`),
 resumable: a finished run folder is not run again. After each run, scikit-learn's GaussianProcessRegressor (one per
 effect: ConstantKernel * ARD RBF + WhiteKernel, normalize_y, on the encoded inputs the model sees) is fitted on
-that run's own experiences, and both are scored on the run's test grid by the normalised RMSE (musel_ros.units).
+that run's own experiences, and both are scored on the run's test grid by the normalised RMSE (musel_ros.units);
+run_s is the run's own loop time (metrics.csv's elapsed_s at its end: no start-up, no test grid).
 The summary per (task, strategy, model): mean nRMSE of the model and of scikit-learn, the per-seed ratio
 model / scikit-learn (geometric mean and worst), and, per (task, strategy), each family paired by seed with the
 default model (scipy.stats.ttest_rel on log nRMSE; Wilcoxon beside it).
@@ -17,13 +18,13 @@ Usage: .venv/bin/python scripts/bench_families.py [--tasks ...] [--strategies ra
 from __future__ import annotations
 
 import argparse
+import csv
 import itertools
 import json
 import os
 import platform
 import subprocess
 import sys
-import time
 import warnings
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -49,7 +50,6 @@ def run_once(args, task, strategy, seed, model) -> dict:
 
     name = run_name(task, strategy, seed, model)
     folder = args.runs_dir / name
-    started = time.monotonic()
     if not (folder / "summary.yaml").is_file():
         command = [str(Path(sys.executable).parent / "musel-run"), "--in-process", "--no-progress", "--task", task,
                    "--strategy", strategy, "--seed", str(seed), "--n-iter", str(args.n_iter), "--eval-every",
@@ -58,15 +58,16 @@ def run_once(args, task, strategy, seed, model) -> dict:
         result = subprocess.run(command, capture_output=True, text=True)
         if result.returncode != 0:
             raise RuntimeError(f"{name} failed: {result.stderr.strip()[-500:]}")
-    wall = time.monotonic() - started
     run = RunFolder(folder)
+    with open(folder / "metrics.csv") as f:
+        run_s = float(list(csv.DictReader(f))[-1]["elapsed_s"])  # the run's loop, without start-up and grid
     final = run.evaluations()[-1]
     rows = [e for e in run.experiences() if not e["failed"]]
     reference = textbook_gp(task, np.array([e["input"] for e in rows]), np.array([e["effect"] for e in rows]))
-    print(f"{name}: nRMSE {final.nrmse:.4g}, scikit-learn {reference:.4g} ({wall:.0f} s)", flush=True)
+    print(f"{name}: nRMSE {final.nrmse:.4g}, scikit-learn {reference:.4g} (run {run_s:.0f} s)", flush=True)
     return {"task": task_label(task), "strategy": strategy, "seed": seed, "model": model, "nrmse": final.nrmse,
             "rmse": final.rmse, "sklearn_nrmse": reference, "ratio": final.nrmse / reference,
-            "experiences": len(rows), "wall_s": wall}
+            "experiences": len(rows), "run_s": run_s}
 
 
 def textbook_gp(task: str, inputs: np.ndarray, effects: np.ndarray) -> float:
@@ -110,7 +111,7 @@ def summarise(runs: list[dict], default_of) -> dict:
                                "sklearn_nrmse_mean": float(np.mean([r["sklearn_nrmse"] for r in rows])),
                                "ratio_geomean": float(np.exp(np.mean(np.log(ratios)))),
                                "ratio_worst": float(ratios.max()),
-                               "wall_s_mean": float(np.mean([r["wall_s"] for r in rows]))}
+                               "run_s_mean": float(np.mean([r["run_s"] for r in rows]))}
         default = default_of(task)
         base = {r["seed"]: r["nrmse"] for r in cell if r["model"] == default}
         for model, entry in by_model.items():
@@ -169,7 +170,8 @@ def main(argv=None) -> int:
     with ThreadPoolExecutor(args.workers) as pool:
         runs = list(pool.map(lambda item: run_once(args, *item), plan))
     previous = json.loads(args.out.read_text()) if args.out.is_file() else {"runs": []}
-    keyed = {(r["task"], r["strategy"], r["seed"], r["model"]): r for r in previous.get("runs", []) + runs}
+    keyed = {(r["task"], r["strategy"], r["seed"], r["model"]): r for r in previous.get("runs", []) + runs
+             if "run_s" in r}
     runs = [keyed[k] for k in sorted(keyed)]
 
     def default_of(task):

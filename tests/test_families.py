@@ -93,8 +93,12 @@ def test_auto_drops_the_exact_gp_above_its_size_limit():
     assert list(model.members) == ["svdkl"]
 
 
-N_ITER = 40
-COMMON = ["--task", PLANAR, "--n-iter", str(N_ITER), "--eval-every", str(N_ITER), "--grid", "4", "4"]
+N_ITER = 30
+# auto with one exact GP and short fits: the same mechanism (held-out scores, decisions, an SVDKL beside an exact GP)
+# at a third of the default's cost
+SETTINGS = ["auto_kernels=rbf", "refit_iterations=10"]
+COMMON = ["--task", PLANAR, "--n-iter", str(N_ITER), "--eval-every", str(N_ITER), "--grid", "4", "4", "--settings",
+          *SETTINGS]
 MEMBERS = [("musel-s0", {"strategy": "musel", "seed": 0}), ("lcmd-s1", {"strategy": "lcmd", "seed": 1})]
 TIMES = {"train_time", "select_time", "push_time"}
 
@@ -118,7 +122,7 @@ def alone(tmp_path_factory):
 
 
 def test_a_lockstep_group_of_auto_runs_gives_bitwise_the_runs_alone(alone, tmp_path):
-    common = {"task": PLANAR, "n_iter": N_ITER, "eval_every": N_ITER, "grid": [4, 4]}
+    common = {"task": PLANAR, "n_iter": N_ITER, "eval_every": N_ITER, "grid": [4, 4], "settings": SETTINGS}
     spec = tmp_path / "spec.yaml"
     spec.write_text(yaml.safe_dump({"runs": [{"run_id": name, "run": {**common, **run}} for name, run in MEMBERS]}))
     result = musel_run("--group", str(spec), "--runs-dir", str(tmp_path))

@@ -1,0 +1,138 @@
+run:
+  task: examples/throw.py:TASK
+  strategy: md
+  seed: 4
+  n_iter: 300
+  m_init: 1
+  m_cand: 500
+  k: 1
+  eval_every: 50
+  grid: []
+  grid_workers: 1
+  arm_mode: full
+  lp_log_every: 10
+  marker_candidates: 50
+  execution_retries: 0
+  max_failure_share: 0.5
+  unsettled: learn
+  settings: []
+mode: in-process
+task_spec: examples/throw.py:TASK
+task_name: throw
+world_hash: bfdf6621aebedd97
+test_grid: /root/.cache/musel/grid-throw-bfdf6621aebedd97-10x10x6.npz
+test_points: 600
+numerics:
+  pinned: true
+  MKL_CBWR: COMPATIBLE
+  NPY_DISABLE_CPU_FEATURES: X86_V3 X86_V4 AVX512_ICL AVX512_SPR
+  ATEN_CPU_CAPABILITY: avx2
+  GLIBC_TUNABLES: glibc.cpu.hwcaps=-AVX,-AVX2,-FMA,-FMA4
+  MUSEL_NATIVE_NUMERICS: ''
+code:
+  version: 0.1.0
+  commit: 36ee0275abc3fc408007117d1edb55548d58af5a
+  modified: true
+command:
+- /work/main/musel_ros/orchestrator.py
+- --group
+- /work/main/studies/field-examples/logs/group-3.yaml
+- --runs-dir
+- /work/main/studies/field-examples/runs
+- --no-progress
+started: 2026-12-21T19:41:50+0000
+torch_threads: 1
+lockstep_group:
+  size: 6
+  runs:
+  - throw-md-s1
+  - throw-md-s2
+  - throw-md-s3
+  - throw-md-s4
+  - throw-igs-s0
+  - throw-igs-s1
+model:
+  model: auto
+  hidden_sizes:
+  - 32
+  - 64
+  - 32
+  n_inducing: 20
+  learning_rate: 0.005
+  m_train: 2000
+  batch_size: 64
+  effect_scale: 0.0
+  initial_noise_std: 0.0
+  cholesky_jitter: 0.0001
+  jitter_retries: 3
+  elbo: fused
+  sigma_source: predictive
+  kernel: matern52
+  exact_noise_floor: 1.0e-06
+  refit_growth: 0.1
+  refit_iterations: 50
+  fit_max_samples: 500
+  exact_max_samples: 4000
+  fourier_features: 256
+  auto_kernels:
+  - matern52
+  - rbf
+  auto_every: 10
+  auto_window: 50
+  auto_min_scored: 10
+  auto_exact_max: 1500
+  seed: 4
+learning_progress:
+  lp_bins:
+  - 7
+  lp_window: 10
+  lp_floor: 0.0001
+  lp_normalization: none
+  lp_history: every_round
+  lp_min_history: 2
+  md_space: unit_box
+task_space:
+  inputs:
+  - name: elevation
+    unit: rad
+    kind: linear
+    lower: 0.1
+    upper: 1.4
+  - name: speed
+    unit: m/s
+    kind: linear
+    lower: 1.0
+    upper: 5.0
+  - name: height
+    unit: m
+    kind: linear
+    lower: 0.0
+    upper: 0.5
+  effects:
+  - name: range
+    unit: m
+    scale: 0.0
+  - name: flight_time
+    unit: s
+    scale: 0.0
+  - name: drift
+    unit: m
+    scale: 0.0
+  region: null
+effect_scales:
+  range:
+    scale: 0.7089949025993003
+    initial_noise_std: 0.07089949025993003
+    source: test grid
+    unit: m
+  flight_time:
+    scale: 0.22685979270399023
+    initial_noise_std: 0.022685979270399025
+    source: test grid
+    unit: s
+  drift:
+    scale: 0.0062788621600655915
+    initial_noise_std: 0.0006278862160065591
+    source: test grid
+    unit: m
+run_uuid: 2b20e5419f18414888a5b6e2c83aa89f
