@@ -54,8 +54,9 @@ def test_box_pushes_are_bitwise_the_same_in_any_order_and_world(world):
         assert np.array_equal(other.execute(raw).effects, first)
 
 
+# The box's plumbing with the SVDKL (its default, auto, costs 2x here; auto on the graph: tests/test_plug_in.py)
 RUN = ["--task", "box", "--n-iter", "8", "--k", "2", "--eval-every", "4", "--grid", "3", "3", "3", "2", "--seed",
-       "1", "--no-progress"]
+       "1", "--no-progress", "--settings", "model=svdkl"]
 COLUMNS = ("iteration", "alpha", "pos_x", "pos_y", "offset", "effect_dx", "effect_dy", "effect_turn", "sigma")
 
 
@@ -66,7 +67,7 @@ def dataset(run_dir):
 def test_the_box_task_runs_on_the_graph_and_in_process_with_the_same_experiences(tmp_path):
     domain = graph_domain()
     graph = subprocess.run(["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", domain, "--sim-args",
-                            "-p task:=box", "--", str(VENV_BIN / "musel-run"), *RUN, "--runs-dir", str(tmp_path),
+                            "-p task:=box", "--learner-args", "-p model:=svdkl", "--", str(VENV_BIN / "musel-run"), *RUN, "--runs-dir", str(tmp_path),
                             "--run-id", "graph"], capture_output=True, text=True, timeout=300)
     assert graph.returncode == 0, graph.stderr
     alone = musel_run_here("--in-process", *RUN, "--runs-dir", tmp_path, "--run-id", "alone")

@@ -16,8 +16,12 @@ from musel_ros.task import EffectDimension, InputDimension, TaskSpace
 from musel_ros.tasks import load_task, task_ref
 
 SPEC = str(REPO / "examples" / "planar_arm.py") + ":TASK"
+# The defaults (each effect's scale from the test grid, musel_ros.model.scales; the model auto), but auto with one
+# exact GP and short fits, as cheap as the test can have it; the learner node runs with the same settings.
+AUTO = {"auto_kernels": "rbf", "refit_iterations": "10"}
 RUN = ["--task", SPEC, "--n-iter", "12", "--k", "2", "--eval-every", "6", "--grid", "6", "6", "--seed", "2",
-       "--no-progress"]  # the defaults: each effect's scale from the test grid (musel_ros.model.scales)
+       "--no-progress", "--settings", *(f"{k}={v}" for k, v in AUTO.items())]
+LEARNER_ARGS = " ".join(f"-p {k}:=[{v}]" if k == "auto_kernels" else f"-p {k}:={v}" for k, v in AUTO.items())
 COLUMNS = ("iteration", "q1", "q2", "effect_x", "effect_y", "effect_phi", "sigma", "utility")
 
 
@@ -76,7 +80,7 @@ def test_on_the_graph_the_example_node_serves_the_task_and_the_run_equals_in_pro
     try:
         result = subprocess.run(
             ["bash", str(REPO / "scripts" / "start_nodes.sh"), "--domain-id", domain, "--only", "learner,selector",
-             "--", "bash", "-c", both, "musel-run",
+             "--learner-args", LEARNER_ARGS, "--", "bash", "-c", both, "musel-run",
              str(VENV_BIN / "musel-run"), *RUN], capture_output=True, text=True, timeout=300, env=env)
     finally:
         task_node.terminate()
