@@ -1,4 +1,7 @@
-"""The SVDKL effect model (wing musel_ros.model): an MLP feature extractor under one sparse variational GP per effect output.
+"""The effect model (wing musel_ros.model): three families behind one interface (family.py, families.py; docs/MODEL.md):
+the paper's SVDKL (below), an exact GP per effect (exact_gp.py, stationary.py) and `auto`, which trains both and
+serves the one with the lowest held-out error (auto.py). The rest of this docstring is the SVDKL's: an MLP feature
+extractor under one sparse variational GP per effect output.
 
 Paper Sec. 3.2 (SVDKL backbone) and Sec. 4.1 (its settings): x = (sin a, cos a, pos_x, pos_y) goes through an MLP
 4-32-64-32 (ReLU after all but the last layer) to a feature z; one SVGP per effect output (dx, dy) with M=20 learned
@@ -22,6 +25,8 @@ Each effect is divided by its scale inside the model (musel_ros.model.scales: de
 on the test grid), so that the GP's unit-scale priors and initial hyperparameters fit effects of any unit and size;
 every number that leaves the model is in the effects' own units (the push tasks: metres).
 
-Modules: config (ModelConfig, no torch), scales (each effect's scale, no torch), gp (the gpytorch modules), elbo (the fused and the gpytorch objective),
-optim (FlatAdam), effect_model (EffectModel: training set, prioritized training, prediction, checkpoints).
+Modules: config (ModelConfig: every family's settings, no torch), scales (each effect's scale, no torch), family (the
+interface, the training set), families (names, building, loading, lockstep groups), checkpoints (the file format);
+the SVDKL's gp (the gpytorch modules), elbo (the fused and the gpytorch objective), elementwise, optim (FlatAdam),
+group (ModelGroup), effect_model (EffectModel: prioritized training, prediction); exact_gp and stationary; auto.
 """
