@@ -25,7 +25,7 @@ import torch
 
 from musel_ros.model import checkpoints
 from musel_ros.model.config import AUTO, EXACT_GP, FAMILY_SETTINGS, SVDKL, ModelConfig
-from musel_ros.model.family import Prediction, RoundResult
+from musel_ros.model.family import Prediction, RoundResult, experience_rows
 from musel_ros.model.scales import EffectScales
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.task import TaskSpace
@@ -95,7 +95,7 @@ class AutoModel:
 
     def add(self, raw, effects) -> None:
         """Score each member on the new experiences (predicted before any member learns them), then add them."""
-        raw, effects = self._svdkl._data.checked(raw, effects)
+        raw, effects = experience_rows(self.task_space, raw, effects)
         if self.rounds > 0:
             for family, member in self.members.items():
                 prediction = member.predict(raw)

@@ -80,6 +80,9 @@ class ExactGPModel(TrainingSetViews):
                                   torch.full((outputs,), math.log(INITIAL_OUTPUTSCALE), dtype=DTYPE),
                                   torch.from_numpy(np.log(noise))])
         self.raw = self.initial.clone()
+        sizes = {"lengthscale": outputs * dim, "outputscale": outputs, "noise": outputs}
+        self._bounds = tuple(torch.cat([torch.full((n,), LOG_BOUNDS[k][side], dtype=DTYPE) for k, n in sizes.items()])
+                             for side in (0, 1))  # (low, high) of every log-hyperparameter
         self.basis = fourier_basis(config.kernel, config.fourier_features, dim, outputs,
                                    np.random.default_rng(config.seed + FOURIER_SEED_OFFSET))
         self.fitted_at = 0          # training-set size at the last hyperparameter fit (0: never fitted)
@@ -90,19 +93,12 @@ class ExactGPModel(TrainingSetViews):
         self._data.add(raw, effects)
 
     # ------------------------------------------------------------------------------------------------- hyperparameters
-    def _bounds(self) -> tuple[torch.Tensor, torch.Tensor]:
-        outputs, dim = self.task_space.effect_dim, self.task_space.encoded_dim
-        sizes = {"lengthscale": outputs * dim, "outputscale": outputs, "noise": outputs}
-        low = torch.cat([torch.full((n,), LOG_BOUNDS[k][0], dtype=DTYPE) for k, n in sizes.items()])
-        high = torch.cat([torch.full((n,), LOG_BOUNDS[k][1], dtype=DTYPE) for k, n in sizes.items()])
-        return low, high
-
     def hyperparameters(self, raw: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """(E x D lengthscales, E outputscales, E noise variances) in scaled units, from the log parameters
         (clamped into LOG_BOUNDS)."""
         raw = (self.raw if raw is None else raw).detach()
         outputs, dim = self.task_space.effect_dim, self.task_space.encoded_dim
-        values = positive(raw.clamp(*self._bounds()))
+        values = positive(raw.clamp(*self._bounds))
         lengthscale = values[:outputs * dim].reshape(outputs, dim)
         return lengthscale, values[outputs * dim:outputs * (dim + 1)], \
             values[outputs * (dim + 1):] + self.config.exact_noise_floor
@@ -165,7 +161,7 @@ class ExactGPModel(TrainingSetViews):
         n = y.shape[-1]
         each = (0.5 * (y * weights.squeeze(-1)).sum(-1) + log_diagonal_sum(factor)) / n + 0.5 * LOG_2PI
         w = torch.cholesky_inverse(factor) - weights @ weights.mT                      # E x n x n
-        low, high = self._bounds()
+        low, high = self._bounds
         grad_outputscale = 0.5 * (w * gram).sum((-2, -1))
         grad_noise = 0.5 * torch.diagonal(w, dim1=-2, dim2=-1).sum(-1) * (noise - self.config.exact_noise_floor)
         m = w * (outputscale[:, None, None] * slopes)                                 # symmetric, E x n x n
@@ -225,7 +221,7 @@ class ExactGPModel(TrainingSetViews):
             return torch.tensor(loss, dtype=DTYPE)
 
         optimizer.step(closure)
-        fitted = raw.detach().clamp(*self._bounds())
+        fitted = raw.detach().clamp(*self._bounds)
         try:
             _, _, each = self._objective(fitted, x, y)
         except torch.linalg.LinAlgError:

@@ -105,6 +105,16 @@ def prediction_in_units(mean: torch.Tensor, variance: torch.Tensor, noise: torch
     return Prediction(mean=mean.numpy().astype(float) * scale, std=np.sqrt(variance), sigma=sigma)
 
 
+def experience_rows(space: TaskSpace, raw, effects) -> tuple[np.ndarray, np.ndarray]:
+    """N raw input rows and N effect rows of the task (one row may be 1-d), checked for shape and finiteness only: a
+    model does not restrict where it is trained or queried."""
+    raw = as_rows(raw, space.input_dim, "inputs", space.columns)
+    effects = as_rows(effects, space.effect_dim, "effects", "(" + ", ".join(space.effect_names) + ")")
+    if len(raw) != len(effects):
+        raise ValueError(f"got {len(raw)} input rows but {len(effects)} effect rows; they must pair up")
+    return raw, effects
+
+
 class TrainingData:
     """Growing training set: raw inputs, effects and counts (numpy, for callers) and the model's tensors (encoded
     inputs, effects divided by their scales, in the family's dtype), preallocated and doubled when full so that
@@ -121,18 +131,8 @@ class TrainingData:
         self.model_inputs = torch.empty(INITIAL_CAPACITY, task_space.encoded_dim, dtype=dtype)
         self.model_targets = torch.empty(INITIAL_CAPACITY, task_space.effect_dim, dtype=dtype)
 
-    def checked(self, raw, effects) -> tuple[np.ndarray, np.ndarray]:
-        """N raw input rows and N effect rows (one row may be 1-d), checked for shape and finiteness only: a model
-        does not restrict where it is trained or queried."""
-        space = self.task_space
-        raw = as_rows(raw, space.input_dim, "inputs", space.columns)
-        effects = as_rows(effects, space.effect_dim, "effects", "(" + ", ".join(space.effect_names) + ")")
-        if len(raw) != len(effects):
-            raise ValueError(f"got {len(raw)} input rows but {len(effects)} effect rows; they must pair up")
-        return raw, effects
-
     def add(self, raw, effects) -> None:
-        self.append(*self.checked(raw, effects))
+        self.append(*experience_rows(self.task_space, raw, effects))
 
     def encode(self, raw) -> torch.Tensor:
         """N raw input rows (checked) as model inputs."""
