@@ -9,8 +9,8 @@ warm-started from the last fit and refitted on a schedule: whenever the training
 `refit_growth` since the last fit. In between, a round only conditions the posterior on the new experiences with
 the hyperparameters fixed: the Cholesky factor of K + noise I grows by a block (O(n^2) per new row, not O(n^3)).
 
-Everything is float64, and the kernels and logs avoid MKL's vector math (musel_ros.model.stationary), so the same
-seed gives the same bits on any CPU that runs the project's pinned numerics. The model has the EffectModel's
+Everything is float64, and the kernels and logs avoid MKL's vector math (musel_ros.model.stationary), as the
+SVDKL's do, so that the same seed can give the same bits on other CPUs (not yet checked there: docs/MODEL.md). The model has the EffectModel's
 interface (musel_ros.model.family.EffectLearner); its checkpoints continue exactly.
 """
 from __future__ import annotations
