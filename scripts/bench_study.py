@@ -31,7 +31,7 @@ from musel_ros.run.config import RunConfig
 from musel_ros.run.lockstep import LockstepGroup
 from musel_ros.study import estimate
 from musel_ros.study.presets import get_preset
-from musel_ros.study.runner import RUN_ENV, form_groups, group_command, group_spec
+from musel_ros.study.groups import RUN_ENV, form_groups, group_command, group_spec
 from musel_ros.synthetic import smooth_effect
 from musel_ros.world import test_grid
 

@@ -26,7 +26,7 @@ from musel_ros.model.scales import grid_spread
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.run.folder import RunFolder
 from musel_ros.run.task_kinds import grid_source
-from musel_ros.task import EffectDimension, InputDimension, LINEAR, TaskSpace
+from musel_ros.task import InputDimension, LINEAR, TaskSpace
 from musel_ros.tasks import task_ref
 from musel_ros.units import normalised_rmse
 

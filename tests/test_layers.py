@@ -20,7 +20,7 @@ def lint(cwd, env=None):
 def test_every_import_contract_is_kept():
     result = lint(REPO)
     assert result.returncode == 0, result.stdout + result.stderr
-    assert "6 kept, 0 broken" in result.stdout
+    assert "7 kept, 0 broken" in result.stdout
 
 
 @pytest.mark.parametrize("module, line, contract", [
@@ -31,6 +31,8 @@ def test_every_import_contract_is_kept():
     ("musel_ros/orchestrator.py", "import musel_ros.experiment_node", "The experiment node above the orchestrator"),
     ("musel_ros/world/test_grid.py", "import musel_ros.tasks", "The push world imports nothing above it"),
     ("musel_ros/test_grid.py", "import musel_ros.world.push", "The test grid of any task loads no push world"),
+    ("musel_ros/study/tables.py", "import musel_ros.study.aggregate", "No import circles"),
+    ("musel_ros/model/group.py", "from musel_ros.model.effect_model import EffectModel", "No import circles"),
 ])
 def test_a_forbidden_import_breaks_its_contract(tmp_path, module, line, contract):
     """The same contracts over a copy of the code with one forbidden import added: lint-imports must fail."""

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import torch
 
+from musel_ros.model import families
 from musel_ros.model.config import ModelConfig
 from musel_ros.model.effect_model import EffectModel, Prediction, RoundResult
 from musel_ros.model.group import ModelGroup
@@ -126,7 +127,7 @@ def test_checkpoint_round_trip_predicts_and_continues_identically(tmp_path):
     query = TASK.sample(100, np.random.default_rng(10))
     model = trained_model(n=150, rounds=3, m_train=100)
     model.save(tmp_path / "model.pt")
-    loaded = EffectModel.load(tmp_path / "model.pt")
+    loaded = families.load(tmp_path / "model.pt", "svdkl")
     np.testing.assert_array_equal(loaded.predict(query).mean, model.predict(query).mean)
     np.testing.assert_array_equal(loaded.predict(query).std, model.predict(query).std)
     np.testing.assert_array_equal(loaded.training_counts, model.training_counts)

@@ -105,7 +105,7 @@ def test_resume_of_a_folder_that_is_not_a_run_exits_with_one_line(tmp_path):
 def test_the_study_reads_every_log_segment_of_a_resumed_run(uninterrupted, killed, tmp_path):
     """Histograms, boundary counts and LP profiles read a resumed run through RunFolder: all its segments, with the
     same selections as the uninterrupted run (its first segment alone holds only the iterations before the kill)."""
-    from musel_ros.study.aggregate import discover_runs
+    from musel_ros.study.tables import discover_runs
     from musel_ros.study.analysis import lp_profiles, selected_positions
 
     if len(RunFolder(killed).log_segments()) < 2:

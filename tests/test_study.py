@@ -16,7 +16,7 @@ from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import RunFolder
 from musel_ros.settings import from_dict
 from musel_ros.strategies import PAPER_STRATEGIES
-from musel_ros.study import StudyError, aggregate, analysis, estimate, figures, presets, runner
+from musel_ros.study import StudyError, aggregate, analysis, estimate, figures, groups, plan, presets, progress, tables
 from musel_ros.world.config import WorldConfig
 from studyutil import RUN_IDS, TINY, cli, metrics, read_csv, run_tiny_study
 
@@ -30,10 +30,10 @@ def test_every_planned_run_completes_with_the_study_settings(tiny_study):
     study_dir, output = tiny_study
     assert "4 runs, 0 completed before, 4 to run in 2 lockstep groups of up to 10 with 2 workers" in output
     assert "4 ran, 0 skipped (completed before), 0 failed" in output
-    progress = [line for line in output.splitlines() if line.startswith("[")]
-    assert [line.split()[0] for line in progress] == ["[1/4]", "[2/4]", "[3/4]", "[4/4]"]
-    groups = [line for line in output.splitlines() if line.startswith("group ")]
-    assert len(groups) == 2 and all("run-iterations/s" in line and "ETA" in line for line in groups)
+    run_lines = [line for line in output.splitlines() if line.startswith("[")]
+    assert [line.split()[0] for line in run_lines] == ["[1/4]", "[2/4]", "[3/4]", "[4/4]"]
+    group_lines = [line for line in output.splitlines() if line.startswith("group ")]
+    assert len(group_lines) == 2 and all("run-iterations/s" in line and "ETA" in line for line in group_lines)
     assert sorted(p.name for p in (study_dir / "runs").iterdir()) == sorted(RUN_IDS)
     for name in RUN_IDS:
         run_dir = study_dir / "runs" / name
@@ -85,7 +85,7 @@ def test_figures_and_their_csvs(tiny_study):
     calibration = read_csv(figures / "uncertainty_quality.csv")
     row = next(r for r in calibration if r["strategy"] == "musel")
     recorded = [next(e for e in RunFolder(run.path).evaluations() if e.iteration == int(row["iteration"]))
-                for run in aggregate.discover_runs(study_dir)[0] if run.strategy == "musel"]
+                for run in tables.discover_runs(study_dir)[0] if run.strategy == "musel"]
     assert float(row["within_2_sigma_mean"]) == pytest.approx(np.mean([e.within_2_sigma for e in recorded]))
     assert "rmse_two_sphere skipped" in output and "lp_profiles_one_sphere skipped" in output
     assert "sigma, lp, md missing on one_sphere" in output
@@ -100,7 +100,7 @@ def test_figures_and_their_csvs(tiny_study):
     assert len(histogram) == 2 * 50 * 50
     for strategy in ("random", "musel"):
         assert sum(float(r["fraction"]) for r in histogram if r["strategy"] == strategy) == pytest.approx(1.0)
-    runs = [r for r in aggregate.discover_runs(study_dir)[0] if r.strategy == "musel"]
+    runs = [r for r in tables.discover_runs(study_dir)[0] if r.strategy == "musel"]
     xy = np.concatenate([analysis.selected_positions(r)[1] for r in runs])
     assert len(xy) == 2 * 6  # iterations >= 1 only: the m_init random experience is left out
     bounds = WorldConfig().task_space().region.bounds
@@ -114,7 +114,7 @@ def test_figures_and_their_csvs(tiny_study):
     space = WorldConfig().task_space()
     for row in boundary:
         counts = [int(np.sum(analysis.boundary_distance(space, analysis.selected_positions(r)[1]) <= analysis.BOUNDARY_BAND_M))
-                  for r in aggregate.discover_runs(study_dir)[0] if r.strategy == row["strategy"]]
+                  for r in tables.discover_runs(study_dir)[0] if r.strategy == row["strategy"]]
         assert float(row["count_mean"]) == pytest.approx(np.mean(counts))
         assert 0 < float(row["uniform_expected"]) < 6
 
@@ -136,7 +136,7 @@ def test_a_study_with_a_peer_draws_the_boundary_counts_of_the_field(tiny_study, 
     for row in field:
         counts = [int(np.sum(analysis.boundary_distance(space, analysis.selected_positions(r)[1])
                              <= analysis.BOUNDARY_BAND_M))
-                  for r in aggregate.discover_runs(tmp_path)[0] if r.strategy == row["strategy"]]
+                  for r in tables.discover_runs(tmp_path)[0] if r.strategy == row["strategy"]]
         assert float(row["count_mean"]) == pytest.approx(np.mean(counts))
     table_1 = read_csv(tmp_path / "figures" / "boundary_counts.csv")  # the same musel runs, through Table 1's figure
     assert [r for r in field if r["strategy"] == "musel"] == [r for r in table_1 if r["strategy"] == "musel"]
@@ -165,16 +165,16 @@ def test_the_study_reports_the_running_groups_from_their_own_progress_lines(tmp_
     log = tmp_path / "group-0.log"
     log.write_text("musel-run: lockstep group of 2: iteration 100/300, 5.0 it/s (10.0 run-it/s), ETA 40 s\n"
                    "musel-run: lockstep group of 2: iteration 200/300, 5.0 it/s (10.0 run-it/s), ETA 20 s\n")
-    assert runner.last_progress(log) == (200, 300) and runner.last_progress(tmp_path / "none.log") is None
+    assert groups.last_progress(log) == (200, 300) and groups.last_progress(tmp_path / "none.log") is None
     lines, finished = [], threading.Event()
-    progress = runner.Progress(planned=4, done=1, iterations=900, out=lines.append)
+    tracker = progress.Progress(planned=4, done=1, iterations=900, out=lines.append)
     threading.Timer(0.35, finished.set).start()
-    progress.report_every(0.1, finished, lambda: {0: (200, 300, 2), 1: (50, 300, 1)})
+    tracker.report_every(0.1, finished, lambda: {0: (200, 300, 2), 1: (50, 300, 1)})
     assert lines and all(line.startswith("study: 1/4 runs done; group 0 at 200/300, group 1 at 50/300; ")
                          for line in lines)
     # The rate counts each running group's iterations times its runs: 2 x 200 + 1 x 50 = 450 run-iterations.
     rate = float(lines[-1].split("; ")[2].split()[0])
-    assert 450 / rate == pytest.approx(progress.elapsed(), abs=0.2)
+    assert 450 / rate == pytest.approx(tracker.elapsed(), abs=0.2)
 
 
 def test_boundary_counts_are_compared_paired_by_seed():
@@ -234,9 +234,9 @@ def test_a_record_made_before_the_failure_settings_existed_counts_as_made_with_t
     for name in ("settings", "execution_retries", "max_failure_share", "unsettled"):
         del config["run"][name]  # as a record made before they existed
     (old / "config.yaml").write_text(yaml.safe_dump(config))
-    runner.check_finished(old, planned)
+    plan.check_finished(old, planned)
     with pytest.raises(StudyError, match=r"execution_retries=0 \(study: 1\)"):
-        runner.check_finished(old, dataclasses.replace(planned, execution_retries=1))
+        plan.check_finished(old, dataclasses.replace(planned, execution_retries=1))
 
 
 def test_lp_profiles_from_the_lp_snapshots(tiny_study, monkeypatch):
@@ -270,18 +270,18 @@ def test_presets_and_overrides():
     assert set(quick.plan["one_sphere"]) == set(PAPER_STRATEGIES)
     runs = quick.runs()
     grid_pushes = 9000 + 6900
-    assert estimate.estimate_study_s(runner.form_groups(runs, 10, 2), 2, grid_pushes) < 3600
+    assert estimate.estimate_study_s(groups.form_groups(runs, 10, 2), 2, grid_pushes) < 3600
     # Groups cost less per run than runs alone (the cost model measured by scripts/bench_study.py).
-    assert estimate.estimate_study_s(runner.form_groups(paper.runs(), 10, 2), 2) < \
-        estimate.estimate_study_s(runner.form_groups(paper.runs(), 1, 2), 2)
+    assert estimate.estimate_study_s(groups.form_groups(paper.runs(), 10, 2), 2) < \
+        estimate.estimate_study_s(groups.form_groups(paper.runs(), 1, 2), 2)
     small = presets.customize(quick, tasks=["two_sphere"], strategies=["md"], seeds=3, n_iter=10, grid=(2, 3, 3))
     assert [presets.run_id(c) for c in small.runs()] == ["two_sphere-md-s0", "two_sphere-md-s1", "two_sphere-md-s2"]
     assert small.runs()[0].grid == (2, 3, 3) and small.runs()[0].n_iter == 10
-    spec = yaml.safe_load(runner.group_spec(small.runs()))
+    spec = yaml.safe_load(groups.group_spec(small.runs()))
     assert [r["run_id"] for r in spec["runs"]] == ["two_sphere-md-s0", "two_sphere-md-s1", "two_sphere-md-s2"]
     assert spec["runs"][0]["run"]["grid"] == [2, 3, 3] and spec["runs"][0]["run"]["n_iter"] == 10
-    assert [len(g) for g in runner.form_groups(paper.runs(), 10, workers=2)] == [10] * 8 + [8, 8, 7, 7]
-    assert [len(g) for g in runner.form_groups(small.runs(), 10, workers=1)] == [3]
+    assert [len(g) for g in groups.form_groups(paper.runs(), 10, workers=2)] == [10] * 8 + [8, 8, 7, 7]
+    assert [len(g) for g in groups.form_groups(small.runs(), 10, workers=1)] == [3]
     with pytest.raises(StudyError, match="unknown preset"):
         presets.get_preset("slow")
     with pytest.raises(StudyError, match="unknown strategy"):

@@ -181,10 +181,3 @@ class AutoModel:
 
     def save(self, path) -> None:
         checkpoints.write(path, self)
-
-    @classmethod
-    def load(cls, path) -> AutoModel:
-        """The checkpoint's model (musel_ros.model.families.load); ValueError for one of another family."""
-        from musel_ros.model import families
-
-        return families.load(path, cls.family)

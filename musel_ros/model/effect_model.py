@@ -203,10 +203,3 @@ class EffectModel(TrainingSetViews):
     def save(self, path: str | os.PathLike) -> None:
         """The model's checkpoint (musel_ros.model.checkpoints)."""
         checkpoints.write(path, self)
-
-    @classmethod
-    def load(cls, path) -> EffectModel:
-        """The checkpoint's model (musel_ros.model.families.load); ValueError for one of another family."""
-        from musel_ros.model import families
-
-        return families.load(path, cls.family)

@@ -23,9 +23,8 @@ import numpy as np
 import torch
 
 from musel_ros.model import checkpoints
-from musel_ros.model.config import JITTER_GROWTH, ModelConfig
-from musel_ros.model.family import (EXACT_GP, Prediction, RoundResult, TrainingData, TrainingSetViews,
-                                    prediction_in_units)
+from musel_ros.model.config import EXACT_GP, JITTER_GROWTH, ModelConfig
+from musel_ros.model.family import Prediction, RoundResult, TrainingData, TrainingSetViews, prediction_in_units
 from musel_ros.model.scales import EffectScales
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.model.stationary import (covariance, fourier_basis, fourier_features, log_diagonal_sum, positive,
@@ -355,10 +354,3 @@ class ExactGPModel(TrainingSetViews):
 
     def save(self, path) -> None:
         checkpoints.write(path, self)
-
-    @classmethod
-    def load(cls, path) -> ExactGPModel:
-        """The checkpoint's model (musel_ros.model.families.load); ValueError for one of another family."""
-        from musel_ros.model import families
-
-        return families.load(path, cls.family)

@@ -14,7 +14,7 @@ from typing import Protocol
 import numpy as np
 import torch
 
-from musel_ros.model.config import AUTO, EXACT_GP, SVDKL  # noqa: F401 (the family names, here for the families)
+from musel_ros.model.config import SVDKL
 from musel_ros.task import TaskSpace, as_rows
 
 INITIAL_CAPACITY = 256                # training-set rows preallocated; doubled when full

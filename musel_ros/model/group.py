@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 import time
-from typing import TYPE_CHECKING, Callable, Sequence
+from typing import Callable, Sequence
 
 import numpy as np
 import torch
@@ -22,9 +22,6 @@ from musel_ros.model.elbo import OBJECTIVES
 from musel_ros.model.family import RoundResult
 from musel_ros.model.optim import FlatAdam
 
-if TYPE_CHECKING:
-    from musel_ros.model.effect_model import EffectModel
-
 
 class ModelGroup:
     """R EffectModels whose parameters are the rows of one tensor, trained and queried together.
@@ -33,7 +30,7 @@ class ModelGroup:
     through it (predict, training_errors, save), and train with `train_round` of the whole group.
     """
 
-    def __init__(self, models: Sequence[EffectModel]):
+    def __init__(self, models: Sequence):  # EffectModels (not imported: effect_model imports this module)
         if not models:
             raise ValueError("a group needs at least one model")
         keys = {m.config.group_key() for m in models}

@@ -23,7 +23,7 @@ import numpy as np
 
 from musel_ros.names import LEARNING_PROGRESS_TOPIC
 from musel_ros.run.folder import RunFolder
-from musel_ros.study.aggregate import RunInfo, _groups, mean_sem
+from musel_ros.study.tables import RunInfo, by_task_and_strategy, mean_sem
 from musel_ros.study.paired import compare
 
 BOUNDARY_STRATEGIES = ("random", "md", "musel")                      # Table 1 (random as the reference)
@@ -81,7 +81,7 @@ def boundary_counts_per_seed(runs: Sequence[RunInfo], strategies: Sequence[str] 
                              band: float = BOUNDARY_BAND_M, step: int = BOUNDARY_STEP) -> dict:
     """{(task, strategy): (checkpoints, {seed: boundary count at each checkpoint})} for the strategies given."""
     result = {}
-    for (task, strategy), group in _groups(runs).items():
+    for (task, strategy), group in by_task_and_strategy(runs).items():
         if strategy not in strategies:
             continue
         space = group[0].world_config().task_space()

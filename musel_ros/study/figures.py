@@ -13,8 +13,8 @@ from musel_ros.run.config import parse_label
 from musel_ros.run.folder import RunFolder, safe_name
 from musel_ros.strategies import PEER_STRATEGIES, STRATEGIES
 from musel_ros.study import StudyError
-from musel_ros.study.aggregate import (EFFECTS_COLUMNS, RunInfo, completed_runs, effect_rows, require_study,
-                                       summarize, write_csv)
+from musel_ros.study.aggregate import EFFECTS_COLUMNS, effect_rows, summarize
+from musel_ros.study.tables import RunInfo, completed_runs, require_study, write_csv
 from musel_ros.study.analysis import (BOUNDARY_BAND_M, BOUNDARY_COLUMNS, BOUNDARY_PAIRED_COLUMNS, BOUNDARY_PAIRS,
                                       BOUNDARY_STRATEGIES, HISTOGRAM_BINS, LP_BINS_PER_AXIS, LP_PROFILE_COLUMNS,
                                       LP_PROFILE_REGIONS, boundary_counts, boundary_counts_per_seed, boundary_paired,

@@ -14,6 +14,7 @@ import math
 from pathlib import Path
 from typing import Sequence
 
+from musel_ros.study.tables import write_csv
 from musel_ros.units import METRE, NORMALISED, display
 
 LEADERBOARD_CSV, LEADERBOARD_MD = "leaderboard.csv", "leaderboard.md"
@@ -134,8 +135,6 @@ def leaderboard_markdown(rows: Sequence[dict]) -> str:
 def write_leaderboard(study_dir: Path, summary: Sequence[dict], aucs: Sequence[dict],
                       paired: Sequence[dict]) -> list[Path]:
     """leaderboard.csv and leaderboard.md of a study (none when no task has MUSEL and another strategy)."""
-    from musel_ros.study.aggregate import write_csv
-
     rows = leaderboard_rows(summary, aucs, paired)
     if not rows:
         return []

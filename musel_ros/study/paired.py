@@ -11,7 +11,7 @@ from typing import Sequence
 import numpy as np
 from scipy import stats
 
-from musel_ros.study.aggregate import RunInfo, rmse_auc
+from musel_ros.study.tables import RunInfo, rmse_auc
 
 PAIRED_CSV = "paired.csv"
 PAIRED_COLUMNS = ("task", "a", "b", "measure", "n_seeds", "mean_diff", "ci_low", "ci_high", "wilcoxon_p", "ttest_p")

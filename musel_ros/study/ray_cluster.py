@@ -38,6 +38,7 @@ from ray.exceptions import AuthenticationError, RpcError
 
 from musel_ros.run.config import RunConfig
 from musel_ros.study import StudyError
+from musel_ros.study.groups import group_command, group_spec
 from musel_ros.study.presets import run_id
 
 LOCAL = "local"
@@ -51,8 +52,6 @@ TOKEN_HOW = (f"put the head node's token (`ray get-auth-token` there) in {TOKEN_
 @ray.remote(num_cpus=1, max_retries=0)
 def run_group_task(spec: str, env: dict) -> tuple[int, bytes, str]:
     """On a Ray worker: run the group in a temporary folder; (exit status, runs/ as .tar.gz, the group's output)."""
-    from musel_ros.study.runner import group_command
-
     with tempfile.TemporaryDirectory(prefix="musel-group-") as tmp:
         spec_path, runs = Path(tmp, "spec.yaml"), Path(tmp, RUNS)
         spec_path.write_text(spec)
@@ -114,7 +113,7 @@ def _stderr_to_devnull():
 
 
 class RayGroups:
-    """The study runner's group executor on Ray (the same interface as runner.LocalGroups)."""
+    """The study runner's group executor on Ray (the same interface as local_pool.LocalGroups)."""
 
     def __init__(self, address: str, workers: int, runs_dir: Path, logs_dir: Path, env: dict):
         self.runs_dir, self.logs_dir, self.env = runs_dir, logs_dir, dict(env)
@@ -139,8 +138,6 @@ class RayGroups:
         return {}
 
     def run(self, index: int, group: Sequence[RunConfig]) -> tuple[int, int | None, float]:
-        from musel_ros.study.runner import group_spec
-
         if self._stopping.is_set():
             return index, None, 0.0
         started = time.monotonic()

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Callable
 
 from musel_ros.run.folder import RunFolder
-from musel_ros.study.aggregate import RUNS_DIR, completed_runs
+from musel_ros.study.tables import RUNS_DIR, completed_runs
 
 
 def export_records(study_dir: Path, to: Path, out: Callable[[str], None] = print) -> int:

@@ -1,0 +1,95 @@
+"""What a study still has to do: its planned runs against the completed ones in its folder (which must have been
+made with the same settings), and the test grids its runs need, simulated once before the first group starts so
+that two groups never simulate one twice.
+
+Resumable: a run whose folder holds summary.yaml with ``completed: true`` (and the same run settings) is skipped;
+any other folder of a planned run is removed by the runner and the run starts again."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Iterable
+
+import yaml
+
+from musel_ros import test_grid as test_grids
+from musel_ros.run.config import RunConfig
+from musel_ros.run.failures import UNSETTLED_LEARN
+from musel_ros.run.folder import COMPLETED, RunFolder
+from musel_ros.run.task_kinds import grid_source
+from musel_ros.settings import to_dict
+from musel_ros.study import StudyError
+from musel_ros.study.presets import Preset, run_id
+from musel_ros.study.tables import RUNS_DIR
+
+
+def run_record(config: RunConfig) -> dict:
+    """The run settings a finished run must match to be reused (grid_workers does not change results)."""
+    record = to_dict(config)
+    record.pop("grid_workers")
+    return record
+
+
+def _recorded_run(run_dir: Path) -> dict:
+    try:
+        return dict(RunFolder(run_dir).config()["run"])
+    except (OSError, yaml.YAMLError, ValueError, KeyError, TypeError) as exc:
+        raise StudyError(f"{run_dir}: unreadable config.yaml ({type(exc).__name__})") from None
+
+
+# Run fields added after runs had been recorded, with the value that does what the code before them did: a run
+# recorded without one ran as with this value (settings: none; no execution could fail before execution_retries,
+# max_failure_share and unsettled existed, and a push that hit its settle cap was learned as it is). The values are
+# history, not today's defaults: a later change of a default must not make old records count as made with it.
+FORMER_BEHAVIOUR = {"settings": [], "execution_retries": 0, "max_failure_share": 0.5, "unsettled": UNSETTLED_LEARN}
+
+
+def check_finished(run_dir: Path, config: RunConfig) -> None:
+    """StudyError when a finished run was made with other settings than this study asks for."""
+    recorded = _recorded_run(run_dir)
+    for name, value in FORMER_BEHAVIOUR.items():
+        recorded.setdefault(name, value)
+    recorded.pop("grid_workers", None)
+    expected = run_record(config)
+    diff = [f"{k}={recorded.get(k)!r} (study: {v!r})" for k, v in expected.items() if recorded.get(k) != v]
+    if diff:
+        raise StudyError(f"{run_dir} was run with {', '.join(diff)}; use another --study-dir or remove it")
+
+
+def prepare_grids(configs: Iterable[RunConfig], workers: int, progress: bool = True) -> int:
+    """Simulate (or load) the test grid of every configuration once; returns the pushes that were simulated."""
+    pushes, seen = 0, set()
+    for config in configs:
+        source = grid_source(config.task_ref())
+        shape = source.grid_shape(config.grid or None)
+        path = test_grids.grid_path(source.name, source.config_hash(), shape)  # no need to build the grid's inputs
+        if path in seen:
+            continue
+        seen.add(path)
+        cached = path.exists()
+        grid = test_grids.load(source, config.grid or None, workers=workers, progress=progress)
+        pushes += 0 if cached else len(grid.inputs)
+    return pushes
+
+
+def grid_pushes_needed(configs: Iterable[RunConfig]) -> int:
+    """Pushes still to simulate for the test grids of these runs (0 when all are cached)."""
+    needed = {}
+    for config in configs:
+        path, points = test_grids.planned(grid_source(config.task_ref()), config.grid or None)
+        if not path.exists():
+            needed[path] = points
+    return sum(needed.values())
+
+
+def plan_study(study_dir: Path, preset: Preset) -> tuple[list[RunConfig], list[RunConfig], list[RunConfig]]:
+    """(all runs, completed runs, runs to do) of a study folder; checks that completed runs match."""
+    configs = preset.runs()
+    done, todo = [], []
+    for config in configs:
+        run_dir = study_dir / RUNS_DIR / run_id(config)
+        if RunFolder(run_dir).status() == COMPLETED:
+            check_finished(run_dir, config)
+            done.append(config)
+        else:
+            todo.append(config)
+    return configs, done, todo
