@@ -28,7 +28,7 @@ from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, end_process, flat,
                                         refuse_undeclared_parameters, rows, run_node, serve)
 from musel_ros.ros.task_client import TaskDescriptionClient
-from musel_ros.test_grid import default_cache_dir
+from musel_ros.task.test_grid import default_cache_dir
 
 STATUS_QUEUE = 10
 MAX_ROWS = 100_000

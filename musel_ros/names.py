@@ -10,7 +10,7 @@ NAMESPACE = "musel"
 
 SIM_NODE, LEARNER_NODE, SELECTOR_NODE, ORCHESTRATOR_NODE = "sim", "learner", "selector", "orchestrator"
 NODES = (SIM_NODE, LEARNER_NODE, SELECTOR_NODE)
-EXPERIMENT_NODE = "experiment"          # serves the experiment action (musel_ros.experiment_node)
+EXPERIMENT_NODE = "experiment"          # serves the experiment action (experiment_node.node)
 EXPERIMENT_RUN_NODE = "experiment_run"  # the client node of the run an experiment goal runs
 
 

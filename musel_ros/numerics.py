@@ -15,7 +15,7 @@ iterations of active learning turn into another run (docs/REPRODUCIBILITY.md has
     it is kept off the seeded path instead (musel_ros.model.elementwise).
 With them, the fingerprint (tests/test_fingerprint.py) is the same on an AMD EPYC, with MKL told it runs on an
 Intel CPU, with each library told another instruction set, and under QEMU emulating an Intel and an AMD CPU. Cost:
-scripts/bench_numerics.py.
+scripts/bench/bench_numerics.py.
 
 The values must be in the environment before the libraries load, GLIBC_TUNABLES before the process starts (the
 dynamic loader reads it). In the project's venv, scripts/bootstrap.sh installs a site hook (`musel_numerics.pth`,

@@ -19,22 +19,15 @@ from pathlib import Path
 import yaml
 
 from musel_ros import numerics, provenance
+from musel_ros.command_line import OneLineParser
 from musel_ros.names import NAMESPACE, ORCHESTRATOR_NODE
 from musel_ros.run.config import RunConfig
 from musel_ros.run.execute import EXIT_FAILED, EXIT_INTERRUPTED, RunOptions, execute, say
 from musel_ros.run.folder import RunFolder
+from musel_ros.run.task_refs import SERVED
 from musel_ros.settings import describe, to_dict
-from musel_ros.tasks import SERVED
 
-EXIT_USAGE = 2
 CALL_TIMEOUT_S, WAIT_TIMEOUT_S = 60.0, 30.0  # per service call; for the graph's services to appear
-
-
-class OneLineParser(argparse.ArgumentParser):
-    """argparse, but a usage error is one line: 'musel-run: error: ...'."""
-
-    def error(self, message):
-        self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
 
 
 def build_parser() -> OneLineParser:
@@ -144,7 +137,7 @@ def main(argv=None) -> int:
                          progress=not args.no_progress)
     if not args.in_process:
         return run_on_graph(args, config, RecordCodec(), options)
-    from musel_ros import test_grid
+    from musel_ros.task import test_grid
     from musel_ros.run.task_kinds import grid_source
 
     task = config.task_ref()
@@ -181,7 +174,7 @@ def run_lockstep_group(args, spec, codec) -> int:
 
     configs = [config for _, config in spec]
     torch.set_num_threads(args.torch_threads)
-    from musel_ros import test_grid
+    from musel_ros.task import test_grid
     from musel_ros.run.task_kinds import grid_source
 
     try:
@@ -221,7 +214,7 @@ def run_graph(node, executor, config, codec, options, *, call_timeout: float, wa
     musel_ros.run.execute. wrap: backend -> the backend the run uses (the experiment action's, which stops on a
     cancel). Returns the exit status; errors are one line to options.report."""
     from musel_ros.ros.graph_backend import GraphBackend
-    from musel_ros import test_grid
+    from musel_ros.task import test_grid
     from musel_ros.run.task_kinds import grid_source
     from musel_ros.run.backend import ServiceError
 

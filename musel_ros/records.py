@@ -130,7 +130,7 @@ class EvaluationRecord:
     n_test: int
     rmse: float
     rmse_per_output: np.ndarray
-    nrmse: float = float("nan")      # units-free (musel_ros.units)
+    nrmse: float = float("nan")      # units-free (musel_ros.task.units)
     nll: float = float("nan")
     within_1_sigma: float = float("nan")
     within_2_sigma: float = float("nan")

@@ -72,7 +72,8 @@ fi
 # Every node, run and test subprocess is a new interpreter that imports the project. Where PYTHONDONTWRITEBYTECODE is
 # set (CI images often set it) Python never caches the project's bytecode, and each process compiles the project
 # again (0.3 s of CPU per process, measured); compiled here once, and again only where a source is newer.
-"$VPY" -m compileall -q "$ROOT/musel_ros" "$ROOT/sim_node" "$ROOT/learner_node" "$ROOT/selector_node" >/dev/null
+"$VPY" -m compileall -q "$ROOT/musel_ros" "$ROOT/sim_node" "$ROOT/learner_node" "$ROOT/selector_node" \
+  "$ROOT/experiment_node" >/dev/null
 
 "$VPY" -c 'import rclpy, musel_msgs.srv, musel_ros, pybullet, gpytorch, bmdal_reg.bmdal' 2>/dev/null \
   || { say "check failed: the venv at $VENV cannot import the project; delete it and run again"; exit 1; }

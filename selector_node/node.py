@@ -17,20 +17,20 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
-from rclpy.task import Future
 
 from musel_msgs.msg import LearningProgressSnapshot
 from musel_msgs.srv import Features, Predict, Select, TrainingErrors
 from musel_ros import names
+from musel_ros.ros.calls import Unanswered, ask_async
 from musel_ros.ros.convert import to_message
 from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, end_process, flat,
                                         refuse_undeclared_parameters, run_node, serve)
 from musel_ros.ros.task_client import TaskDescriptionClient
-from musel_ros.selection import LearningProgressConfig, Selector, learning_progress_record, needs_features
-from musel_ros.strategies import check_request
+from musel_ros.selection.config import LearningProgressConfig
+from musel_ros.selection.selector import Selector, learning_progress_record, needs_features
+from musel_ros.selection.strategies import check_request
 
 SNAPSHOT_QUEUE = 10
-DISCOVERY_POLL_S = 0.05  # how often a select waiting for a learner service to be discovered looks again
 MAX_CANDIDATES = 100_000
 
 
@@ -88,40 +88,17 @@ class SelectorNode(Node):
         self.get_logger().info(f"task {description.task} (config {description.config_hash}): selecting")
 
     async def _call(self, client, request):
-        """Await a learner service with a timeout; raise LearnerUnavailable with the reason."""
-        await self._until_ready(client)
-        future = client.call_async(request)
-        timer = self.create_timer(self.learner_timeout, future.cancel, callback_group=self.clients_group)
+        """A learner call (calls.ask_async: the service discovered within learner_timeout, on a graph just started
+        this node can see it later than the orchestrator does; then answered within learner_timeout; sent once, as
+        the learner may be busy training); LearnerUnavailable or LearnerRefused with the reason."""
         try:
-            response = await future
-        finally:
-            self.destroy_timer(timer)
-        if future.cancelled():
-            client.remove_pending_request(future)
-            raise LearnerUnavailable(f"{client.srv_name} did not answer within {self.learner_timeout} s")
+            response = await ask_async(self, client, request, self.learner_timeout, self.clients_group, again=False)
+        except Unanswered as exc:
+            hint = "" if exc.discovered else " (is learner_node running?)"
+            raise LearnerUnavailable(f"{exc}{hint}") from None
         if not response.success:
             raise LearnerRefused(f"{client.srv_name}: {response.message}")
         return response
-
-    async def _until_ready(self, client):
-        """Wait up to learner_timeout for the learner's service to be discovered: on a graph just started, this
-        node can see the learner's services later than the orchestrator does (each participant discovers on its
-        own), and a refusal then cost the run its reconnects within 0.15 s."""
-        deadline = time.monotonic() + self.learner_timeout
-        while not client.service_is_ready():
-            if time.monotonic() >= deadline:
-                raise LearnerUnavailable(f"{client.srv_name} is not available (is learner_node running?)")
-            await self._sleep(DISCOVERY_POLL_S)
-
-    async def _sleep(self, seconds: float):
-        """Yield to the executor for `seconds` (a one-shot timer's future: no thread blocked)."""
-        woken = Future()
-        timer = self.create_timer(seconds, lambda: woken.done() or woken.set_result(None),
-                                  callback_group=self.clients_group)
-        try:
-            await woken
-        finally:
-            self.destroy_timer(timer)
 
     async def on_select(self, request, response):
         # Refuse a bad request before asking the learner anything (begin checks it again, cheaply).

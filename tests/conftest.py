@@ -67,6 +67,9 @@ FILE_SECONDS = Path(__file__).with_name("file_seconds.json")
 def pytest_addoption(parser):
     parser.addoption("--record-file-seconds", action="store_true",
                      help=f"write each test file's seconds (setup, call, teardown) to {FILE_SECONDS.name}")
+    parser.addoption("--record-suite", metavar="FILE", default=None,
+                     help="append the session's wall time, outcomes and machine CPU to FILE as JSON "
+                          "(tests/cpu_accounting.py; this project's record: results/suite_runs.json)")
     parser.addoption("--record-cpu", metavar="FILE", default=None,
                      help="write each test's and each file's CPU (its process's and its children's) to FILE as JSON "
                           "(tests/cpu_accounting.py)")

@@ -2,6 +2,8 @@
 
 - Every session ends with the machine's CPU over it, from /proc/stat (busy, idle, steal): a slow run then says
   whether it needed more CPU or got less of it (other load, a slow hour of the machine).
+- `pytest --record-suite FILE` appends the session's wall time, outcome counts and machine CPU to FILE (JSON, the
+  last SUITE_RECORDS sessions): the suite's timings as data (results/suite_runs.json), not sentences in a README.
 - `pytest --record-cpu FILE` writes each test's CPU as JSON: its process's (every thread of the worker) and its
   children's (getrusage: the nodes, runs and groups reaped while it ran, nearly always its own), setup, call and
   teardown summed, per test and per file, costliest first. Workers hand their numbers to the controller in the
@@ -15,6 +17,8 @@ from __future__ import annotations
 import json
 import os
 import resource
+import subprocess
+import time
 from collections import defaultdict
 from pathlib import Path
 
@@ -23,6 +27,8 @@ import pytest
 PROPERTY = "cpu_s"  # (own, children) seconds of one test phase, in report.user_properties
 MACHINE_AT_START = pytest.StashKey[dict | None]()
 PHASE_START = pytest.StashKey[tuple[float, float]]()
+SESSION_START = pytest.StashKey[float]()
+SUITE_RECORDS = 30
 
 
 def machine_cpu_seconds() -> dict[str, float] | None:
@@ -51,6 +57,7 @@ def is_controller(config) -> bool:
 
 def pytest_sessionstart(session):
     session.config.stash[MACHINE_AT_START] = machine_cpu_seconds()
+    session.config.stash[SESSION_START] = time.monotonic()
 
 
 @pytest.hookimpl(tryfirst=True)
@@ -102,7 +109,32 @@ def pytest_sessionfinish(session):
 
 def pytest_terminal_summary(terminalreporter, config):
     start, end = config.stash.get(MACHINE_AT_START, None), machine_cpu_seconds()
-    if start and end and is_controller(config):
-        used = {state: end[state] - start[state] for state in end}
+    if not is_controller(config):
+        return
+    used = {state: round(end[state] - start[state], 1) for state in end} if start and end else None
+    if used:
         terminalreporter.write_line(f"machine CPU during the session ({os.cpu_count()} cores): "
                                     + ", ".join(f"{state} {seconds:.0f} s" for state, seconds in used.items()))
+    if config.getoption("record_suite"):
+        counts = {outcome: len(terminalreporter.stats.get(outcome, [])) for outcome in ("passed", "failed", "skipped",
+                                                                                         "error")}
+        record_suite(Path(config.getoption("record_suite")), {
+            "finished": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "commit": _commit(config.rootpath),
+            "wall_s": round(time.monotonic() - config.stash[SESSION_START], 1), **counts,
+            "workers": getattr(config.option, "numprocesses", None), "cores": os.cpu_count(), "machine_cpu_s": used})
+
+
+def record_suite(path: Path, session: dict) -> None:
+    """Append one session to the record at path (the last SUITE_RECORDS kept)."""
+    try:
+        runs = json.loads(path.read_text())["sessions"]
+    except (OSError, ValueError, KeyError):
+        runs = []
+    path.write_text(json.dumps({"what": "test-suite sessions recorded with pytest --record-suite: wall time, "
+                                        "outcomes, the machine's CPU over the session (busy, idle, steal)",
+                                "sessions": [*runs, session][-SUITE_RECORDS:]}, indent=1) + "\n")
+
+
+def _commit(root: Path) -> str:
+    done = subprocess.run(["git", "-C", str(root), "describe", "--always", "--dirty"], capture_output=True, text=True)
+    return done.stdout.strip() or "unknown"

@@ -5,7 +5,7 @@ import time
 
 from rclpy.executors import SingleThreadedExecutor
 
-from musel_ros.ros.node_support import wait_for_future
+from musel_ros.ros.calls import wait_for_future
 
 SERVICE_TIMEOUT = 10.0
 

@@ -10,7 +10,7 @@ first rows) would fail if a run depended on its process's history.
 
 Not for: tests of the command itself (its exit codes and lines, signals, SIGKILL), graph runs (they would init
 rclpy in the test's process), and runs of a task with state of its own loaded from a file (tests/tasks/flaky.py): a
-process loads a task file once (musel_ros.tasks.load_task), so two runs here would share that state. Those start
+process loads a task file once (musel_ros.run.task_refs.load_task), so two runs here would share that state. Those start
 musel_run.
 """
 from __future__ import annotations

@@ -1,13 +1,12 @@
 """The tiny real study that the study tests share (tests/test_study.py, tests/test_study_ray.py), and the CLI's
-own code path to run it: scripts/study.py main(argv) in this process."""
+own code path to run it: musel-study's main(argv) in this process."""
 import contextlib
 import csv
-import importlib.util
 import io
 
 import numpy as np
 
-from conftest import REPO
+from musel_ros.study import cli as study_cli
 
 TINY = ["--preset", "quick", "--tasks", "one_sphere", "--strategies", "random", "musel", "--seeds", "2",
         "--n-iter", "6", "--eval-every", "3", "--grid", "2", "3", "3", "--lp-log-every", "1", "--workers", "2",
@@ -15,21 +14,11 @@ TINY = ["--preset", "quick", "--tasks", "one_sphere", "--strategies", "random", 
 RUN_IDS = [f"one_sphere-{s}-s{seed}" for s in ("random", "musel") for seed in (0, 1)]
 
 
-def load_cli():
-    spec = importlib.util.spec_from_file_location("study_cli", REPO / "scripts" / "study.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-CLI = load_cli()
-
-
 def cli(*argv) -> tuple[int, str]:
-    """scripts/study.py main(argv) in this process: (exit status, stdout)."""
+    """musel-study's main(argv) in this process: (exit status, stdout)."""
     buffer = io.StringIO()
     with contextlib.redirect_stdout(buffer):
-        status = CLI.main([str(a) for a in argv])
+        status = study_cli.main([str(a) for a in argv])
     return status, buffer.getvalue()
 
 

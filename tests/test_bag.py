@@ -4,7 +4,6 @@ that survived."""
 from __future__ import annotations
 
 import subprocess
-import sys
 from collections import Counter
 
 import pytest
@@ -93,12 +92,12 @@ def test_inspect_log_reindex(two_segments, tmp_path):
     folder, _ = two_segments
     second = folder.log_segments()[1]
     second.write_bytes(second.read_bytes()[:-200])
-    result = subprocess.run([sys.executable, str(INSPECT), str(folder.path), "--reindex"], capture_output=True,
+    result = subprocess.run([str(INSPECT), str(folder.path), "--reindex"], capture_output=True,
                             text=True, timeout=60)
     assert result.returncode == 0, result.stderr
     assert "2 segment(s), 1 repaired" in result.stdout and "status:      complete" in result.stdout
     Reader(folder.path).open()
-    refused = subprocess.run([sys.executable, str(INSPECT), str(second), "--reindex"], capture_output=True,
+    refused = subprocess.run([str(INSPECT), str(second), "--reindex"], capture_output=True,
                              text=True, timeout=60)
     assert refused.returncode == 1 and len(refused.stderr.strip().splitlines()) == 1
     assert "--reindex needs a run folder" in refused.stderr

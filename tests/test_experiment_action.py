@@ -252,7 +252,7 @@ def test_the_goal_defaults_are_musel_runs():
     import dataclasses
 
     from musel_msgs.action import RunExperiment
-    from musel_ros.experiment_node import GOAL_FIELDS
+    from experiment_node.node import GOAL_FIELDS
     from musel_ros.run.config import RunConfig
 
     goal, defaults = RunExperiment.Goal(), {f.name: f.default for f in dataclasses.fields(RunConfig)}

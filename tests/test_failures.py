@@ -89,8 +89,7 @@ def test_skipped_failures_are_logged_with_their_reason_and_not_learned(skipped):
 def test_the_csv_export_has_every_attempt_with_its_reason(skipped, tmp_path):
     run_dir, _ = skipped
     out = tmp_path / "rows.csv"
-    done = subprocess.run([str(VENV_BIN / "python"), str(REPO / "scripts" / "inspect_log.py"), str(run_dir), "--csv",
-                           str(out)], capture_output=True, text=True, timeout=120)
+    done = subprocess.run([str(VENV_BIN / "musel-inspect"), str(run_dir), "--csv", str(out)], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     lines = out.read_text().splitlines()
     header = lines[0].split(",")

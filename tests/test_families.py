@@ -148,7 +148,7 @@ def test_an_auto_run_killed_and_resumed_gives_the_uninterrupted_run(alone, tmp_p
 
 def test_an_experiment_goal_naming_an_unknown_family_is_refused_with_musel_runs_line():
     from musel_msgs.action import RunExperiment
-    from musel_ros.experiment_node import GOAL_FIELDS, GoalRefused, goal_run
+    from experiment_node.node import GOAL_FIELDS, GoalRefused, goal_run
 
     defaults = RunConfig(task=PLANAR)
     goal = RunExperiment.Goal(sims=1, **{name: getattr(defaults, name) for name in GOAL_FIELDS

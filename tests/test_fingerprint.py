@@ -1,9 +1,9 @@
 """The same seed gives the same run: a short default run hashes to the fingerprint committed in the repo, and the
 pinned numerics (musel_ros/numerics.py, musel_ros/model/elementwise.py) make that hash independent of the CPU.
 
-scripts/fingerprint.py runs it (one sphere, musel, seed 0, 40 iterations, in-process, a 3 x 4 x 4 test grid) in a
+scripts/checks/fingerprint.py runs it (one sphere, musel, seed 0, 40 iterations, in-process, a 3 x 4 x 4 test grid) in a
 fresh process and hashes the test grid's effects, every experience and the RMSE checkpoints bit for bit. A change
-that alters any of them (on purpose or not) fails here; regenerate with `scripts/fingerprint.py --write` only for a
+that alters any of them (on purpose or not) fails here; regenerate with `scripts/checks/fingerprint.py --write` only for a
 change that is meant to alter results, and say so in its commit. The fingerprint holds on the platform it names
 (x86-64 Linux with Debian 12's glibc, docs/REPRODUCIBILITY.md); elsewhere these tests say so and skip.
 """
@@ -18,7 +18,7 @@ import pytest
 
 from conftest import REPO
 
-sys.path.insert(0, str(REPO / "scripts"))
+sys.path.insert(0, str(REPO / "scripts" / "checks"))
 from fingerprint import EXPECTED, fingerprint, platform_tag  # noqa: E402
 
 from musel_ros.numerics import OPT_OUT, PINNED_ENV  # noqa: E402

@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from rclpy.executors import MultiThreadedExecutor
 
 from musel_msgs.srv import AddExperiences, Checkpoint, Predict, Push, PushBatch, Reset, Select, Train
-from musel_ros.strategies import STRATEGIES
+from musel_ros.selection.strategies import STRATEGIES
 from rosutil import Graph
 
 EXAMPLES = 15  # per service: enough to hit every kind of bad value, small enough for CI

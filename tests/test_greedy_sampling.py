@@ -1,12 +1,12 @@
-"""GSy and iGS (musel_ros.greedy_sampling) against scikit-activeml's GreedySamplingTarget, the reference
+"""GSy and iGS (musel_ros.selection.greedy_sampling) against scikit-activeml's GreedySamplingTarget, the reference
 implementation of Wu, Lin & Huang 2019, and against a hand-worked multi-output example."""
 import numpy as np
 import pytest
 from skactiveml.base import SkactivemlRegressor
 from skactiveml.pool import GreedySamplingTarget
 
-from musel_ros.greedy_sampling import greedy_sampling
-from musel_ros.selection import Selector
+from musel_ros.selection.greedy_sampling import greedy_sampling
+from musel_ros.selection.selector import Selector
 from musel_ros.world.config import WorldConfig
 
 SKACTIVEML_METHOD = {"gsy": "GSy", "igs": "GSi"}  # scikit-activeml calls iGS "GSi"

@@ -24,7 +24,7 @@ from musel_ros.log.reader import experiences_table, read_log
 from musel_ros.ros.convert import RecordCodec
 from musel_ros.run.folder import RunFolder
 from musel_ros.run.writer import RunWriter
-from musel_ros.strategies import PEER_STRATEGIES
+from musel_ros.selection.strategies import PEER_STRATEGIES
 from musel_ros.world.config import WorldConfig
 from musel_ros.world.push import PushWorld
 

@@ -1,11 +1,11 @@
-"""LCMD and BAIT (musel_ros.kernel_batch): what a run's selection picks is what bmdal_reg's select_batch picks for
+"""LCMD and BAIT (musel_ros.selection.kernel_batch): what a run's selection picks is what bmdal_reg's select_batch picks for
 the same model and data, configured as its authors recommend (LCMD-TP; BAIT-F-P with the posterior on the training
 set), on the model's own feature map."""
 import numpy as np
 import pytest
 import torch
 
-import musel_ros.kernel_batch  # noqa: F401 (first: bmdal_reg needs the np.Inf alias it restores)
+import musel_ros.selection.kernel_batch  # noqa: F401 (first: bmdal_reg needs the np.Inf alias it restores)
 from bmdal_reg.bmdal.algorithms import select_batch
 from bmdal_reg.bmdal.feature_data import TensorFeatureData
 

@@ -1,5 +1,6 @@
 """The layers are a contract, not a convention: import-linter checks the contracts of pyproject.toml
 ([tool.importlinter]), and the quick entry points load no heavy module (python -X importtime)."""
+import os
 import shutil
 import subprocess
 import sys
@@ -14,37 +15,55 @@ HEAVY = ("torch", "pybullet", "rclpy", "gpytorch")
 
 
 def lint(cwd, env=None):
-    return subprocess.run([LINT, "--no-cache"], cwd=cwd, capture_output=True, text=True, env=env)
+    """lint-imports on the tree at cwd: (exit status, {contract name: KEPT or BROKEN}, its output)."""
+    env = {**(env or os.environ), "COLUMNS": "500"}  # one line per contract: no name wrapped
+    result = subprocess.run([LINT, "--no-cache"], cwd=cwd, capture_output=True, text=True, env=env)
+    verdicts = dict(line.rsplit(" ", 1) for line in result.stdout.splitlines()
+                    if line.endswith((" KEPT", " BROKEN")))
+    return result.returncode, verdicts, result.stdout + result.stderr
+
+
+CONTRACTS = 9
+CORE, LIGHT, LIGHT_STUDY, TASK_FLOOR, APART, BELOW_RUN, WORLD, LAYERS, CIRCLES = (
+    "The core imports neither ROS", "Configuration and vocabulary modules load neither torch",
+    "Study presets, estimates, aggregation, analysis and figures load neither torch",
+    "The task vocabulary is the floor", "The model and the selection know nothing of one another",
+    "The push world, the model and the selection import no run or study", "The push world knows no model",
+    "The experiment node above the orchestrator", "No import circles")
 
 
 def test_every_import_contract_is_kept():
-    result = lint(REPO)
-    assert result.returncode == 0, result.stdout + result.stderr
-    assert "7 kept, 0 broken" in result.stdout
+    status, verdicts, output = lint(REPO)
+    assert status == 0 and len(verdicts) == CONTRACTS and set(verdicts.values()) == {"KEPT"}, output
 
 
-@pytest.mark.parametrize("module, line, contract", [
-    ("musel_ros/selection.py", "import rclpy", "The core imports neither ROS"),
-    ("musel_ros/run/config.py", "from musel_ros.model.effect_model import EffectModel",
-     "Configuration and vocabulary modules load neither torch nor pybullet"),
-    ("musel_ros/ros/node_support.py", "import sim_node.node", "The experiment node above the orchestrator"),
-    ("musel_ros/orchestrator.py", "import musel_ros.experiment_node", "The experiment node above the orchestrator"),
-    ("musel_ros/world/test_grid.py", "import musel_ros.tasks", "The push world imports nothing above it"),
-    ("musel_ros/test_grid.py", "import musel_ros.world.push", "The test grid of any task loads no push world"),
-    ("musel_ros/study/tables.py", "import musel_ros.study.aggregate", "No import circles"),
-    ("musel_ros/model/group.py", "from musel_ros.model.effect_model import EffectModel", "No import circles"),
+@pytest.mark.parametrize("module, line, broken", [
+    ("musel_ros/selection/utility.py", "import rclpy", {CORE}),
+    # the study's tables read run configurations: what makes run.config heavy makes them heavy too
+    ("musel_ros/run/config.py", "from musel_ros.model.effect_model import EffectModel", {LIGHT, LIGHT_STUDY}),
+    ("musel_ros/ros/node_support.py", "import sim_node.node", {LAYERS}),
+    ("musel_ros/orchestrator.py", "import experiment_node.node", {LAYERS}),
+    ("musel_ros/task/test_grid.py", "import pybullet", {TASK_FLOOR}),
+    ("musel_ros/task/units.py", "import musel_ros.world.config", {TASK_FLOOR, CIRCLES}),
+    ("musel_ros/selection/utility.py", "import musel_ros.model.config", {APART}),
+    ("musel_ros/world/scene.py", "import musel_ros.selection.distance", {WORLD}),
+    ("musel_ros/selection/utility.py", "import musel_ros.run.failures", {BELOW_RUN, CIRCLES}),
+    ("musel_ros/study/tables.py", "import musel_ros.study.aggregate", {CIRCLES}),
+    ("musel_ros/model/group.py", "from musel_ros.model.effect_model import EffectModel", {CIRCLES}),
 ])
-def test_a_forbidden_import_breaks_its_contract(tmp_path, module, line, contract):
-    """The same contracts over a copy of the code with one forbidden import added: lint-imports must fail."""
-    for name in ("musel_ros", "sim_node", "learner_node", "selector_node"):
+def test_a_forbidden_import_breaks_its_contracts(tmp_path, module, line, broken):
+    """The same contracts over a copy of the code with one forbidden import added: exactly the contracts it
+    breaks fail (an import up into a wing that imports the module's own is a circle too)."""
+    for name in ("musel_ros", "sim_node", "learner_node", "selector_node", "experiment_node"):
         shutil.copytree(REPO / name, tmp_path / name, ignore=shutil.ignore_patterns("__pycache__"))
     shutil.copy(REPO / "pyproject.toml", tmp_path)
     with open(tmp_path / module, "a") as f:
         f.write(f"\n{line}  # deliberate violation\n")
-    result = lint(tmp_path, env={"PYTHONPATH": str(tmp_path), "PATH": str(VENV_BIN)})
-    assert result.returncode != 0, result.stdout
-    broken = [text for text in result.stdout.split("\n\n") if "BROKEN" in text]
-    assert len(broken) == 1 and contract in broken[0].replace("\n", " "), result.stdout
+    status, verdicts, output = lint(tmp_path, env={"PYTHONPATH": str(tmp_path), "PATH": str(VENV_BIN)})
+    assert status != 0 and len(verdicts) == CONTRACTS, output
+    failed = {name for name, verdict in verdicts.items() if verdict == "BROKEN"}
+    assert {prefix for prefix in broken for name in failed if name.startswith(prefix)} == broken, output
+    assert len(failed) == len(broken), output
 
 
 def imported_modules(*args, cwd=REPO) -> set[str]:
@@ -75,7 +94,7 @@ def finished_study(tmp_path):
 
 @pytest.mark.parametrize("command", ["aggregate", "figures"])
 def test_study_aggregate_and_figures_load_no_heavy_module(finished_study, command):
-    modules = imported_modules(str(REPO / "scripts" / "study.py"), command, "--study-dir", str(finished_study))
+    modules = imported_modules("-m", "musel_ros.study.cli", command, "--study-dir", str(finished_study))
     assert not modules & set(HEAVY), sorted(modules & set(HEAVY))
     produced = {"aggregate": "summary.csv", "figures": "figures/rmse_one_sphere_single.png"}[command]
     assert (finished_study / produced).exists()

@@ -1,9 +1,9 @@
 """Calls that change nothing, over DDS: an answer that never comes is asked for again.
 
 On a loaded machine Fast DDS can drop a service's answer when the server's response writer has not yet matched the
-client's reader (musel_ros.ros.node_support.ASK_AGAIN_AFTER_S). The servers here leave requests unanswered, which
-is what a client sees of such a loss: the nodes' TaskDescriptionClient, and node_support's `ask` (the orchestrator)
-and `ask_async` (experiment_node's lease probe), must ask again."""
+client's reader (musel_ros.ros.calls.ASK_AGAIN_AFTER_S). The servers here leave requests unanswered, which
+is what a client sees of such a loss: the nodes' TaskDescriptionClient, and calls' `ask` (the orchestrator) and
+`ask_async` (experiment_node's lease probe), must ask again."""
 import threading
 import time
 
@@ -14,7 +14,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.task import Future
 
 from musel_msgs.srv import DescribeTask
-from musel_ros.ros import node_support
+from musel_ros.ros import calls
 from musel_ros.ros.task_client import TaskDescriptionClient, description_message
 from musel_ros.world.config import WorldConfig
 from rosutil import Graph
@@ -24,7 +24,7 @@ ASK_AGAIN_AFTER = 0.5  # [s] instead of ASK_AGAIN_AFTER_S, to keep the tests sho
 SPIN_LIMIT = 20.0  # [s] a client that never asks again waits forever
 
 
-class Unanswered:
+class SilentServer:
     """A DescribeTask server whose first `unanswered` requests wait forever; the later ones get the description."""
 
     def __init__(self, node, space, unanswered: int):
@@ -71,7 +71,7 @@ def nodes(ros_context):
 
 def test_an_unanswered_describe_task_is_sent_again_and_the_task_arrives(nodes, space):
     server_node, client_node, graph = nodes
-    server = Unanswered(server_node, space, unanswered=1)
+    server = SilentServer(server_node, space, unanswered=1)
     received = []
     client = TaskDescriptionClient(client_node, SERVICE, lambda s, d: received.append((s, d)),
                                    answer_timeout=ASK_AGAIN_AFTER)
@@ -87,28 +87,43 @@ def test_an_unanswered_describe_task_is_sent_again_and_the_task_arrives(nodes, s
 
 
 def ask_from_a_call_back(graph, client, request, timeout):
-    """node_support.ask_async as a node's coroutine runs it: a task of the node's executor."""
-    task = graph.executor.create_task(node_support.ask_async(graph.client_node, client, request, timeout))
+    """calls.ask_async as a node's coroutine runs it: a task of the node's executor."""
+    task = graph.executor.create_task(calls.ask_async(graph.client_node, client, request, timeout))
     graph.spin_until(task.done, timeout=2 * timeout)
     return task.result()
 
 
 def ask_from_the_main_thread(graph, client, request, timeout):
-    return node_support.ask(graph.executor, client, request, timeout)
+    return calls.ask(graph.executor, client, request, timeout)
 
 
 @pytest.mark.parametrize("how", [ask_from_the_main_thread, ask_from_a_call_back])
 @pytest.mark.parametrize("unanswered, answered", [(2, True), (100, False)])
 def test_ask_sends_again_until_answered_or_its_timeout(nodes, space, monkeypatch, unanswered, answered, how):
     server_node, client_node, graph = nodes
-    monkeypatch.setattr(node_support, "ASK_AGAIN_AFTER_S", ASK_AGAIN_AFTER)
-    server = Unanswered(server_node, space, unanswered=unanswered)
+    monkeypatch.setattr(calls, "ASK_AGAIN_AFTER_S", ASK_AGAIN_AFTER)
+    server = SilentServer(server_node, space, unanswered=unanswered)
     client = client_node.create_client(DescribeTask, SERVICE)
     timeout = 8 * ASK_AGAIN_AFTER
     started = time.monotonic()
-    response = how(graph, client, DescribeTask.Request(), timeout)
+    try:
+        response = how(graph, client, DescribeTask.Request(), timeout)
+    except calls.Unanswered as exc:
+        response = exc
     took = time.monotonic() - started
     if answered:
         assert response.success and response.description.task == "push" and server.requests == unanswered + 1
     else:  # asked again, at most once per ASK_AGAIN_AFTER, and given up at the timeout
-        assert response is None and took >= timeout and 3 <= server.requests <= timeout / ASK_AGAIN_AFTER
+        assert isinstance(response, calls.Unanswered) and response.discovered, response
+        assert str(response) == f"{SERVICE} did not answer within {timeout:g} s"
+        assert took >= timeout and 3 <= server.requests <= timeout / ASK_AGAIN_AFTER
+
+
+@pytest.mark.parametrize("how", [ask_from_the_main_thread, ask_from_a_call_back])
+def test_a_service_that_never_appears_is_named_as_not_available(nodes, how):
+    _, client_node, graph = nodes
+    client = client_node.create_client(DescribeTask, "/test_lost_answers/nobody_serves_this")
+    started = time.monotonic()
+    with pytest.raises(calls.Unanswered, match="nobody_serves_this is not available") as raised:
+        how(graph, client, DescribeTask.Request(), 1.0)
+    assert not raised.value.discovered and time.monotonic() - started >= 1.0

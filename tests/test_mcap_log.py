@@ -26,7 +26,7 @@ def ExperienceLog(path, run_config=None, **kwargs):  # noqa: N802: the writer wi
     return writer.McapWriter(path, run_config, serialize=serialize_message, **kwargs)
 
 REPO = Path(__file__).resolve().parents[1]
-INSPECT = REPO / "scripts" / "inspect_log.py"
+INSPECT = Path(sys.executable).parent / "musel-inspect"  # the console script, as a user runs it
 SEPARATOR = "=" * 80
 CONFIG = {"seed": 7, "task": "one_sphere", "strategy": "musel", "model": {"m_train": 50, "lr": 0.01},
           "bounds": (0.1, 0.2), "out_dir": Path("/tmp/run")}
@@ -357,7 +357,7 @@ def test_corrupt_chunk_stops_cleanly(written, tmp_path):
 
 
 def _inspect(*args, cwd=REPO):
-    return subprocess.run([sys.executable, str(INSPECT), *map(str, args)], cwd=cwd, capture_output=True, text=True,
+    return subprocess.run([str(INSPECT), *map(str, args)], cwd=cwd, capture_output=True, text=True,
                           timeout=60)
 
 
@@ -403,9 +403,9 @@ def test_inspect_needs_no_rclpy(written):
     path, _ = written
     code = textwrap.dedent(f"""
         import runpy, sys
-        sys.argv = ["inspect_log.py", {str(path)!r}]
+        sys.argv = ["musel-inspect", {str(path)!r}]
         try:
-            runpy.run_path({str(INSPECT)!r}, run_name="__main__")
+            runpy.run_module("musel_ros.run.inspect_log", run_name="__main__")
         except SystemExit as exc:
             assert not exc.code, exc.code
         print("RCLPY_LOADED" if "rclpy" in sys.modules else "NO_RCLPY")

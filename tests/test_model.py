@@ -11,7 +11,7 @@ from musel_ros.model.config import ModelConfig
 from musel_ros.model.effect_model import EffectModel, Prediction, RoundResult
 from musel_ros.model.group import ModelGroup
 from musel_ros.model.optim import FlatAdam
-from musel_ros.synthetic import TASK, smooth_effect
+from musel_ros.world.synthetic import TASK, smooth_effect
 
 torch.set_num_threads(1)
 

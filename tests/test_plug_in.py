@@ -13,7 +13,7 @@ from runutil import musel_run_here
 from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import RunFolder
 from musel_ros.task import EffectDimension, InputDimension, TaskSpace
-from musel_ros.tasks import load_task, task_ref
+from musel_ros.run.task_refs import load_task, task_ref
 
 SPEC = str(REPO / "examples" / "planar_arm.py") + ":TASK"
 # The defaults (each effect's scale from the test grid, musel_ros.model.scales; the model auto), but auto with one

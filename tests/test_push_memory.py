@@ -15,7 +15,7 @@ from conftest import REPO
 from musel_ros.world.config import WorldConfig
 from musel_ros.world.push import PushWorld
 
-sys.path.insert(0, str(REPO / "scripts"))
+sys.path.insert(0, str(REPO / "scripts" / "checks"))
 from fingerprint import EXPECTED, ORDERED_PUSHES, digest, ordered_inputs, platform_tag, pushed  # noqa: E402
 
 ORDER_SEED = 2
@@ -33,7 +33,7 @@ def differing_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def committed_in_order_digest() -> str | None:
-    """The hash of the in-order pushes' effects in tests/fingerprint.json (scripts/fingerprint.py --write), if it
+    """The hash of the in-order pushes' effects in tests/fingerprint.json (scripts/checks/fingerprint.py --write), if it
     was made on this platform."""
     committed = json.loads(EXPECTED.read_text())
     return committed.get("ordered_pushes") if committed["platform"] == platform_tag() else None
@@ -57,7 +57,7 @@ def test_2000_random_pushes_in_two_orders_give_bitwise_the_same_effects():
         f"{len(differ)} of {ORDERED_PUSHES} effects depend on the order, e.g. at {inputs[order][differ[:3]].tolist()}"
     assert committed is None or digest(in_order) == committed, \
         "the pushes agree in both orders but not with the committed ones: physics changed (bump SIM_VERSION and " \
-        "run scripts/fingerprint.py --write)"
+        "run scripts/checks/fingerprint.py --write)"
 
 
 def effects_fresh_and_after_each_earlier_push(config: WorldConfig, row, earlier: np.ndarray):

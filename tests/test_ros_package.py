@@ -17,7 +17,7 @@ CONFIGS = sorted((REPO / "config").glob("*.yaml"))
 NODE_SECTIONS = {names.node_path(names.SIM_NODE): "sim_node.node:SimNode",
                  names.node_path(names.LEARNER_NODE): "learner_node.node:LearnerNode",
                  names.node_path(names.SELECTOR_NODE): "selector_node.node:SelectorNode",
-                 names.node_path(names.EXPERIMENT_NODE): "musel_ros.experiment_node:ExperimentNode"}
+                 names.node_path(names.EXPERIMENT_NODE): "experiment_node.node:ExperimentNode"}
 
 
 def node_with_params_file(path: Path, section: str):

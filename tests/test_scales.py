@@ -1,4 +1,4 @@
-"""Per-effect scales (musel_ros.model.scales) and units (musel_ros.units): the rules on hand-worked cases, and the
+"""Per-effect scales (musel_ros.model.scales) and units (musel_ros.task.units): the rules on hand-worked cases, and the
 fact that they exist for: a change of unit changes nothing the model learns."""
 import math
 
@@ -9,10 +9,10 @@ import torch
 from musel_ros.model.config import ModelConfig
 from musel_ros.model.effect_model import EffectModel
 from musel_ros.model.scales import SETTING, TASK, TEST_GRID, UNIT, resolve, grid_spread
-from musel_ros.synthetic import TASK as PUSH_LIKE
-from musel_ros.synthetic import smooth_effect
+from musel_ros.world.synthetic import TASK as PUSH_LIKE
+from musel_ros.world.synthetic import smooth_effect
 from musel_ros.task import LINEAR, EffectDimension, InputDimension, TaskSpace
-from musel_ros.units import headline, normalised_rmse, rmse_text
+from musel_ros.task.units import headline, normalised_rmse, rmse_text
 
 torch.set_num_threads(1)
 

@@ -4,9 +4,11 @@ import math
 import numpy as np
 import pytest
 
-from musel_ros.selection import (LearningProgress, LearningProgressConfig, history_slope, min_distance, select_top_k,
-                                 utility)
-from musel_ros.strategies import PAPER_STRATEGIES, check_request, factors
+from musel_ros.selection.config import LearningProgressConfig
+from musel_ros.selection.distance import min_distance
+from musel_ros.selection.learning_progress import LearningProgress, history_slope
+from musel_ros.selection.utility import select_top_k, utility
+from musel_ros.selection.strategies import PAPER_STRATEGIES, check_request, factors
 
 LOWER, UPPER = np.array([-1.0, 0.0, 0.0]), np.array([1.0, 1.0, 1.0])
 
@@ -205,7 +207,7 @@ def test_bad_lp_settings_are_refused(kwargs, words):
 
 
 def test_lp_bins_are_one_count_for_every_dimension_or_one_per_dimension():
-    from musel_ros.selection import Selector
+    from musel_ros.selection.selector import Selector
     from musel_ros.world.config import WorldConfig
 
     space = WorldConfig().task_space()
@@ -216,7 +218,7 @@ def test_lp_bins_are_one_count_for_every_dimension_or_one_per_dimension():
 
 
 def test_selector_updates_lp_once_per_new_round_and_starts_over_after_a_reset():
-    from musel_ros.selection import Selector
+    from musel_ros.selection.selector import Selector
     from musel_ros.world.config import WorldConfig
 
     selector = Selector(WorldConfig().task_space())
@@ -230,7 +232,7 @@ def test_selector_updates_lp_once_per_new_round_and_starts_over_after_a_reset():
 
 
 def test_begin_draws_the_requests_candidates_and_finish_ranks_them_with_the_given_sigma():
-    from musel_ros.selection import Selector
+    from musel_ros.selection.selector import Selector
     from musel_ros.world.config import WorldConfig
 
     space = WorldConfig().task_space()
@@ -262,7 +264,7 @@ def test_the_acquisition_reading_appends_each_new_samples_own_error_and_skips_th
 def test_the_selector_measures_a_pick_by_the_prediction_it_was_picked_with():
     """Pick two candidates with the predictions given to finish; add them with effects; the next round's update
     appends ||prediction - effect|| of each to its region: 0.5 (a 3-4-5 triangle) and 0.1."""
-    from musel_ros.selection import Selector
+    from musel_ros.selection.selector import Selector
     from musel_ros.world.config import WorldConfig
 
     space = WorldConfig().task_space()

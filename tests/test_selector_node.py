@@ -10,7 +10,7 @@ from rclpy.executors import MultiThreadedExecutor
 
 from musel_msgs.msg import LearningProgressSnapshot
 from musel_msgs.srv import AddExperiences, Predict, Reset, Select, Train
-from musel_ros.strategies import GREEDY_SAMPLING, STRATEGIES, STRATEGY_FACTORS
+from musel_ros.selection.strategies import GREEDY_SAMPLING, STRATEGIES, STRATEGY_FACTORS
 from musel_ros.world.config import WorldConfig
 from rosutil import Graph
 

@@ -1,4 +1,4 @@
-"""Every node ends on its first SIGTERM, within 2 s, whatever it is doing (scripts/sigterm_stress.py): 20 tries per
+"""Every node ends on its first SIGTERM, within 2 s, whatever it is doing (scripts/stress/sigterm_stress.py): 20 tries per
 node, alternately alone (starting, waiting for its task, idle) and busy (a client calling it), the SIGTERM 0.3 to
 2.5 s after the start (the learner's imports take about 2). One survivor fails the test: before the fix, 1 selector
 in 20 lost its SIGTERM, and 4 learners in 20 took over 2 s to end (torch's teardown)."""
@@ -14,7 +14,7 @@ TRIES = 20
 def test_every_node_ends_on_its_first_sigterm_in_every_try(tmp_path):
     out = tmp_path / "sigterm.json"
     domains = [graph_domain() for _ in range(6)]  # two per node, this worker's
-    result = subprocess.run([sys.executable, str(REPO / "scripts" / "sigterm_stress.py"), "--tries", str(TRIES),
+    result = subprocess.run([sys.executable, str(REPO / "scripts" / "stress" / "sigterm_stress.py"), "--tries", str(TRIES),
                              "--latest", "2.5", "--domains", *domains, "--out", str(out)],
                             capture_output=True, text=True, timeout=600)
     report = json.loads(out.read_text())

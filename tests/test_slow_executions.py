@@ -1,4 +1,4 @@
-"""A task's execution time sets the graph's Execute timeout (musel_ros.task.execute_timeout): a task that takes 2 s
+"""A task's execution time sets the graph's Execute timeout (musel_ros.task.space.execute_timeout): a task that takes 2 s
 per execution and says so runs under a call timeout of 3 s with k = 2 (4 s per Execute); the same task not saying
 it times out; one that hangs past its time is a lost node, as a sim that went away."""
 import os
@@ -8,7 +8,7 @@ import pytest
 
 from conftest import REPO, VENV_BIN, graph_domain
 from musel_ros.run.folder import RunFolder
-from musel_ros.task import execute_timeout
+from musel_ros.task.space import execute_timeout
 
 TASK = str(REPO / "tests" / "tasks" / "slow.py")
 CALL_TIMEOUT_S = 3

@@ -1,24 +1,26 @@
-"""The study layer (musel_ros/study/, scripts/study.py): a tiny real study through the CLI's own code path."""
+"""The study layer (musel_ros/study/, musel-study): a tiny real study through the CLI's own code path."""
 import dataclasses
 import math
 import shutil
 import subprocess
-import sys
 import threading
+from datetime import datetime
 
 import numpy as np
 import pytest
 import yaml
 
-from conftest import REPO
+from conftest import REPO, VENV_BIN
 from musel_ros.names import LEARNING_PROGRESS_TOPIC
 from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import RunFolder
 from musel_ros.settings import from_dict
-from musel_ros.strategies import PAPER_STRATEGIES
+from musel_ros.selection.strategies import PAPER_STRATEGIES
 from musel_ros.study import StudyError, aggregate, analysis, estimate, figures, groups, plan, presets, progress, tables
 from musel_ros.world.config import WorldConfig
 from studyutil import RUN_IDS, TINY, cli, metrics, read_csv, run_tiny_study
+
+STAMP = "%Y-%m-%dT%H:%M:%S%z"  # study.yaml's times
 
 
 @pytest.fixture(scope="module")
@@ -43,7 +45,12 @@ def test_every_planned_run_completes_with_the_study_settings(tiny_study):
         assert (run["n_iter"], run["eval_every"], run["grid"], run["lp_log_every"]) == (6, 3, [2, 3, 3], 1)
         assert len(yaml.safe_load((run_dir / "config.yaml").read_text())["lockstep_group"]["runs"]) == 2
         assert list(metrics(run_dir)[0]) == [3, 6]
-    assert yaml.safe_load((study_dir / "study.yaml").read_text())["preset"]["n_iter"] == 6
+    record = yaml.safe_load((study_dir / "study.yaml").read_text())
+    assert record["preset"]["n_iter"] == 6
+    (part,) = record["parts"]  # this invocation, timed: its wall clock agrees with its monotonic elapsed time
+    assert (part["to_run"], part["ran"], part["failed"], part["interrupted"]) == (4, 4, 0, False)
+    wall = datetime.strptime(part["finished"], STAMP) - datetime.strptime(part["started"], STAMP)
+    assert part["elapsed_s"] > 0 and abs(wall.total_seconds() - part["elapsed_s"]) <= 2.0
 
 
 def test_aggregate_equals_the_numbers_computed_from_metrics_csv(tiny_study):
@@ -271,7 +278,7 @@ def test_presets_and_overrides():
     runs = quick.runs()
     grid_pushes = 9000 + 6900
     assert estimate.estimate_study_s(groups.form_groups(runs, 10, 2), 2, grid_pushes) < 3600
-    # Groups cost less per run than runs alone (the cost model measured by scripts/bench_study.py).
+    # Groups cost less per run than runs alone (the cost model measured by scripts/bench/bench_study.py).
     assert estimate.estimate_study_s(groups.form_groups(paper.runs(), 10, 2), 2) < \
         estimate.estimate_study_s(groups.form_groups(paper.runs(), 1, 2), 2)
     small = presets.customize(quick, tasks=["two_sphere"], strategies=["md"], seeds=3, n_iter=10, grid=(2, 3, 3))
@@ -295,10 +302,10 @@ def test_bad_input_is_one_line_and_nonzero(tmp_path):
                  ["figures", "--study-dir", tmp_path], ["run", "--preset", "quick", "--strategies", "best"]):
         status, _ = cli(*argv)
         assert status == 2
-    result = subprocess.run([sys.executable, str(REPO / "scripts" / "study.py"), "run", "--preset", "fast"],
+    result = subprocess.run([str(VENV_BIN / "musel-study"), "run", "--preset", "fast"],
                             capture_output=True, text=True, timeout=60)
     assert result.returncode == 2 and result.stdout == ""
-    assert result.stderr.splitlines() == ["study.py: error: unknown preset 'fast'; valid: quick, paper, paper-full, box, "
+    assert result.stderr.splitlines() == ["musel-study: error: unknown preset 'fast'; valid: quick, paper, paper-full, box, "
                                           "field-one-sphere, field-two-sphere, field-lp, field-box, field-batch"]
 
 
@@ -327,6 +334,7 @@ def test_exported_records_aggregate_as_the_study_and_go_on_as_completed_runs(tin
     assert sorted(p.name for p in (records / "runs").iterdir()) == sorted(RUN_IDS)
     assert not any(p.suffix == ".mcap" for p in (records / "runs").rglob("*"))
     assert sum(p.stat().st_size for p in (records / "runs").rglob("*")) < 40_000 * len(RUN_IDS)
+    assert yaml.safe_load((records / "study.yaml").read_text()) == yaml.safe_load((study_dir / "study.yaml").read_text())
     for name in ("summary.csv", "auc.csv", "paired.csv"):
         (study_dir / name).unlink(missing_ok=True)
     assert cli("aggregate", "--study-dir", study_dir)[0] == 0

@@ -4,13 +4,12 @@ told so in one line. A file of its own, so that its Ray instances run beside the
 import os
 import socket
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pytest
 
-from conftest import REPO, VENV_BIN
+from conftest import VENV_BIN
 from musel_ros.run.folder import RunFolder
 from musel_ros.study import ray_cluster
 from studyutil import RUN_IDS, TINY, cli, metrics, run_tiny_study
@@ -79,9 +78,9 @@ def ray_head(tmp_path_factory):
 
 
 def study_on(address, env, study_dir):
-    """scripts/study.py run of the tiny study on the Ray cluster at address, as a user runs it (a process of its
+    """musel-study run of the tiny study on the Ray cluster at address, as a user runs it (a process of its
     own, so that no Ray state of this one comes along)."""
-    return subprocess.run([sys.executable, REPO / "scripts" / "study.py", "run", *TINY, "--study-dir", study_dir,
+    return subprocess.run([VENV_BIN / "musel-study", "run", *TINY, "--study-dir", study_dir,
                            "--ray", address], env=env, capture_output=True, text=True, timeout=STUDY_TIMEOUT_S)
 
 
@@ -105,4 +104,4 @@ def test_a_missing_or_wrong_token_is_one_line_and_nonzero(ray_head, tmp_path):
         result = study_on(address, driver_env, tmp_path / name)
         assert result.returncode == 2, result.stdout + result.stderr
         assert result.stderr.splitlines() == [
-            f"study.py: error: the Ray cluster at {address!r} {cause}: {ray_cluster.TOKEN_HOW}"]
+            f"musel-study: error: the Ray cluster at {address!r} {cause}: {ray_cluster.TOKEN_HOW}"]

@@ -6,7 +6,7 @@ import numpy as np
 import pybullet
 import pytest
 
-from musel_ros import test_grid as grids
+from musel_ros.task import test_grid as grids
 from musel_ros.world import test_grid as grid
 from musel_ros.task import InvalidInputError
 from musel_ros.world.config import WorldConfig

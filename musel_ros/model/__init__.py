@@ -18,7 +18,7 @@ VariationalStrategy, ScaleKernel(RBFKernel), ConstantMean, MultitaskGaussianLike
 computes the same whitened-SVGP ELBO from them, with the gradient derived by hand (no autograd graph, ~160 tensor
 operations a step), and all parameters are views into one flat tensor so that Adam (`FlatAdam`) is one update of one
 tensor. gpytorch's own computation stays available as `ModelConfig(elbo="gpytorch")`: the tests check that both give
-the same loss, gradients and predictions, and scripts/bench_learner.py compares their speed and test RMSE (on a
+the same loss, gradients and predictions, and scripts/bench/bench_learner.py compares their speed and test RMSE (on a
 2-core machine, one thread: a round over 2000 samples ~42 ms fused against ~380 ms through gpytorch, same RMSE).
 
 Each effect is divided by its scale inside the model (musel_ros.model.scales: declared by the task, else measured

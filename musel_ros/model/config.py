@@ -77,7 +77,7 @@ class ModelConfig:
                                    "each predicted before any family learned it")
     auto_min_scored: int = setting(10, "auto: scored experiences before the first decision (until then: exact_gp)")
     auto_exact_max: int = setting(1500, "auto: above this many samples exact_gp is no longer offered (its refits "
-                                        "grow as n^3; scripts/bench_families.py)")
+                                        "grow as n^3; scripts/bench/bench_families.py)")
     seed: int = setting(0, "seed of the initial weights, inducing points, tie-breaking and minibatch order")
 
     def group_key(self) -> ModelConfig:

@@ -17,7 +17,8 @@ from musel_ros.model.gp import DTYPE, EffectGP, build_feature_extractor, build_l
 from musel_ros.model.group import ModelGroup
 from musel_ros.model.scales import EffectScales
 from musel_ros.model.scales import resolve as resolve_scales
-from musel_ros.task import TaskSpace, as_rows
+from musel_ros.task import TaskSpace
+from musel_ros.task.space import as_rows
 
 _GLOBAL_TORCH_RNG = threading.Lock()  # held while a model seeds and draws from torch's one global RNG
 
@@ -143,7 +144,7 @@ class EffectModel(TrainingSetViews):
     def features(self, raw) -> np.ndarray:
         """The deep kernel's feature map at N raw input rows: the MLP's output, the space the GPs' RBF kernels
         measure distances in (N x feature dim, float64 of the float32 activations). The batch selectors LCMD and
-        BAIT work in it (musel_ros.kernel_batch)."""
+        BAIT work in it (musel_ros.selection.kernel_batch)."""
         with torch.inference_mode():
             return self._features(self.encoded(raw)).numpy().astype(float)
 

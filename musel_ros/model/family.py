@@ -15,7 +15,8 @@ import numpy as np
 import torch
 
 from musel_ros.model.config import SVDKL
-from musel_ros.task import TaskSpace, as_rows
+from musel_ros.task import TaskSpace
+from musel_ros.task.space import as_rows
 
 INITIAL_CAPACITY = 256                # training-set rows preallocated; doubled when full
 

@@ -27,10 +27,11 @@ from musel_msgs.srv import AddExperiences, DescribeTask, Execute, Lease, Predict
 from musel_ros import names
 from musel_ros.records import ExecutionRecord, SelectionRecord, TrainingRecord
 from musel_ros.ros.convert import from_snapshot_message, from_training_status
-from musel_ros.ros.node_support import DISCOVERY_STEP_S, ask, flat, wait_for_future
+from musel_ros.ros.calls import DISCOVERY_STEP_S, Unanswered, answer, ask, send
+from musel_ros.ros.node_support import flat
 from musel_ros.ros.task_client import task_space_from_description
 from musel_ros.run.backend import ServiceError
-from musel_ros.task import execute_timeout
+from musel_ros.task.space import execute_timeout
 from musel_ros.run.writer import LATCHED
 
 SERVICES = {
@@ -46,7 +47,6 @@ PUBLISHED = {names.EXPERIENCE_TOPIC: Experience, names.EVALUATION_TOPIC: Evaluat
              names.SCENE_TOPIC: MarkerArray, names.MARKERS_TOPIC: MarkerArray, names.LP_MARKERS_TOPIC: MarkerArray}
 QUEUE = 100
 LATCHED_QOS = QoSProfile(depth=LATCHED[names.SCENE_TOPIC]["depth"], durability=DurabilityPolicy.TRANSIENT_LOCAL)
-CALL_POLL = 1.0  # [s] how often a pending call checks that its server is still there
 
 
 class GraphBackend:
@@ -143,30 +143,32 @@ class GraphBackend:
         """One call; a node that vanishes while the call is pending fails it at once, not after the timeout."""
         return self._answer(self.clients[key], self._send(self.clients[key], request))
 
-    def _send(self, client, request):
-        if not client.service_is_ready():
-            raise ServiceError(f"{client.srv_name} is not available")
-        return client.call_async(request)
+    @staticmethod
+    def _send(client, request):
+        """calls.send: ServiceError when the service is not there."""
+        try:
+            return send(client, request)
+        except Unanswered as exc:
+            raise ServiceError(str(exc)) from None
 
     def _answer(self, client, future, sent: float | None = None, timeout: float | None = None):
         """The response of a pending call sent at `sent` (time.monotonic(); default: now) and given `timeout`
         seconds (default: the call timeout), or ServiceError: refused (the node's message), gone or too slow."""
         timeout = self.call_timeout if timeout is None else timeout
-        deadline = (time.monotonic() if sent is None else sent) + timeout
-        while not wait_for_future(self.executor, future, CALL_POLL):
-            if not client.service_is_ready() or time.monotonic() > deadline:
-                client.remove_pending_request(future)
-                why = "went away" if not client.service_is_ready() else f"did not answer within {timeout:g} s"
-                raise ServiceError(f"{client.srv_name} {why}")
-        return self._checked(client, future.result())
+        try:
+            response = answer(self.executor, client, future, (time.monotonic() if sent is None else sent) + timeout,
+                              timeout)
+        except Unanswered as exc:
+            raise ServiceError(str(exc)) from None
+        return self._checked(client, response)
 
     def _query(self, client, request):
-        """The answer to a call that changes nothing (node_support.ask: asked again while unanswered), or
-        ServiceError after the call timeout."""
-        response = ask(self.executor, client, request, self.call_timeout)
-        if response is None:
-            raise ServiceError(f"{client.srv_name} did not answer within {self.call_timeout:g} s")
-        return response
+        """The answer to a call that changes nothing (calls.ask: asked again while unanswered), or ServiceError
+        after the call timeout."""
+        try:
+            return ask(self.executor, client, request, self.call_timeout)
+        except Unanswered as exc:
+            raise ServiceError(str(exc)) from None
 
     @staticmethod
     def _checked(client, response):

@@ -1,5 +1,5 @@
 """What every node of the graph shares: settings as read-only ROS parameters, the service guard, request-size
-limits, flat-array conversions, waiting on a future, and the main loop."""
+limits, flat-array conversions and the main loop (calls to other nodes: musel_ros.ros.calls)."""
 from __future__ import annotations
 
 import array
@@ -7,7 +7,6 @@ import dataclasses
 import inspect
 import os
 import sys
-import time
 import traceback
 from typing import Callable
 
@@ -101,65 +100,6 @@ def flat(values) -> array.array:
     return array.array("d", np.ascontiguousarray(values, dtype=np.float64).tobytes())
 
 
-ASK_AGAIN_AFTER_S = 3.0
-"""Seconds a call that changes nothing (DescribeTask, a node's parameter services) may go unanswered before it is
-sent again. On a graph just started, the answer can be lost: the client sees the service once its own endpoints
-have matched the server's, but the server's response writer may not have matched the client's reader yet, and
-Fast DDS waits only 100 ms for that before it drops the answer (ros2/rmw_fastrtps#390, ros2/ros2#1253). CI lost
-the selector's DescribeTask answer so on a loaded 2-core box, and the graph never became ready. Such a call
-changes nothing, so asking again is safe."""
-DISCOVERY_STEP_S = 0.1  # [s] spin granularity while a client discovers its service
-
-
-def wait_for_future(executor, future, timeout: float | None = None, step: float = 0.5) -> bool:
-    """Spin `executor` until `future` is done or `timeout` seconds passed; True when done.
-
-    Use this instead of executor.spin_until_future_complete: in rclpy 7.1.6 (Jazzy) that call leaves three tasks
-    in the executor per call, so every later call gets slower (+0.07 ms per earlier call, measured: 12.6 ms per
-    call after 200 calls instead of 0.8 ms)."""
-    deadline = None if timeout is None else time.monotonic() + timeout
-    while not future.done() and not future.cancelled():
-        left = step if deadline is None else min(step, deadline - time.monotonic())
-        if left <= 0:
-            return False
-        executor.spin_once(timeout_sec=left)
-    return future.done()
-
-
-def ask(executor, client, request, timeout: float):
-    """The answer to a call that changes nothing, sent again every ASK_AGAIN_AFTER_S seconds while unanswered (an
-    answer lost in discovery), or None after `timeout` seconds. A client just made discovers the service first."""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if not client.service_is_ready():
-            executor.spin_once(timeout_sec=DISCOVERY_STEP_S)
-            continue
-        future = client.call_async(request)
-        if wait_for_future(executor, future, min(ASK_AGAIN_AFTER_S, deadline - time.monotonic())):
-            return future.result()
-        client.remove_pending_request(future)
-    return None
-
-
-async def ask_async(node: Node, client, request, timeout: float, callback_group=None):
-    """`ask` from inside a node's coroutine call back (the node's executor spins; nothing blocks): the answer, or
-    None after `timeout` seconds. A request sent before the client discovered the service is lost as well, and
-    asked again the same way."""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        future = client.call_async(request)
-        left = max(0.0, deadline - time.monotonic())  # a timer's period must not be negative
-        timer = node.create_timer(min(ASK_AGAIN_AFTER_S, left), future.cancel, callback_group=callback_group)
-        try:
-            response = await future
-        finally:
-            node.destroy_timer(timer)
-        if not future.cancelled():
-            return response
-        client.remove_pending_request(future)
-    return None
-
-
 def refuse_undeclared_parameters(node: Node):
     """Call after declaring every parameter: ROS ignores a -p that no node declares, so a typo would silently
     run the default."""
@@ -190,7 +130,7 @@ def end_process(code: int):
 
     What Python's finalization would still do is tear modules down, and torch's teardown alone takes 0.9 s here
     (1.5 s with the learner's model loaded, over 2 s on a loaded machine): enough to break a node's promise to end
-    within 2 s of its SIGTERM (scripts/sigterm_stress.py measured 4 learners of 20 past it)."""
+    within 2 s of its SIGTERM (scripts/stress/sigterm_stress.py measured 4 learners of 20 past it)."""
     sys.stdout.flush()
     sys.stderr.flush()
     os._exit(code)

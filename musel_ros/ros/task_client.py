@@ -2,16 +2,18 @@
 task's node (every node that samples or encodes inputs must agree with it)."""
 from __future__ import annotations
 
-import time
 from typing import Callable
 
 import numpy as np
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
 from rclpy.node import Node
 
 from musel_msgs.msg import EffectDimension, InputDimension, TaskDescription
 from musel_msgs.srv import DescribeTask
-from musel_ros.ros.node_support import ASK_AGAIN_AFTER_S, flat
-from musel_ros.task import TaskSpace, checked_execution_time
+from musel_ros.ros.calls import ASK_AGAIN_AFTER_S, Unanswered, ask_async, sleep
+from musel_ros.ros.node_support import flat
+from musel_ros.task import TaskSpace
+from musel_ros.task.space import checked_execution_time
 
 
 def description_message(task: str, config_hash: str, space: TaskSpace, test_grid=(), metadata=None,
@@ -45,47 +47,38 @@ def task_space_from_description(description: TaskDescription) -> TaskSpace:
 
 
 class TaskDescriptionClient:
-    """Fetches the task description from the task's node without blocking: retried on a timer until it arrives.
+    """Fetches the task description from the task's node without blocking, however long the node takes to appear.
 
     Nodes that sample or encode inputs must agree with the task on the input space, so they take it from the task's
     node instead of rebuilding it from their own parameters. Until it arrives, `space` is None and the node logs
-    what it waits for every `log_period` seconds. A call unanswered for `answer_timeout` seconds is given up and
-    sent again (node_support.ASK_AGAIN_AFTER_S says why)."""
+    what it waits for every `log_period` seconds. The fetch is a coroutine of the node's executor around
+    calls.ask_async: a call unanswered for `answer_timeout` seconds is sent again (calls.ASK_AGAIN_AFTER_S says
+    why), a refusal asked again after `retry_period`."""
 
     def __init__(self, node: Node, service: str, on_ready: Callable[[TaskSpace, object], None],
                  retry_period: float = 0.2, log_period: float = 5.0, answer_timeout: float = ASK_AGAIN_AFTER_S):
         self._node, self._service, self._on_ready = node, service, on_ready
-        self._client = node.create_client(DescribeTask, service)
-        self._future = None
-        self._sent_at = 0.0
+        self._group = ReentrantCallbackGroup()  # the fetch's timers run while the fetch awaits
+        self._client = node.create_client(DescribeTask, service, callback_group=self._group)
         self.space: TaskSpace | None = None
-        self._log_period, self._answer_timeout = log_period, answer_timeout
-        self._timer = node.create_timer(retry_period, self._poll)
-        self._poll()
+        self._retry_period, self._log_period, self._answer_timeout = retry_period, log_period, answer_timeout
+        # Started by a timer of its own exclusive group: the fetch holds the group while it runs, so the timer cannot
+        # start a second fetch before the first has cancelled it.
+        self._start = node.create_timer(0.0, self._fetch, callback_group=MutuallyExclusiveCallbackGroup())
 
-    def _poll(self):
-        if self.space is not None:
-            return
-        self._node.get_logger().info(f"waiting for the task description from {self._service} "
-                                     "(is the task's node, e.g. sim_node, running?)",
-                                     throttle_duration_sec=self._log_period)
-        if self._future is not None and time.monotonic() - self._sent_at > self._answer_timeout:
-            self._node.get_logger().warning(f"no answer from {self._service} within {self._answer_timeout:g} s: "
-                                            "asking again")
-            self._client.remove_pending_request(self._future)
-            self._future = None
-        if self._future is None and self._client.service_is_ready():
-            self._future = self._client.call_async(DescribeTask.Request())
-            self._sent_at = time.monotonic()
-            self._future.add_done_callback(self._received)
-
-    def _received(self, future):
-        if future is not self._future:  # a call given up (remove_pending_request) that was answered after all
-            return
-        response = future.result()
-        self._future = None
-        if response is None or not response.success:
-            return
-        self.space = task_space_from_description(response.description)
-        self._node.destroy_timer(self._timer)
-        self._on_ready(self.space, response.description)
+    async def _fetch(self):
+        self._node.destroy_timer(self._start)  # once: the fetch goes on until the task is known
+        while self.space is None:
+            self._node.get_logger().info(f"waiting for the task description from {self._service} "
+                                         "(is the task's node, e.g. sim_node, running?)",
+                                         throttle_duration_sec=self._log_period)
+            try:
+                response = await ask_async(self._node, self._client, DescribeTask.Request(), self._log_period,
+                                           self._group, again_after=self._answer_timeout)
+            except Unanswered:
+                continue
+            if not response.success:
+                await sleep(self._node, self._retry_period, self._group)
+                continue
+            self.space = task_space_from_description(response.description)
+            self._on_ready(self.space, response.description)

@@ -13,9 +13,9 @@ from typing import Any
 
 from musel_ros.model.config import ModelConfig
 from musel_ros.run.failures import MIN_ATTEMPTS, UNSETTLED_CHOICES, UNSETTLED_FAIL, UNSETTLED_LEARN
-from musel_ros.selection_config import LearningProgressConfig
+from musel_ros.selection.config import LearningProgressConfig
 from musel_ros.settings import setting
-from musel_ros.strategies import STRATEGIES, check_request
+from musel_ros.selection.strategies import STRATEGIES, check_request
 from musel_ros.world.config import ARM_MODES, TASKS, WorldConfig
 
 LABEL_SEPARATOR, SETTING_SEPARATOR = "@", "+"
@@ -159,8 +159,8 @@ class RunConfig:
         return WorldConfig(task=self.task, arm_mode=self.arm_mode)
 
     def task_ref(self):
-        """The run's task: what it executes and what the run needs to know of it (musel_ros.tasks)."""
-        from musel_ros.tasks import task_ref
+        """The run's task: what it executes and what the run needs to know of it (musel_ros.run.task_refs)."""
+        from musel_ros.run.task_refs import task_ref
 
         return task_ref(self.task, self.arm_mode)
 

@@ -15,8 +15,8 @@ import numpy as np
 from musel_ros.model.scales import grid_spread
 from musel_ros.records import EvaluationRecord
 from musel_ros.run.backend import Backend
-from musel_ros.units import normalised_rmse
-from musel_ros.test_grid import TestGrid
+from musel_ros.task.units import normalised_rmse
+from musel_ros.task.test_grid import TestGrid
 
 
 def average_ranks(values: np.ndarray) -> np.ndarray:
@@ -49,7 +49,7 @@ def uncertainty_quality(mean: np.ndarray, std: np.ndarray, sigma: np.ndarray, tr
 
 def evaluate(backend: Backend, grid: TestGrid, iteration: int, n_train: int) -> EvaluationRecord:
     """The RMSE of the backend's model over the test grid (over all points and effects, per effect, and units-free:
-    musel_ros.units), with its uncertainty quality."""
+    musel_ros.task.units), with its uncertainty quality."""
     mean, std, sigma = backend.predict(grid.inputs)
     error = mean - grid.effects
     per_output = np.sqrt(np.mean(error ** 2, axis=0))

@@ -26,8 +26,8 @@ from musel_ros.run.loop import run_loop
 from musel_ros.run.resume import ReplayMismatch, logged_iterations, rebuild, replay, with_lost_evaluation
 from musel_ros.run.writer import Codec, RunWriter
 from musel_ros.task import TaskSpace
-from musel_ros.units import rmse_text
-from musel_ros.test_grid import TestGrid
+from musel_ros.task.units import rmse_text
+from musel_ros.task.test_grid import TestGrid
 
 EXIT_DONE, EXIT_FAILED, EXIT_INTERRUPTED = 0, 1, 130
 PROGRAM = "musel-run"
@@ -180,7 +180,7 @@ def _run_with_reconnects(backend, config, grid, writer, folder, resumption, opti
 
 def _summarize(folder: RunFolder, writer: RunWriter | None, status: int, space: TaskSpace) -> None:
     """summary.yaml: the final RMSE over all effects (in their unit, where they share one), units-free and per
-    effect with its unit (musel_ros.units), and the same in words; the model that served the last round and
+    effect with its unit (musel_ros.task.units), and the same in words; the model that served the last round and
     auto's last decision."""
     evaluations = writer.evaluations if writer else []
     n_experiences, n_failed = (writer.experiences, writer.failed) if writer else (0, 0)
@@ -200,7 +200,7 @@ def _summarize(folder: RunFolder, writer: RunWriter | None, status: int, space: 
 
 def outcome(status: int, experiences: int, final: str, failed: int = 0) -> str:
     """A finished run in words: 'done after N experiences (M executions failed), final RMSE X mm' (or stopped,
-    failed); final: the test RMSE in words (musel_ros.units.rmse_text)."""
+    failed); final: the test RMSE in words (musel_ros.task.units.rmse_text)."""
     word = "stopped" if status == EXIT_INTERRUPTED else ("failed" if status else "done")
     failures = f" ({failed} execution{'s' * (failed != 1)} failed)" if failed else ""
     return f"{word} after {experiences} experiences{failures}, final {final}"

@@ -40,7 +40,7 @@ QUALITY_COLUMNS = ("nll", "within_1_sigma", "within_2_sigma", "sigma_error_spear
 
 def metrics_columns(effects: tuple[str, ...] = ("dx", "dy")) -> tuple[str, ...]:
     """The header of metrics.csv: the RMSE overall, per effect dimension (rmse_<name>, in its unit) and units-free
-    (nrmse, musel_ros.units), then the rest."""
+    (nrmse, musel_ros.task.units), then the rest."""
     return ("iteration", "n_train", "n_test", "rmse", *(f"rmse_{name}" for name in effects), NRMSE, "elapsed_s",
             *QUALITY_COLUMNS)
 MISSING, COMPLETED, UNFINISHED = "missing", "completed", "unfinished"

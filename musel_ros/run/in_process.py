@@ -11,7 +11,8 @@ from musel_ros.model.family import Prediction, RoundResult
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.records import SelectionRecord, TrainingRecord
 from musel_ros.run.backend import Sink
-from musel_ros.selection import LearningProgressConfig, Selector, learning_progress_record, needs_features
+from musel_ros.selection.config import LearningProgressConfig
+from musel_ros.selection.selector import Selector, learning_progress_record, needs_features
 from musel_ros.settings import to_dict
 from musel_ros.task import Task
 
@@ -21,12 +22,12 @@ from musel_ros.task import Task
 class InProcessBackend:
     """A Backend (musel_ros.run.backend) whose world, model and selector live in this process.
 
-    The selection drives musel_ros.selection.Selector's two phases exactly as the selector node does: learner
+    The selection drives musel_ros.selection.selector.Selector's two phases exactly as the selector node does: learner
     errors -> begin (LP update, candidates) -> prediction (sigma, mean) -> finish."""
 
     def __init__(self, task: Task, model: ModelConfig = ModelConfig(),
                  progress: LearningProgressConfig = LearningProgressConfig(), sink: Sink | None = None):
-        """task: what executes inputs (a push world, or a task of your own; musel_ros.tasks opens it); closed by
+        """task: what executes inputs (a push world, or a task of your own; musel_ros.run.task_refs opens it); closed by
         close()."""
         self.world = task
         self.task_space = task.task_space

@@ -23,7 +23,7 @@ from musel_ros.run.config import RunConfig
 from musel_ros.run.execute import EXIT_FAILED, RunOptions, execute
 from musel_ros.run.in_process import InProcessBackend
 from musel_ros.run.task_kinds import open_task
-from musel_ros.test_grid import TestGrid
+from musel_ros.task.test_grid import TestGrid
 
 PROGRESS_EVERY = 100          # rounds between two progress lines of a group
 

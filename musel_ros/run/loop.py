@@ -18,8 +18,8 @@ from musel_ros.run.backend import INIT_STREAM, SELECT_STREAM, Backend, Sink, str
 from musel_ros.run.config import RunConfig
 from musel_ros.run.evaluation import evaluate
 from musel_ros.run.failures import FailureCount, execute_with_retries, learned
-from musel_ros.units import rmse_text
-from musel_ros.test_grid import TestGrid
+from musel_ros.task.units import rmse_text
+from musel_ros.task.test_grid import TestGrid
 
 INIT_STRATEGY = "init"      # strategy name of the m_init random experiences
 

@@ -1,16 +1,16 @@
-"""The one place that knows the kinds of task a run names (musel_ros.tasks): what each opens for a run to execute,
-and the source of its test grid (musel_ros.test_grid). A push task opens a pybullet world and simulates its grid in
+"""The one place that knows the kinds of task a run names (musel_ros.run.task_refs): what each opens for a run to execute,
+and the source of its test grid (musel_ros.task.test_grid). A push task opens a pybullet world and simulates its grid in
 worker processes (musel_ros.world); a task of your own is the loaded object, its grid executed through it."""
 from __future__ import annotations
 
 from musel_ros.task import Task
-from musel_ros.tasks import PushTaskRef, own_task
-from musel_ros.test_grid import GridSource, TaskGrid
+from musel_ros.run.task_refs import PushTaskRef, own_task
+from musel_ros.task.test_grid import GridSource, TaskGrid
 
 
 def open_task(task_ref, own: bool = False) -> Task:
     """The task a run executes: a push world (always its own), or the loaded task of your own; own: an instance for
-    this run alone (musel_ros.tasks.own_task: the runs of a lockstep group share a process)."""
+    this run alone (musel_ros.run.task_refs.own_task: the runs of a lockstep group share a process)."""
     if isinstance(task_ref, PushTaskRef):
         from musel_ros.world.push import PushWorld
 

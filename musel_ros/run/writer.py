@@ -16,7 +16,7 @@ from musel_ros.names import SCENE_TOPIC
 from musel_ros.records import EvaluationRecord, ExperienceRecord, LearningProgressRecord, SceneRecord, TrainingRecord
 from musel_ros.run.folder import RunFolder
 from musel_ros.task import TaskSpace
-from musel_ros.units import headline
+from musel_ros.task.units import headline
 from musel_ros.world.config import WorldConfig
 
 
@@ -91,7 +91,7 @@ class RunWriter:
 
 
 def plot_rmse(evaluations: list[EvaluationRecord], title: str, path, space: TaskSpace) -> None:
-    """Test RMSE vs iteration: in the effects' unit (metres as mm), or units-free for mixed units (musel_ros.units).
+    """Test RMSE vs iteration: in the effects' unit (metres as mm), or units-free for mixed units (musel_ros.task.units).
     Drawn on a bare Figure (Agg by the file's suffix): no pyplot, whose import and global state every run would pay
     for (matplotlib's "Embedding in a web application server")."""
     from matplotlib.figure import Figure

@@ -1,11 +1,11 @@
 """Wall-time estimate of a study from the measured cost model of lockstep groups (cost_model.json beside this module,
-written by `scripts/bench_study.py --write-cost-model` on this 2-core machine).
+written by `scripts/bench/bench_study.py --write-cost-model` on this 2-core machine).
 
 The cost model, all in seconds: per push (by task); per group iteration the training round and the selection of a
 group of R runs at n samples (tables over n and R, interpolated linearly, held constant beyond the last n); per
 evaluation of a group the test-grid prediction per test point; per group the start (process, imports, models);
 the slow-down of `workers` groups side by side against one alone (contention); and, for the peers, their own
-selection's cost beyond musel's at n = 3000 (peer_select_s, from scripts/bench_selection.py), linear in n (their
+selection's cost beyond musel's at n = 3000 (peer_select_s, from scripts/bench/bench_selection.py), linear in n (their
 distances and LCMD's TP mode visit every training sample once).
 """
 from __future__ import annotations

@@ -11,7 +11,7 @@ import numpy as np
 
 from musel_ros.run.config import parse_label
 from musel_ros.run.folder import RunFolder, safe_name
-from musel_ros.strategies import PEER_STRATEGIES, STRATEGIES
+from musel_ros.selection.strategies import PEER_STRATEGIES, STRATEGIES
 from musel_ros.study import StudyError
 from musel_ros.study.aggregate import EFFECTS_COLUMNS, effect_rows, summarize
 from musel_ros.study.tables import RunInfo, completed_runs, require_study, write_csv
@@ -19,7 +19,7 @@ from musel_ros.study.analysis import (BOUNDARY_BAND_M, BOUNDARY_COLUMNS, BOUNDAR
                                       BOUNDARY_STRATEGIES, HISTOGRAM_BINS, LP_BINS_PER_AXIS, LP_PROFILE_COLUMNS,
                                       LP_PROFILE_REGIONS, boundary_counts, boundary_counts_per_seed, boundary_paired,
                                       lp_profiles, lp_region_bounds, sampling_histogram)
-from musel_ros.units import METRE, display
+from musel_ros.task.units import METRE, display
 from musel_ros.world.config import TASKS
 
 FIGURES_DIR = "figures"

@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Sequence
 
 from musel_ros.study.tables import write_csv
-from musel_ros.units import METRE, NORMALISED, display
+from musel_ros.task.units import METRE, NORMALISED, display
 
 LEADERBOARD_CSV, LEADERBOARD_MD = "leaderboard.csv", "leaderboard.md"
 REFERENCE = "musel"

@@ -11,7 +11,7 @@ from typing import Iterable
 
 import yaml
 
-from musel_ros import test_grid as test_grids
+from musel_ros.task import test_grid as test_grids
 from musel_ros.run.config import RunConfig
 from musel_ros.run.failures import UNSETTLED_LEARN
 from musel_ros.run.folder import COMPLETED, RunFolder

@@ -8,9 +8,9 @@ from typing import Callable, Sequence
 
 from musel_ros.run.config import RunConfig, parse_label
 from musel_ros.run.folder import safe_name
-from musel_ros.strategies import PAPER_STRATEGIES, STRATEGIES
+from musel_ros.selection.strategies import PAPER_STRATEGIES, STRATEGIES
 from musel_ros.study import StudyError
-from musel_ros.tasks import is_spec
+from musel_ros.run.task_refs import is_spec
 from musel_ros.world.config import TASKS
 
 
@@ -76,7 +76,7 @@ def preset_paper() -> Preset:
     """The paper's protocol (Sec. 4.1) as the paper ran it: 10 seeds, 3000 iterations, paper grids; one sphere with
     all eight strategies, two spheres with random, md and musel (Figs. 3-5, Table 1).
 
-    110 runs. `study.py run --preset paper --dry-run` prints the estimate from the measured cost model
+    110 runs. `musel-study run --preset paper --dry-run` prints the estimate from the measured cost model
     (musel_ros/study/cost_model.json): about 1.1 h in lockstep groups of 10 with 2 workers on this 2-core machine.
     """
     plan = {"one_sphere": {s: 10 for s in PAPER_STRATEGIES}, "two_sphere": {s: 10 for s in PAPER_TWO_SPHERE_STRATEGIES}}
@@ -101,7 +101,7 @@ def preset_quick() -> Preset:
     1000-iteration run took 53 s alone (model: 56 s); two runs side by side each took 1.37x as long as one alone.
     So ~77 s per one_sphere run and ~80 s per two_sphere run side by side: 45 runs / 2 workers = ~29 min, plus
     ~3 min for the two_sphere paper grid (6900 pushes) when it is not cached (and ~3.5 min more for the one_sphere
-    grid, 9000 pushes): ~33 min, ~36 min with no grid cached. `study.py run --preset quick --dry-run` prints the
+    grid, 9000 pushes): ~33 min, ~36 min with no grid cached. `musel-study run --preset quick --dry-run` prints the
     estimate for what is left to run.
     """
     core = ("random", "md", "musel")

@@ -1,4 +1,4 @@
-"""A study's lockstep groups as Ray tasks (`study.py run --ray ADDRESS`): one task of one CPU per group, anywhere on
+"""A study's lockstep groups as Ray tasks (`musel-study run --ray ADDRESS`): one task of one CPU per group, anywhere on
 a Ray cluster, or on a local Ray instance (`--ray local`, `workers` CPUs).
 
 A task runs the group exactly as the local path does (`musel-run --group SPEC`, one torch thread) in a temporary

@@ -3,7 +3,7 @@ as a study (<to>/runs/<run>/), so that a study of several sessions keeps what it
 
 A study's run folders hold logs of tens of MB each and are not committed; a session that ends may take them with it.
 Their records are some kB each: committed after each part of a study, they let the next session, on any machine,
-copy them back into the study folder (`study.py run` then skips those runs as completed) and aggregate every part
+copy them back into the study folder (`musel-study run` then skips those runs as completed) and aggregate every part
 together. Figures that read the logs (sampling histogram, boundary counts, LP profiles) draw only runs that still
 have theirs.
 """
@@ -12,15 +12,31 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Callable
 
+import yaml
+
 from musel_ros.run.folder import RunFolder
-from musel_ros.study.tables import RUNS_DIR, completed_runs
+from musel_ros.study.tables import RUNS_DIR, STUDY_FILE, completed_runs
 
 
 def export_records(study_dir: Path, to: Path, out: Callable[[str], None] = print) -> int:
-    """Copy the record of every completed run of study_dir into to/runs/<run>/ (replacing older copies); returns
-    how many. StudyError when study_dir has no completed run."""
+    """Copy the record of every completed run of study_dir into to/runs/<run>/ (replacing older copies), and the
+    study's study.yaml with the timed parts of both folders; returns how many runs. StudyError when study_dir has
+    no completed run."""
     runs = completed_runs(Path(study_dir), out, "export")
     for run in runs:
         RunFolder(run.path).copy_record(Path(to) / RUNS_DIR / run.run_id)
+    _merge_study_file(Path(study_dir) / STUDY_FILE, Path(to) / STUDY_FILE)
     out(f"export: the records of {len(runs)} completed runs -> {Path(to) / RUNS_DIR}")
     return len(runs)
+
+
+def _merge_study_file(source: Path, target: Path) -> None:
+    """target becomes source's study.yaml with the parts (timed invocations of `run`) of both, each once: a study
+    exported part by part from several sessions keeps every part's timing."""
+    if not source.exists():
+        return
+    record = yaml.safe_load(source.read_text()) or {}
+    earlier = (yaml.safe_load(target.read_text()) or {}).get("parts", []) if target.exists() else []
+    parts = {part.get("started"): part for part in [*earlier, *record.get("parts", [])]}
+    record["parts"] = sorted(parts.values(), key=lambda part: str(part.get("started")))
+    target.write_text(yaml.safe_dump(record, sort_keys=False))

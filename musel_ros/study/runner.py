@@ -27,9 +27,9 @@ from musel_ros.study.local_pool import LocalGroups
 from musel_ros.study.plan import grid_pushes_needed, plan_study, prepare_grids
 from musel_ros.study.presets import DEFAULT_GROUP_SIZE, Preset, run_id
 from musel_ros.study.progress import PROGRESS_INTERVAL_S, Progress
-from musel_ros.study.tables import RUNS_DIR
+from musel_ros.study.tables import RUNS_DIR, STUDY_FILE
 
-LOGS_DIR, STUDY_FILE = "logs", "study.yaml"
+LOGS_DIR = "logs"
 
 
 @dataclass
@@ -63,6 +63,7 @@ def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[
         f"estimated {format_duration(estimate)}")
     if dry_run or not todo:
         return result
+    began = time.monotonic()
     runs_dir, logs_dir = _start_folders(study_dir, preset, todo, result.planned,
                                         {"workers": workers, "group_size": group_size, "ray": ray_address})
     try:
@@ -79,6 +80,7 @@ def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[
     tracker = Progress(len(configs), len(done), sum(c.n_iter for c in todo), out)
     _run_groups(groups, executor, len(groups) if ray_address else workers, tracker, result, runs_dir, out)
     result.elapsed_s = tracker.elapsed()
+    _finish_record(study_dir, result, time.monotonic() - began)
     if not result.interrupted:
         out(f"study {study_dir}: {len(result.ran)} ran, {len(result.skipped)} skipped (completed before), "
             f"{len(result.failed)} failed, in {format_duration(result.elapsed_s)}")
@@ -87,16 +89,38 @@ def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[
 
 def _start_folders(study_dir: Path, preset: Preset, todo: Sequence[RunConfig], planned: list[str],
                    how: dict) -> tuple[Path, Path]:
-    """(runs/, logs/) of the study, made; study.yaml written; the unfinished folders of runs to do removed."""
+    """(runs/, logs/) of the study, made; study.yaml written (its earlier parts kept); the unfinished folders of
+    runs to do removed."""
     runs_dir, logs_dir = (study_dir / RUNS_DIR).resolve(), (study_dir / LOGS_DIR).resolve()
     runs_dir.mkdir(parents=True, exist_ok=True)
     logs_dir.mkdir(parents=True, exist_ok=True)
-    (study_dir / STUDY_FILE).write_text(yaml.safe_dump(
-        {"preset": preset.to_dict(), **how, "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "runs": planned},
-        sort_keys=False))
+    part = {"started": time.strftime("%Y-%m-%dT%H:%M:%S%z"), **how, "to_run": len(todo)}
+    _write_record(study_dir, {"preset": preset.to_dict(), **how, "runs": planned,
+                              "parts": [*_read_record(study_dir).get("parts", []), part]})
     for config in todo:  # an unfinished folder: musel-run would otherwise pick a new name beside it
         shutil.rmtree(runs_dir / run_id(config), ignore_errors=True)
     return runs_dir, logs_dir
+
+
+def _finish_record(study_dir: Path, result: StudyResult, elapsed_s: float) -> None:
+    """The part of study.yaml this invocation started, completed with its wall time (test grids included) and what
+    it ran: a study's timings are its own record (docs/STUDIES.md)."""
+    record = _read_record(study_dir)
+    record["parts"][-1].update({"finished": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+                                "elapsed_s": round(elapsed_s, 1), "ran": len(result.ran),
+                                "failed": len(result.failed), "interrupted": result.interrupted})
+    _write_record(study_dir, record)
+
+
+def _read_record(study_dir: Path) -> dict:
+    try:
+        return yaml.safe_load((study_dir / STUDY_FILE).read_text()) or {}
+    except (OSError, yaml.YAMLError):
+        return {}
+
+
+def _write_record(study_dir: Path, record: dict) -> None:
+    (study_dir / STUDY_FILE).write_text(yaml.safe_dump(record, sort_keys=False))
 
 
 def _run_groups(groups: list[list[RunConfig]], executor, pool_size: int, tracker: Progress, result: StudyResult,
@@ -171,7 +195,7 @@ def _sigterm_as_interrupt():
 
 
 def _final_words(run_dir: Path) -> str:
-    """The run's final test RMSE in words, as its summary.yaml says it (musel_ros.units.rmse_text)."""
+    """The run's final test RMSE in words, as its summary.yaml says it (musel_ros.task.units.rmse_text)."""
     return str((RunFolder(run_dir).summary() or {}).get("final", "RMSE not recorded"))
 
 

@@ -3,7 +3,7 @@ are summarised by (mean and SEM over seeds, the RMSE-AUC) and the CSV writer. SE
 NaN for n = 1. Only completed runs count.
 
 A task's RMSE is in its effects' unit (the push tasks: m) where they share one, else the normalised RMSE
-(musel_ros.units); RunInfo.unit says which."""
+(musel_ros.task.units); RunInfo.unit says which."""
 from __future__ import annotations
 
 import csv
@@ -18,14 +18,15 @@ import yaml
 from musel_ros.run.config import label, parse_label
 from musel_ros.run.folder import COMPLETED, RunFolder
 from musel_ros.settings import from_dict, to_dict
-from musel_ros.strategies import STRATEGIES
+from musel_ros.selection.strategies import STRATEGIES
 from musel_ros.study import StudyError
 from musel_ros.task import TaskSpace
-from musel_ros.tasks import is_spec
-from musel_ros.units import METRE, NORMALISED, measure_unit
+from musel_ros.run.task_refs import is_spec
+from musel_ros.task.units import METRE, NORMALISED, measure_unit
 from musel_ros.world.config import TASKS, WorldConfig
 
 RUNS_DIR = "runs"
+STUDY_FILE = "study.yaml"  # the study's plan and, per invocation of `run`, its timings (musel_ros.study.runner)
 
 
 @dataclass(frozen=True)
@@ -41,7 +42,7 @@ class RunInfo:
     k: int
     world: dict          # the push world's configuration ({} for a task of your own)
     effects: tuple = (("dx", METRE), ("dy", METRE))  # (name, unit) of each effect dimension
-    unit: str = METRE    # of the run's RMSE figure (musel_ros.units.measure_unit)
+    unit: str = METRE    # of the run's RMSE figure (musel_ros.task.units.measure_unit)
 
     def world_config(self) -> WorldConfig:
         return from_dict(WorldConfig, self.world)

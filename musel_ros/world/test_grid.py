@@ -1,5 +1,5 @@
 """The push world's test grids (paper Sec. 4.1): the paper's grid shapes, and the pushes of a grid simulated in
-parallel worker processes, plugged into the grid of any task (musel_ros.test_grid) as the push tasks' GridSource.
+parallel worker processes, plugged into the grid of any task (musel_ros.task.test_grid) as the push tasks' GridSource.
 Only the workers load the simulator, so finding and loading a cached grid needs no pybullet."""
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from musel_ros import test_grid as grids
+from musel_ros.task import test_grid as grids
 from musel_ros.settings import to_dict
 from musel_ros.world.config import WorldConfig
 
@@ -54,7 +54,7 @@ def simulate(config: WorldConfig, inputs: np.ndarray, workers: int = 2, progress
 
 
 class PushGrid:
-    """The GridSource (musel_ros.test_grid) of a push world: the paper's shape by default, simulated in parallel."""
+    """The GridSource (musel_ros.task.test_grid) of a push world: the paper's shape by default, simulated in parallel."""
 
     def __init__(self, config: WorldConfig):
         self.config, self.name = config, config.task

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Tasks that take their time, for tests of the Execute timeout (musel_ros.task.execute_timeout).
+"""Tasks that take their time, for tests of the Execute timeout (musel_ros.task.space.execute_timeout).
 
 SLOW takes 2 s per execution and says so (execution_time_s 2.5); UNSAID is SLOW not saying it; HANGING says it
 but its third execution never ends (it sleeps for an hour), as a robot that lost its controller would.

@@ -1,0 +1,277 @@
+"""experiment_node: musel-run as a ROS 2 action, so that a supervisor (a behaviour tree, a state machine, a test
+bench, `ros2 action send_goal`) starts an exploration phase, watches it and cancels it.
+
+Serves /musel/run_experiment (musel_msgs/action/RunExperiment). A goal is one run on the graph, carried out as
+`musel-run` carries it out (musel_ros.orchestrator.run_graph and musel_ros.run.execute: the same folder, log,
+lease, reconnects), so the same seed gives bitwise the experiences of musel-run on the graph.
+
+- Goals are checked before they are accepted: one that RunConfig refuses is rejected with the one line musel-run
+  gives, and so is one sent while a run holds the graph (this node's own, or another's lease: the holder is named).
+  A rejected goal's reason goes to the node's log, and so to /rosout (rclpy actions carry no rejection reason).
+- Feedback: iteration, samples, the last test RMSE, iterations per second and ETA, after an iteration at most every
+  `feedback_period` seconds, and after every evaluation.
+- Cancel: the run stops after its current iteration, as on Ctrl-C, with a complete log; the result says so and a
+  goal with `resume` (or musel-run --resume) continues it.
+- One run at a time; the goal's run uses a client node of its own (/musel/experiment_run), so this node keeps
+  answering goals and cancels while it runs. SIGTERM or SIGINT stops a run the same way, then the node ends.
+"""
+from __future__ import annotations
+
+import math
+import threading
+import time
+import uuid
+from dataclasses import dataclass
+from pathlib import Path
+
+import rclpy
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
+from rclpy.executors import MultiThreadedExecutor, SingleThreadedExecutor
+from rclpy.node import Node
+
+from musel_msgs.action import RunExperiment
+from musel_msgs.srv import Lease
+from musel_ros import names
+from musel_ros.orchestrator import CALL_TIMEOUT_S, WAIT_TIMEOUT_S, recorded_run, run_graph
+from musel_ros.records import EvaluationRecord, IterationRecord
+from musel_ros.ros.calls import Unanswered, ask_async
+from musel_ros.ros.convert import RecordCodec
+from musel_ros.ros.node_support import declare_settings, end_process, refuse_undeclared_parameters, run_node
+from musel_ros.run.backend import Stoppable
+from musel_ros.run.config import RunConfig
+from musel_ros.run.execute import EXIT_DONE, EXIT_INTERRUPTED, RunOptions, outcome
+from musel_ros.settings import setting
+
+GOAL_FIELDS = ("task", "strategy", "seed", "n_iter", "m_init", "m_cand", "k", "eval_every", "grid", "execution_retries",
+               "max_failure_share", "unsettled", "settings")
+CLIENT = "experiment_node"  # who holds the lease, in the line a refused run sees
+STOP_WAIT_S = 1.5  # [s] a SIGTERM waits this long for the run to close its log before the process ends
+
+
+@dataclass(frozen=True)
+class ExperimentSettings:
+    """The experiment node's ROS parameters."""
+
+    runs_dir: str = setting("runs", "where run folders are created (relative: to the node's working directory)")
+    call_timeout: float = setting(CALL_TIMEOUT_S, "seconds per service call of a run")
+    wait_timeout: float = setting(WAIT_TIMEOUT_S, "seconds a run waits for the graph's services")
+    max_reconnects: int = setting(RunOptions.max_reconnects, "times a run waits for a node that went away, "
+                                                             "rebuilds the state from its log and goes on")
+    reconnect_timeout: float = setting(RunOptions.reconnect_timeout, "seconds to wait for the graph to come back")
+    feedback_period: float = setting(0.25, "least seconds between two feedback messages (evaluations: always)")
+    lease_check_timeout: float = setting(2.0, "seconds to wait for the learner's lease service when a goal arrives")
+
+
+class GoalRefused(ValueError):
+    """A goal that cannot run; the message is the one line that says why."""
+
+
+def goal_run(goal) -> tuple[RunConfig, Path | None, int, str | None]:
+    """(the run's configuration, the folder it resumes or None, sims, run_id or None) of a goal; GoalRefused with
+    musel-run's line when RunConfig, or the resumed folder, refuses it."""
+    if goal.sims < 1:
+        raise GoalRefused(f"sims must be at least 1, got {goal.sims}")
+    resume = Path(goal.resume) if goal.resume else None
+    values = {name: getattr(goal, name) for name in GOAL_FIELDS}
+    values["grid"], values["settings"] = [int(n) for n in values["grid"]], list(values["settings"])
+    try:
+        if resume is not None:
+            values, mode = recorded_run(resume)
+            if mode != "graph":
+                raise GoalRefused(f"{resume} is an {mode} run: resume it with musel-run --resume {resume}")
+        return RunConfig.from_values(values), resume, goal.sims, goal.run_id or None
+    except GoalRefused:
+        raise
+    except (ValueError, TypeError) as exc:
+        raise GoalRefused(str(exc)) from None
+
+
+class Progress:
+    """Turns a run's records into feedback: iteration, samples, the last RMSE, rate and ETA (at most every
+    `period` seconds after an iteration; after every evaluation)."""
+
+    def __init__(self, goal_handle, n_iter: int, period: float, clock=time.monotonic):
+        self.goal_handle, self.n_iter, self.period, self.clock = goal_handle, n_iter, period, clock
+        self.writer = None
+        self.rmse = math.nan
+        self.first: tuple[int, float] | None = None  # (iteration, time) of the first iteration of this goal
+        self.sent_at = -math.inf
+
+    def watch(self, writer) -> None:
+        self.writer = writer
+        writer.observers.append(self)
+
+    def __call__(self, record) -> None:
+        if isinstance(record, EvaluationRecord):
+            self.rmse = record.rmse
+            self._send(record.iteration)
+        elif isinstance(record, IterationRecord):
+            now = self.clock()
+            if self.first is None:
+                self.first = (record.iteration, now)
+            if now - self.sent_at >= self.period or record.iteration == self.n_iter:
+                self._send(record.iteration)
+
+    def _send(self, iteration: int) -> None:
+        now = self.clock()
+        rate = math.nan
+        if self.first is not None and now > self.first[1] and iteration > self.first[0]:
+            rate = (iteration - self.first[0]) / (now - self.first[1])
+        eta = (self.n_iter - iteration) / rate if rate > 0 else math.nan
+        self.goal_handle.publish_feedback(RunExperiment.Feedback(
+            iteration=iteration, n_iter=self.n_iter, samples=self.writer.experiences if self.writer else 0,
+            rmse=self.rmse, iterations_per_second=rate, eta_s=eta))
+        self.sent_at = now
+
+
+class ExperimentNode(Node):
+    def __init__(self, context=None):
+        super().__init__(names.EXPERIMENT_NODE, namespace=names.NAMESPACE, context=context)
+        self.settings = declare_settings(self, ExperimentSettings)
+        refuse_undeclared_parameters(self)
+        self._lock = threading.Lock()
+        self._active: str | None = None  # the goal that holds this node, as a line for refusals
+        self._stopping = threading.Event()  # the node is going down: stop the run
+        self._idle = threading.Event()
+        self._idle.set()
+        self._lease = self.create_client(Lease, names.ACQUIRE_GRAPH_SERVICE,
+                                         callback_group=MutuallyExclusiveCallbackGroup())
+        self._release = self.create_client(Lease, names.RELEASE_GRAPH_SERVICE,
+                                           callback_group=MutuallyExclusiveCallbackGroup())
+        self._probe_timers = ReentrantCallbackGroup()  # a probe's call timeouts, whatever else the node runs
+        self._server = ActionServer(self, RunExperiment, names.RUN_EXPERIMENT_ACTION, execute_callback=self._execute,
+                                    goal_callback=self._on_goal, cancel_callback=lambda _: CancelResponse.ACCEPT,
+                                    callback_group=ReentrantCallbackGroup())
+
+    def _refuse(self, reason: str) -> GoalResponse:
+        self.get_logger().error(f"goal rejected: {reason}")
+        return GoalResponse.REJECT
+
+    async def _on_goal(self, goal) -> GoalResponse:
+        try:
+            config, resume, _, run_id = goal_run(goal)
+        except GoalRefused as exc:
+            return self._refuse(str(exc))
+        what = f"resume of {resume}" if resume else f"{config.task} {config.strategy} seed {config.seed}"
+        with self._lock:
+            if self._active is not None:
+                return self._refuse(f"the graph is in use by {self._active}; wait for that run to end")
+            self._active = f"{CLIENT} goal ({what})"
+            self._idle.clear()
+        try:
+            holder = await self._lease_holder()
+        except Exception as exc:  # the learner refused or failed the probe in an unexpected way
+            holder = f"the graph's lease could not be checked: {exc}"
+        if holder:
+            self._free()
+            return self._refuse(holder)
+        self.get_logger().info(f"goal accepted: {what}")
+        return GoalResponse.ACCEPT
+
+    async def _lease_holder(self) -> str:
+        """'' when the graph's lease is free (probed by taking and giving it back), else why a run cannot have it.
+        A run of another process that takes the lease between this probe and the run's own acquire is refused
+        by the lease then, and the goal aborts with that line."""
+        probe = Lease.Request(run_id=f"probe-{uuid.uuid4().hex}", holder=f"{CLIENT} (checking a goal)")
+        # Asked again while unanswered (calls.ask_async): taking and giving back one run id is idempotent.
+        timeout, discovery = self.settings.call_timeout, self.settings.lease_check_timeout
+        try:
+            answer = await ask_async(self, self._lease, probe, timeout, self._probe_timers,
+                                     discovery_timeout=discovery)
+            if not answer.success:
+                return answer.message
+            await ask_async(self, self._release, probe, timeout, self._probe_timers, discovery_timeout=discovery)
+        except Unanswered as exc:
+            return str(exc) if exc.discovered else f"no learner on the graph ({exc})"
+        return ""
+
+    def _free(self) -> None:
+        with self._lock:
+            self._active = None
+            self._idle.set()
+
+    def _execute(self, goal_handle):
+        """One goal: the run on a client node of its own, then the result (succeeded, canceled or aborted)."""
+        try:
+            return self._run(goal_handle)
+        finally:
+            self._free()
+
+    def _run(self, goal_handle):
+        config, resume, sims, run_id = goal_run(goal_handle.request)
+        lines: list[str] = []
+        progress = Progress(goal_handle, config.n_iter, self.settings.feedback_period)
+
+        def report(line: str) -> None:
+            lines.append(line)
+            self.get_logger().info(line)
+
+        options = RunOptions(runs_dir=Path(self.settings.runs_dir), run_id=run_id, resume=resume,
+                             max_reconnects=self.settings.max_reconnects,
+                             reconnect_timeout=self.settings.reconnect_timeout, progress=False, report=report,
+                             watch=progress.watch, client=CLIENT,
+                             command=[names.RUN_EXPERIMENT_ACTION, *goal_summary(goal_handle.request)])
+        node = rclpy.create_node(names.EXPERIMENT_RUN_NODE, namespace=names.NAMESPACE, context=self.context)
+        executor = SingleThreadedExecutor(context=self.context)
+        executor.add_node(node)
+        try:
+            status = run_graph(node, executor, config, RecordCodec(), options, call_timeout=self.settings.call_timeout,
+                               wait_timeout=self.settings.wait_timeout, sims=sims,
+                               wrap=lambda backend: Stoppable(backend, lambda: goal_handle.is_cancel_requested
+                                                              or self._stopping.is_set()))
+        except Exception as exc:  # the context went down under the run (SIGTERM): its log is closed by now
+            status, lines = 1, [*lines, f"error: {type(exc).__name__}: {exc}"]
+        finally:
+            executor.shutdown(timeout_sec=0)
+            node.destroy_node()
+        result = self._result(progress.writer, status, lines)
+        if status == EXIT_INTERRUPTED and goal_handle.is_cancel_requested:
+            goal_handle.canceled()
+        elif status == EXIT_DONE:
+            goal_handle.succeed()
+        else:
+            goal_handle.abort()
+        return result
+
+    def _result(self, writer, status: int, lines: list[str]) -> RunExperiment.Result:
+        folder = writer.folder if writer is not None else None
+        summary = (folder.summary() if folder is not None else None) or {}
+        experiences = int(summary.get("experiences", 0))
+        final = float(summary.get("final_rmse", math.nan))
+        if status == EXIT_DONE:
+            message = outcome(status, experiences, summary.get("final", "RMSE not measured"),
+                              summary.get("failed_executions", 0))
+        elif status == EXIT_INTERRUPTED:
+            message = (f"stopped after {experiences} experiences; the log is complete: resume with a goal "
+                       f"resume: {folder.path.resolve()} (or musel-run --resume)" if folder is not None
+                       else "stopped before the run started")
+        else:
+            message = next((line for line in reversed(lines) if line.startswith("error")), "failed")
+        self.get_logger().info(message)
+        return RunExperiment.Result(run_folder=str(folder.path.resolve()) if folder is not None else "",
+                                    experiences=experiences, final_rmse=final, completed=status == EXIT_DONE,
+                                    message=message)
+
+    def destroy_node(self):
+        """Going down (SIGTERM, SIGINT): a run in progress stops after its iteration and closes its log first."""
+        self._stopping.set()
+        self._idle.wait(STOP_WAIT_S)
+        super().destroy_node()
+
+
+def goal_summary(goal) -> list[str]:
+    """The goal as NAME=VALUE words, for the run's config.yaml (`command`)."""
+    words = []
+    for name in (*GOAL_FIELDS, "sims", "run_id", "resume"):
+        value = getattr(goal, name)
+        words.append(f"{name}={value if isinstance(value, (str, int, float)) else list(value)}")
+    return words
+
+
+def main(args=None):
+    end_process(run_node(ExperimentNode, executor_factory=lambda: MultiThreadedExecutor(num_threads=4), args=args))
+
+
+if __name__ == "__main__":
+    main()
