@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 
 # The default experiment: one sphere, MUSEL, 300 iterations on the paper's test grid (simulated once, then cached).
 RUN_ARGS ?= --task one_sphere --strategy musel --seed 0 --n-iter 300 --eval-every 25
-# Extra pytest options, e.g. PYTEST_ARGS="--record-suite results/suite_runs.json" (tests/cpu_accounting.py).
+# Extra pytest options, e.g. PYTEST_ARGS="--record-suite=results/suite_runs.json" (tests/cpu_accounting.py).
 PYTEST_ARGS ?=
 
 .PHONY: setup test run run-in-process bench scene clean

@@ -2,9 +2,11 @@
 
 - Every session ends with the machine's CPU over it, from /proc/stat (busy, idle, steal): a slow run then says
   whether it needed more CPU or got less of it (other load, a slow hour of the machine).
-- `pytest --record-suite FILE` appends the session's wall time, outcome counts and machine CPU to FILE (JSON, the
+- `pytest --record-suite=FILE` appends the session's wall time, outcome counts and machine CPU to FILE (JSON, the
   last SUITE_RECORDS sessions): the suite's timings as data (results/suite_runs.json), not sentences in a README.
-- `pytest --record-cpu FILE` writes each test's CPU as JSON: its process's (every thread of the worker) and its
+  FILE goes with `=`: an existing FILE given apart is taken for a test path, and then pytest does not load
+  tests/conftest.py, whose options these are.
+- `pytest --record-cpu=FILE` writes each test's CPU as JSON: its process's (every thread of the worker) and its
   children's (getrusage: the nodes, runs and groups reaped while it ran, nearly always its own), setup, call and
   teardown summed, per test and per file, costliest first. Workers hand their numbers to the controller in the
   reports' user_properties. A process that no ancestor of the test waited for is not counted (start_nodes.sh's
