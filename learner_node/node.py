@@ -2,15 +2,17 @@
 the family chosen from the data (parameter `model`, musel_ros.model.families).
 
 Services add experiences, train rounds, predict with sigma, give the deep kernel's features (for LCMD and BAIT),
-report training-set errors (for learning progress),
-reset with a new seed, and save/load checkpoints; every round is published on ~/training_status. The model lives in
-musel_ros.model; the input space comes from the sim node, so inputs are encoded exactly as the sim defines them.
-The learner also holds the graph's lease (musel_ros.lease, ~/acquire_graph and ~/release_graph): while a run holds
-it, every state-changing call (add, train, reset, checkpoints, and the training errors of a selection) from anyone
-else is refused. A refused request answers success=false with the reason and the node keeps serving.
+report training-set errors (for learning progress), reset with a new seed, save/load checkpoints, and export the
+model as a checkpoint's bytes (a run keeps it in its folder); every round is published on ~/training_status. The
+model lives in musel_ros.model; the input space comes from the sim node, so inputs are encoded exactly as the sim
+defines them. The learner also holds the graph's lease (musel_ros.lease, ~/acquire_graph and ~/release_graph):
+while a run holds it, every state-changing call (add, train, reset, checkpoints, and the training errors of a
+selection) from anyone else is refused. A refused request answers success=false with the reason and the node keeps
+serving.
 """
 from __future__ import annotations
 
+import array
 import dataclasses
 
 import torch
@@ -18,7 +20,8 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 
 from musel_msgs.msg import TrainingStatus
-from musel_msgs.srv import AddExperiences, Checkpoint, Features, Lease, Predict, Reset, Train, TrainingErrors
+from musel_msgs.srv import (AddExperiences, Checkpoint, ExportModel, Features, Lease, Predict, Reset, Train,
+                            TrainingErrors)
 from musel_ros import names
 from musel_ros.lease import DEFAULT_TIMEOUT_S, GraphLease
 from musel_ros.model import checkpoints, families
@@ -76,6 +79,7 @@ class LearnerNode(Node):
             (Reset, names.RESET, self.on_reset),
             (Checkpoint, names.SAVE_CHECKPOINT, self.on_save),
             (Checkpoint, names.LOAD_CHECKPOINT, self.on_load),
+            (ExportModel, names.EXPORT_MODEL, self.on_export),
             (Lease, names.ACQUIRE_GRAPH, self.on_acquire),
             (Lease, names.RELEASE_GRAPH, self.on_release),
         ]:
@@ -125,10 +129,7 @@ class LearnerNode(Node):
         response.message = status.incident
 
     def on_predict(self, request, response):
-        check_limit(request.rows, self.max_rows, "rows", "max_rows")
-        prediction = self.model.predict(rows(request.inputs, request.rows, self.space.input_dim, "inputs"))
-        response.mean, response.std, response.sigma = flat(prediction.mean), flat(prediction.std), \
-            flat(prediction.sigma)
+        answer_predict(self.model, self.max_rows, request, response)
 
     def on_features(self, request, response):
         check_limit(request.rows, self.max_rows, "rows", "max_rows")
@@ -160,6 +161,11 @@ class LearnerNode(Node):
         self.model.save(path)
         response.message = f"saved {self.model.n_samples} samples to {path}"
 
+    def on_export(self, request, response):
+        """The model as a checkpoint's bytes (read-only: no lease needed), for the run folder's model.pt."""
+        response.checkpoint = array.array("B", checkpoints.encode(self.model))
+        response.message = f"{self.model.family} model of {self.model.n_samples} samples"
+
     def on_load(self, request, response):
         self.lease.admit(request.run_id)
         path = checkpoints.for_loading(self.checkpoint_dir, request.path)
@@ -168,6 +174,13 @@ class LearnerNode(Node):
             raise ValueError(f"{path} was trained on a different task space than the sim node serves")
         self.model, self.config = model, model.config
         response.message = f"loaded {model.n_samples} samples from {path}"
+
+
+def answer_predict(model: EffectLearner, max_rows: int, request, response) -> None:
+    """A Predict request's answer from `model` (the learner's, or a finished run's: learner_node.model_node)."""
+    check_limit(request.rows, max_rows, "rows", "max_rows")
+    prediction = model.predict(rows(request.inputs, request.rows, model.task_space.input_dim, "inputs"))
+    response.mean, response.std, response.sigma = flat(prediction.mean), flat(prediction.std), flat(prediction.sigma)
 
 
 def main(args=None):

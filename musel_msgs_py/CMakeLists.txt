@@ -24,6 +24,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "srv/TrainingErrors.srv"
   "srv/Reset.srv"
   "srv/Checkpoint.srv"
+  "srv/ExportModel.srv"
   "srv/Select.srv"
   "srv/Lease.srv"
   "action/RunExperiment.action"

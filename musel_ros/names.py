@@ -11,6 +11,7 @@ NAMESPACE = "musel"
 SIM_NODE, LEARNER_NODE, SELECTOR_NODE, ORCHESTRATOR_NODE = "sim", "learner", "selector", "orchestrator"
 NODES = (SIM_NODE, LEARNER_NODE, SELECTOR_NODE)
 EXPERIMENT_NODE = "experiment"          # serves the experiment action (experiment_node.node)
+MODEL_NODE = "model"                    # serves a finished run's model (learner_node.model_node)
 EXPERIMENT_RUN_NODE = "experiment_run"  # the client node of the run an experiment goal runs
 
 
@@ -27,7 +28,7 @@ def _under(node: str, name: str) -> str:
 PUSH, PUSH_BATCH, DESCRIBE_TASK, EXECUTE = "push", "push_batch", "describe_task", "execute"
 ADD_EXPERIENCES, TRAIN, PREDICT, FEATURES, TRAINING_ERRORS, RESET = (
     "add_experiences", "train", "predict", "features", "training_errors", "reset")
-SAVE_CHECKPOINT, LOAD_CHECKPOINT = "save_checkpoint", "load_checkpoint"
+SAVE_CHECKPOINT, LOAD_CHECKPOINT, EXPORT_MODEL = "save_checkpoint", "load_checkpoint", "export_model"
 ACQUIRE_GRAPH, RELEASE_GRAPH = "acquire_graph", "release_graph"
 SELECT = "select"
 
@@ -42,6 +43,7 @@ TRAINING_ERRORS_SERVICE = _under(LEARNER_NODE, TRAINING_ERRORS)
 RESET_SERVICE = _under(LEARNER_NODE, RESET)
 SAVE_CHECKPOINT_SERVICE = _under(LEARNER_NODE, SAVE_CHECKPOINT)
 LOAD_CHECKPOINT_SERVICE = _under(LEARNER_NODE, LOAD_CHECKPOINT)
+EXPORT_MODEL_SERVICE = _under(LEARNER_NODE, EXPORT_MODEL)       # the model as a checkpoint's bytes (run folders)
 ACQUIRE_GRAPH_SERVICE = _under(LEARNER_NODE, ACQUIRE_GRAPH)   # the graph's lease (musel_ros.lease) is the learner's
 RELEASE_GRAPH_SERVICE = _under(LEARNER_NODE, RELEASE_GRAPH)
 SELECT_SERVICE = _under(SELECTOR_NODE, SELECT)
@@ -64,22 +66,24 @@ def task_node_services(index: int) -> tuple[str, str]:
 
 
 def services_of_node(node: str) -> tuple[str, ...]:
-    """Every service a graph node serves: sim, sim_<i>, learner, selector or experiment (its action's goal
-    service); ValueError for another name."""
+    """Every service a graph node serves: sim, sim_<i>, learner, selector, experiment (its action's goal
+    service) or model; ValueError for another name."""
     if node in SERVICES_OF_NODE:
         return SERVICES_OF_NODE[node]
     prefix, _, index = node.partition("_")
     if prefix == SIM_NODE and index.isdigit() and int(index) > 0:
         return task_node_services(int(index))
-    raise ValueError(f"no graph node {node!r}: sim, sim_<i> (i >= 1), learner, selector or experiment")
+    raise ValueError(f"no graph node {node!r}: sim, sim_<i> (i >= 1), learner, selector, experiment or model")
 
 
 SERVICES_OF_NODE = {
     SIM_NODE: task_node_services(0),
     LEARNER_NODE: (ADD_EXPERIENCES_SERVICE, TRAIN_SERVICE, PREDICT_SERVICE, FEATURES_SERVICE, TRAINING_ERRORS_SERVICE,
-                   RESET_SERVICE, SAVE_CHECKPOINT_SERVICE, LOAD_CHECKPOINT_SERVICE, ACQUIRE_GRAPH_SERVICE, RELEASE_GRAPH_SERVICE),
+                   RESET_SERVICE, SAVE_CHECKPOINT_SERVICE, LOAD_CHECKPOINT_SERVICE, EXPORT_MODEL_SERVICE,
+                   ACQUIRE_GRAPH_SERVICE, RELEASE_GRAPH_SERVICE),
     SELECTOR_NODE: (SELECT_SERVICE,),
     EXPERIMENT_NODE: (ACTION_SEND_GOAL,),
+    MODEL_NODE: (_under(MODEL_NODE, PREDICT), _under(MODEL_NODE, DESCRIBE_TASK)),
 }
 
 # Topics, live and logged under the same names.

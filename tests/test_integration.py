@@ -16,6 +16,7 @@ from conftest import REPO, VENV_BIN, graph_domain
 from logutil import wait_for_experiences
 from runutil import musel_run, musel_run_here
 from musel_ros.world import test_grid as test_grids
+from musel_ros.run import load_run
 from musel_ros.run.config import RunConfig
 from musel_ros.run.in_process import InProcessBackend
 from musel_ros.run.task_kinds import open_task
@@ -176,6 +177,11 @@ def test_start_nodes_script_runs_a_short_experiment_across_processes(tmp_path):
     head = subprocess.run(["git", "-C", str(REPO), "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
     assert config["code"]["commit"] == head and config["code"]["version"] == metadata.version("musel_ros")
     assert (run_dir / "rmse.png").stat().st_size > 0 and "stopped" in result.stderr
+    # The learner's model came over ROS into the run folder: it predicts the test grid to the final evaluation.
+    grid = test_grids.load_or_create(WorldConfig(), (2, 3, 3), workers=1, progress=False)
+    mean = load_run(run_dir).predict(grid.inputs).mean
+    final = RunFolder(run_dir).evaluations()[-1]
+    assert np.sqrt(np.mean((mean - grid.effects) ** 2)) == pytest.approx(final.rmse, rel=1e-12)
 
 
 def test_ctrl_c_leaves_a_readable_log_with_every_experience(tmp_path):

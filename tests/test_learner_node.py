@@ -156,7 +156,7 @@ def test_an_unrelated_file_is_neither_overwritten_nor_loaded(graph, data, checkp
     forged = checkpoint_dir / "forged.pt"  # the header, then garbage: torch's unpickler fails, the node does not
     forged.write_bytes(b"MUSEL-EFFECT-MODEL-CHECKPOINT\n" + bytes(range(256)))
     damaged = checkpoint(graph, "load_checkpoint", "forged.pt")
-    assert not damaged.success and "damaged checkpoint" in damaged.message
+    assert not damaged.success and "damaged or truncated checkpoint" in damaged.message
     assert predict(graph, np.array([[0.0, 0.5, 0.0]])).success
 
 

@@ -11,6 +11,7 @@ import yaml
 
 from conftest import VENV_BIN
 from runutil import musel_run, musel_run_here
+from musel_ros.run import load_run
 from musel_ros.run.folder import RunFolder
 from musel_ros.run.lockstep import Rendezvous
 
@@ -63,6 +64,11 @@ def test_a_group_gives_bitwise_the_runs_each_gives_alone(alone, tmp_path):
         config = RunFolder(tmp_path / name).config()
         assert config["lockstep_group"] == {"size": 3, "runs": [n for n, _ in MEMBERS]}
         assert RunFolder(tmp_path / name).summary()["completed"]
+        # The model each member keeps is its own row of the group's, and predicts as the run's alone does.
+        query = np.random.default_rng(7).uniform([-1.0, 0.5, -0.1], [1.0, 0.7, 0.1], size=(20, 3))
+        in_group, by_itself = (load_run(where / name).predict(query) for where in (tmp_path, alone))
+        np.testing.assert_array_equal(in_group.mean, by_itself.mean)
+        np.testing.assert_array_equal(in_group.std, by_itself.std)
 
 
 def test_a_stopped_group_leaves_runs_that_resume_alone_to_the_uninterrupted_runs(alone, tmp_path):

@@ -63,7 +63,15 @@ SVDKL_FORMATS = (2, 3)  # the SVDKL's earlier files: its state at the top level 
 
 
 def write(path, model) -> None:
-    """MAGIC, then the model's family, configuration, effect scales, task space and state (torch.save)."""
+    """The model's checkpoint (`encode`) as the file at path."""
+    data = encode(model)
+    with open(path, "wb") as f:
+        f.write(data)
+
+
+def encode(model) -> bytes:
+    """MAGIC, then the model's family, configuration, effect scales, task space and state (torch.save): a
+    checkpoint file's bytes, which the learner also hands out over ROS (~/export_model)."""
     import dataclasses
     import io
 
@@ -74,27 +82,33 @@ def write(path, model) -> None:
                 "effect_scales": {"scale": model.scales.scale.tolist(), "noise_std": model.scales.noise_std.tolist(),
                                   "source": list(model.scales.source)},
                 "task_space": model.task_space.description(), "model": model.state()}, buffer)
-    with open(path, "wb") as f:
-        f.write(MAGIC + buffer.getvalue())
+    return MAGIC + buffer.getvalue()
 
 
 def read(path) -> dict:
     """The checkpoint's contents in format 4's layout; ValueError for a file that is not one of our checkpoints
-    (checked before torch reads it), a damaged one or one of an unknown format."""
+    (checked before torch reads it), a damaged or truncated one or one of an unknown format."""
+    with open(path, "rb") as f:
+        return decode(f.read(), str(path))
+
+
+def decode(data: bytes, source: str = "checkpoint") -> dict:
+    """`read` of a checkpoint's bytes; `source` names them in the errors."""
     import io
 
     import torch
 
-    with open(path, "rb") as f:
-        data = f.read()
     if not data.startswith(MAGIC):
-        raise ValueError(f"{path}: not an effect-model checkpoint (no checkpoint header)")
+        raise ValueError(f"{source}: not an effect-model checkpoint (no checkpoint header)")
     try:
         state = torch.load(io.BytesIO(data[len(MAGIC):]), weights_only=True)
     except Exception as exc:  # noqa: BLE001: torch's unpickler raises many types on a damaged file
-        raise ValueError(f"{path}: a damaged checkpoint ({type(exc).__name__}: {exc})") from None
+        first = (str(exc).splitlines() or [""])[0]
+        raise ValueError(f"{source}: a damaged or truncated checkpoint ({type(exc).__name__}: {first})") from None
     if not isinstance(state, dict) or state.get("format") not in (FORMAT, *SVDKL_FORMATS):
-        raise ValueError(f"{path}: not an effect-model checkpoint of format {FORMAT}")
+        found = state.get("format") if isinstance(state, dict) else None
+        raise ValueError(f"{source}: a checkpoint of format {found}, this version reads {FORMAT} (and the SVDKL's "
+                         f"{', '.join(map(str, SVDKL_FORMATS))})")
     if state["format"] in SVDKL_FORMATS:
         state = {**state, "family": "svdkl", "model": state}
     return state

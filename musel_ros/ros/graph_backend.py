@@ -14,6 +14,7 @@ that is there again.
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
 import numpy as np
 from rcl_interfaces.srv import GetParameters, ListParameters
@@ -23,21 +24,23 @@ from rclpy.qos import DurabilityPolicy, QoSProfile
 from visualization_msgs.msg import MarkerArray
 
 from musel_msgs.msg import Evaluation, Experience, LearningProgressSnapshot
-from musel_msgs.srv import AddExperiences, DescribeTask, Execute, Lease, Predict, Reset, Select, Train
+from musel_msgs.srv import (AddExperiences, DescribeTask, Execute, ExportModel, Lease, Predict, Reset, Select,
+                            Train)
 from musel_ros import names
 from musel_ros.records import ExecutionRecord, SelectionRecord, TrainingRecord
-from musel_ros.ros.convert import from_snapshot_message, from_training_status
 from musel_ros.ros.calls import DISCOVERY_STEP_S, Unanswered, answer, ask, send
+from musel_ros.ros.convert import from_snapshot_message, from_training_status
 from musel_ros.ros.node_support import flat
 from musel_ros.ros.task_client import task_space_from_description
 from musel_ros.run.backend import ServiceError
-from musel_ros.task.space import execute_timeout
 from musel_ros.run.writer import LATCHED
+from musel_ros.task.space import execute_timeout
 
 SERVICES = {
     "add_experiences": (AddExperiences, names.ADD_EXPERIENCES_SERVICE),
     "train": (Train, names.TRAIN_SERVICE),
     "predict": (Predict, names.PREDICT_SERVICE),
+    "export_model": (ExportModel, names.EXPORT_MODEL_SERVICE),
     "reset": (Reset, names.RESET_SERVICE),
     "select": (Select, names.SELECT_SERVICE),
     "acquire_graph": (Lease, names.ACQUIRE_GRAPH_SERVICE),
@@ -319,6 +322,11 @@ class GraphBackend:
         effect_dim = self.task_space.effect_dim
         return (np.reshape(response.mean, (-1, effect_dim)), np.reshape(response.std, (-1, effect_dim)),
                 np.asarray(response.sigma))
+
+    def save_model(self, path) -> None:
+        """The learner's model as the checkpoint file at path (its bytes come over ROS: the learner may run on
+        another machine)."""
+        Path(path).write_bytes(self._call("export_model", ExportModel.Request()).checkpoint.tobytes())
 
     def publish(self, topic: str, message) -> None:
         """Publish a logged message live if the topic is the orchestrator's own (the nodes publish the rest)."""

@@ -2,6 +2,7 @@
 the seed streams every backend derives its random draws from (so the same seed gives the same run on either)."""
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Callable, Protocol
 
 import numpy as np
@@ -46,6 +47,7 @@ class Backend(Protocol):
     def select(self, strategy: str, m_cand: int, k: int, seed: int, shown: int = 0) -> SelectionRecord: ...
     # shown: also return the first `shown` candidates and their utility (for the viewer markers)
     def predict(self, raw: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]: ...  # mean, std N x (effects); sigma N
+    def save_model(self, path: Path) -> None: ...  # the model's checkpoint file at path (the run folder's model.pt)
     def configuration(self) -> dict: ...     # what the run record says about where the run ran
     def settings(self) -> dict: ...          # the effective learner and selector settings, by name
     def attach(self, writer) -> None: ...     # route LP snapshots to writer (and live topics, where there are any)

@@ -131,10 +131,20 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
     finally:
         if writer is not None:
             writer.close()
+            _keep_model(backend, folder, report)
         if folder is not None:
             _summarize(folder, writer, status, backend.task_space)
         backend.release()
     return status
+
+
+def _keep_model(backend: Backend, folder: RunFolder, report: Callable[[str], None]) -> None:
+    """The model as the run left it, in the run folder (musel_ros.run.trained_model loads it); a run whose graph
+    is gone keeps none, and says so."""
+    try:
+        backend.save_model(folder.model_path)
+    except (ServiceError, OSError) as exc:
+        report(f"the run's model was not kept in {folder.model_path}: {exc}")
 
 
 def effect_scales(backend: Backend, grid: TestGrid, settings: dict) -> EffectScales:

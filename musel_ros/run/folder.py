@@ -6,6 +6,7 @@
     <run>/metrics.csv                 test RMSE per evaluation
     <run>/rmse.png                    RMSE vs. iteration
     <run>/summary.yaml                experiences, final RMSE, completed or not
+    <run>/model.pt                    the model the run learned, as at its end or its last stop (a checkpoint)
     <run>/metadata.yaml               rosbag2's description of the segments: the folder is a bag (musel_ros.log.bag)
 
 The run's *record* is the small part (configuration, summary, metrics, some kB): what a study aggregates, kept in
@@ -32,7 +33,7 @@ from musel_ros.names import EXPERIENCE_TOPIC
 from musel_ros.records import EvaluationRecord
 
 LOG_STEM = "experiences"
-CONFIG, SUMMARY, METRICS, RMSE_PLOT = "config.yaml", "summary.yaml", "metrics.csv", "rmse.png"
+CONFIG, SUMMARY, METRICS, RMSE_PLOT, MODEL = "config.yaml", "summary.yaml", "metrics.csv", "rmse.png", "model.pt"
 NRMSE = "nrmse"  # absent from the metrics of runs made before it was recorded
 QUALITY_COLUMNS = ("nll", "within_1_sigma", "within_2_sigma", "sigma_error_spearman")  # absent from the metrics of
 # runs made before they were recorded
@@ -69,6 +70,11 @@ class RunFolder:
     @property
     def rmse_plot(self) -> Path:
         return self.path / RMSE_PLOT
+
+    @property
+    def model_path(self) -> Path:
+        """The learned model's checkpoint (musel_ros.model.checkpoints), written at the run's end and each stop."""
+        return self.path / MODEL
 
     # --- configuration and summary ---------------------------------------------------------------------------
     def config(self) -> dict:

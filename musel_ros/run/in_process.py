@@ -98,6 +98,9 @@ class InProcessBackend:
         prediction = self._predict(raw)
         return prediction.mean, prediction.std, prediction.sigma
 
+    def save_model(self, path) -> None:
+        self.model.save(path)
+
     # The model's three computations; a member of a lockstep group (musel_ros.run.lockstep) does them with its group.
     def _train_round(self) -> RoundResult:
         return self.model.train_round()
