@@ -33,7 +33,7 @@ from rclpy.node import Node
 from musel_msgs.action import RunExperiment
 from musel_msgs.srv import Lease
 from musel_ros import names
-from musel_ros.orchestrator import CALL_TIMEOUT_S, WAIT_TIMEOUT_S, recorded_run, run_graph
+from musel_ros.orchestrator import CALL_TIMEOUT_S, RESUME_OVERRIDES, WAIT_TIMEOUT_S, recorded_run, run_graph
 from musel_ros.records import EvaluationRecord, IterationRecord
 from musel_ros.ros.calls import Unanswered, ask_async
 from musel_ros.ros.convert import RecordCodec
@@ -44,7 +44,7 @@ from musel_ros.run.execute import EXIT_DONE, EXIT_INTERRUPTED, RunOptions, outco
 from musel_ros.settings import setting
 
 GOAL_FIELDS = ("task", "strategy", "seed", "n_iter", "m_init", "m_cand", "k", "eval_every", "grid", "execution_retries",
-               "max_failure_share", "unsettled", "settings")
+               "max_failure_share", "unsettled", "budget_executions", "budget_s", "settings")
 CLIENT = "experiment_node"  # who holds the lease, in the line a refused run sees
 STOP_WAIT_S = 1.5  # [s] a SIGTERM waits this long for the run to close its log before the process ends
 
@@ -77,7 +77,9 @@ def goal_run(goal) -> tuple[RunConfig, Path | None, int, str | None]:
     values["grid"], values["settings"] = [int(n) for n in values["grid"]], list(values["settings"])
     try:
         if resume is not None:
+            raised = {k: values[k] for k in RESUME_OVERRIDES if values[k]}  # a budget may be raised
             values, mode = recorded_run(resume)
+            values.update(raised)
             if mode != "graph":
                 raise GoalRefused(f"{resume} is an {mode} run: resume it with musel-run --resume {resume}")
         return RunConfig.from_values(values), resume, goal.sims, goal.run_id or None

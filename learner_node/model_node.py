@@ -40,7 +40,7 @@ class ModelNode(Node):
                                f"inputs {', '.join(space.input_names)} -> effects {', '.join(space.effect_names)}")
 
     def on_predict(self, request, response):
-        answer_predict(self.model, self.max_rows, request, response)
+        answer_predict(self.model, self.model.task_space, self.max_rows, request, response)
 
     def on_describe_task(self, request, response):
         response.description = self.description

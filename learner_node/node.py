@@ -129,7 +129,7 @@ class LearnerNode(Node):
         response.message = status.incident
 
     def on_predict(self, request, response):
-        answer_predict(self.model, self.max_rows, request, response)
+        answer_predict(self.model, self.space, self.max_rows, request, response)
 
     def on_features(self, request, response):
         check_limit(request.rows, self.max_rows, "rows", "max_rows")
@@ -176,10 +176,11 @@ class LearnerNode(Node):
         response.message = f"loaded {model.n_samples} samples from {path}"
 
 
-def answer_predict(model: EffectLearner, max_rows: int, request, response) -> None:
-    """A Predict request's answer from `model` (the learner's, or a finished run's: learner_node.model_node)."""
+def answer_predict(model: EffectLearner, space, max_rows: int, request, response) -> None:
+    """A Predict request's answer from `model` of the task `space` (the learner's, or a finished run's:
+    learner_node.model_node)."""
     check_limit(request.rows, max_rows, "rows", "max_rows")
-    prediction = model.predict(rows(request.inputs, request.rows, model.task_space.input_dim, "inputs"))
+    prediction = model.predict(rows(request.inputs, request.rows, space.input_dim, "inputs"))
     response.mean, response.std, response.sigma = flat(prediction.mean), flat(prediction.std), flat(prediction.sigma)
 
 

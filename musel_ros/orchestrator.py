@@ -28,6 +28,7 @@ from musel_ros.run.task_refs import SERVED
 from musel_ros.settings import describe, to_dict
 
 CALL_TIMEOUT_S, WAIT_TIMEOUT_S = 60.0, 30.0  # per service call; for the graph's services to appear
+RESUME_OVERRIDES = ("budget_executions", "budget_s")  # what --resume takes from the command line, not the record
 
 
 def build_parser() -> OneLineParser:
@@ -80,7 +81,9 @@ def parse(argv=None) -> tuple[argparse.Namespace, RunConfig]:
     values = {k: v for k, v in vars(args).items() if k in fields and v is not None}
     try:
         if args.resume is not None:
+            raised = {k: v for k, v in values.items() if k in RESUME_OVERRIDES}  # a budget may be raised
             values, mode = recorded_run(args.resume)
+            values.update(raised)
             args.in_process = mode == "in-process"
         config = RunConfig.from_values(values)
     except ValueError as exc:

@@ -26,6 +26,8 @@ class ExperienceRecord:
     failed: bool = False         # the execution failed after it started (not learned): failure says why
     failure: str = ""
     attempt: int = 0             # 0: the input's first execution; n: its n-th retry (RunConfig.execution_retries)
+    predicted: np.ndarray = field(default_factory=lambda: np.zeros(0))  # the model's effect at the input just
+    # before it was learned (effect - predicted: the prequential error, measured at no cost); empty for m_init
 
 
 @dataclass(frozen=True)
@@ -52,6 +54,7 @@ class SelectionRecord:
     utility: np.ndarray
     candidates: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     candidate_utility: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    mean: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))  # k x E: the model's prediction at each pick
 
 
 @dataclass(frozen=True)

@@ -143,6 +143,7 @@ class SelectorNode(Node):
         response.sigma, response.min_distance = flat(selection.pick_sigma), flat(selection.pick_min_distance)
         response.learning_progress = flat(selection.pick_learning_progress)
         response.utility = flat(selection.pick_utility)
+        response.mean = flat(np.reshape(predicted.mean, (len(candidates), -1))[selection.picks])
         if request.return_candidates:
             response.candidates, response.candidate_sigma = flat(candidates), flat(sigma)
             response.candidate_min_distance = flat(selection.candidate_min_distance)

@@ -31,7 +31,7 @@ from musel_ros.world.push import PushWorld
 
 CONFIG = RunConfig(n_iter=6, m_init=2, k=2, eval_every=3, grid=(2, 3, 3), strategy="musel", seed=3)
 FIELDS = ("alpha", "pos_x", "pos_y", "effect_dx", "effect_dy", "sigma", "min_distance", "learning_progress",
-          "utility", "iteration")
+          "utility", "iteration", "predicted_dx", "predicted_dy")
 
 
 def table(path):

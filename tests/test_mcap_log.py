@@ -374,7 +374,7 @@ def test_inspect_complete_and_csv(written, tmp_path):
         rows = list(csv.DictReader(f))
     assert len(rows) == 12 and tuple(rows[0]) == reader.EXPERIENCE_COLUMNS
     expected = reader.experience_row(_experience(4))
-    assert rows[4] == {k: str(v) for k, v in expected.items() if k not in ("input", "effect")}
+    assert rows[4] == {k: "" if v is None else str(v) for k, v in expected.items() if k not in ("input", "effect")}
 
 
 def test_inspect_truncated(written, tmp_path):

@@ -188,7 +188,7 @@ LEGACY_INPUTS, LEGACY_EFFECTS = ("alpha", "pos_x", "pos_y"), ("dx", "dy")  # log
 EXPERIENCE_COLUMNS = (  # of the push tasks; another task's rows name its own input and effect dimensions
     "iteration", "strategy", "alpha", "pos_x", "pos_y", "enc0", "enc1", "enc2", "enc3", "effect_dx", "effect_dy",
     "sigma", "min_distance", "learning_progress", "utility", "settled", "train_time", "select_time",
-    "push_time", "failed", "failure", "attempt",
+    "push_time", "failed", "failure", "attempt", "predicted_dx", "predicted_dy",
 )
 
 
@@ -203,7 +203,8 @@ def dimension_names(config: Mapping[str, Any]) -> tuple[tuple[str, ...], tuple[s
 def experience_row(msg: Any, inputs: tuple[str, ...] = LEGACY_INPUTS,
                    effects: tuple[str, ...] = LEGACY_EFFECTS) -> dict[str, Any]:
     """One Experience message (decoded or rclpy) as a flat dict: iteration, strategy, each input by name, enc<i>,
-    effect_<name> for each effect, the factors, settled, the times, failed, failure and attempt, and `input` /
+    effect_<name> for each effect, the factors, settled, the times, failed, failure, attempt, predicted_<name> for
+    each effect, and `input` /
     `effect` as lists."""
     raw, enc, effect = [float(v) for v in msg.input_raw], [float(v) for v in msg.input_encoded], [
         float(v) for v in msg.effect]
@@ -221,6 +222,10 @@ def experience_row(msg: Any, inputs: tuple[str, ...] = LEGACY_INPUTS,
     # Logs of older versions have no failed executions.
     row["failed"], row["failure"] = bool(getattr(msg, "failed", False)), str(getattr(msg, "failure", ""))
     row["attempt"] = int(getattr(msg, "attempt", 0))
+    # The prediction before learning (the prequential error is effect - predicted): None for the m_init random
+    # experiences and in logs of older versions (an empty CSV cell, NaN in a float array).
+    predicted = [float(v) for v in getattr(msg, "predicted", ())] or [None] * len(effects)
+    row.update({f"predicted_{name}": v for name, v in zip(effects, predicted)})
     row["input"], row["effect"] = raw, effect
     return row
 

@@ -23,7 +23,7 @@ def to_message(record) -> Encoded:
             min_distance=record.min_distance, learning_progress=record.learning_progress,
             utility=record.utility, settled=record.settled, train_time=record.train_time,
             select_time=record.select_time, push_time=record.push_time, failed=record.failed,
-            failure=record.failure, attempt=record.attempt))
+            failure=record.failure, attempt=record.attempt, predicted=np.asarray(record.predicted, dtype=float)))
     if isinstance(record, EvaluationRecord):
         return Encoded(EVALUATION_TOPIC, Evaluation(iteration=record.iteration, n_train=record.n_train,
                                                     n_test=record.n_test, rmse=record.rmse,

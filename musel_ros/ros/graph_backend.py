@@ -315,7 +315,8 @@ class GraphBackend:
         return SelectionRecord(np.reshape(r.selected, (-1, input_dim)), np.asarray(r.sigma),
                                np.asarray(r.min_distance), np.asarray(r.learning_progress), np.asarray(r.utility),
                                np.reshape(r.candidates, (-1, input_dim))[:shown],
-                               np.asarray(r.candidate_utility)[:shown])
+                               np.asarray(r.candidate_utility)[:shown],
+                               np.reshape(r.mean, (-1, self.task_space.effect_dim)))
 
     def predict(self, raw):
         response = self._call("predict", Predict.Request(rows=len(raw), inputs=flat(raw)))

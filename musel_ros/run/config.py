@@ -96,6 +96,11 @@ class RunConfig:
     unsettled: str = setting(UNSETTLED_LEARN, f"a push that hit its settle cap: {UNSETTLED_LEARN} (its effect is "
                                               f"the position at the cap, as the paper) or {UNSETTLED_FAIL} (a "
                                               "failed execution)")
+    budget_executions: int = setting(0, "the run ends cleanly after the iteration in which it has made this many "
+                                        "executions (every attempt; the test grid's do not count; "
+                                        "musel_ros/run/budget.py); 0: no budget; may be raised on --resume")
+    budget_s: float = setting(0.0, "the run ends cleanly after the iteration in which its executions have taken "
+                                   "this many seconds (their wall time); 0: no budget; may be raised on --resume")
     settings: tuple[str, ...] = setting((), "NAME=VALUE overrides of the learner's and selector's settings (e.g. "
                                             "lp_normalization=window_mean); on the graph the nodes must run with them")
 
@@ -108,7 +113,7 @@ class RunConfig:
         if self.seed < 0:
             raise ValueError(f"seed must be >= 0, got {self.seed}")
         minimums = {"n_iter": 0, "m_init": 1, "eval_every": 1, "grid_workers": 1, "lp_log_every": 1,
-                    "marker_candidates": 0, "execution_retries": 0}
+                    "marker_candidates": 0, "execution_retries": 0, "budget_executions": 0, "budget_s": 0}
         for name, minimum in minimums.items():
             if getattr(self, name) < minimum:
                 raise ValueError(f"{name} must be at least {minimum}, got {getattr(self, name)}")

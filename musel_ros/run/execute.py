@@ -19,6 +19,7 @@ from musel_ros.model.config import ModelConfig
 from musel_ros.model.scales import SCALE_SETTINGS, EffectScales, grid_spread
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.run.backend import Backend, ServiceError
+from musel_ros.run.budget import Budget
 from musel_ros.run.config import RunConfig
 from musel_ros.run.failures import TooManyFailures
 from musel_ros.run.folder import RunFolder, default_run_id
@@ -95,7 +96,7 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
     record["run_uuid"] = run_uuid
     # Whatever ends the run, an exception nobody expected too (the context shut down under a node's run), the log
     # is closed and the summary written; until the loop returns, the status is "failed".
-    status, folder, writer = EXIT_FAILED, None, None
+    status, folder, writer, budget = EXIT_FAILED, None, None, None
     try:
         resumption = None
         if resumed is not None:
@@ -122,7 +123,8 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
             writer(scene)  # the static world, for viewers (each log segment has it)
         what = f"resumed after iteration {resumption.iteration}" if resumption else f"{config.n_iter} iterations"
         report(f"{record['mode']} run {folder.name}, {what}, test grid of {len(grid.inputs)} points")
-        _run_with_reconnects(backend, config, grid, writer, folder, resumption, options, report)
+        budget = Budget.of(config, _rows(logged) if resumption is not None else ())
+        budget = _run_with_reconnects(backend, config, grid, writer, folder, resumption, budget, options, report)
         status = EXIT_DONE
     except KeyboardInterrupt:
         status = EXIT_INTERRUPTED
@@ -131,18 +133,22 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
     finally:
         if writer is not None:
             writer.close()
-            _keep_model(backend, folder, report)
         if folder is not None:
-            _summarize(folder, writer, status, backend.task_space)
+            _summarize(folder, writer, status, backend.task_space, budget.spent() if budget else "")
+        if writer is not None:  # after the record: a process told to end may be gone before the model is
+            _keep_model(backend, folder, report)
         backend.release()
     return status
 
 
 def _keep_model(backend: Backend, folder: RunFolder, report: Callable[[str], None]) -> None:
-    """The model as the run left it, in the run folder (musel_ros.run.trained_model loads it); a run whose graph
-    is gone keeps none, and says so."""
+    """The model as the run left it, in the run folder (musel_ros.run.trained_model loads it): written beside and
+    renamed, so that a process ended while writing leaves the model before or none, never half a file. A run whose
+    graph is gone keeps none, and says so."""
+    partial = folder.model_path.with_name(folder.model_path.name + ".partial")
     try:
-        backend.save_model(folder.model_path)
+        backend.save_model(partial)
+        os.replace(partial, folder.model_path)
     except (ServiceError, OSError) as exc:
         report(f"the run's model was not kept in {folder.model_path}: {exc}")
 
@@ -165,14 +171,14 @@ def settings_mismatch(config: RunConfig, effective: dict) -> str:
     return ", ".join(wrong)
 
 
-def _run_with_reconnects(backend, config, grid, writer, folder, resumption, options, report):
+def _run_with_reconnects(backend, config, grid, writer, folder, resumption, budget, options, report) -> Budget:
     """The loop; a node of the graph that went away is waited for, the state rebuilt from the log, and the loop
-    goes on, at most options.max_reconnects times."""
+    goes on, at most options.max_reconnects times. Returns the budget as the run left it."""
     reconnects = 0
     while True:
         try:
-            run_loop(backend, config, grid, writer, progress=options.progress, resume=resumption)
-            return
+            run_loop(backend, config, grid, writer, progress=options.progress, resume=resumption, budget=budget)
+            return budget
         except ServiceError as exc:
             if not exc.unavailable or reconnects >= options.max_reconnects:
                 raise
@@ -184,11 +190,17 @@ def _run_with_reconnects(backend, config, grid, writer, folder, resumption, opti
             resumption = with_lost_evaluation(
                 rebuild(backend, config, logged, options.reconnect_timeout, options.progress), config,
                 {e.iteration for e in writer.evaluations})
+            budget = Budget.of(config, _rows(logged))  # spent: what the log holds
             where = f"after iteration {resumption.iteration}" if resumption else "from the start"
             report(f"reconnected, state rebuilt from the log; continuing {where}")
 
 
-def _summarize(folder: RunFolder, writer: RunWriter | None, status: int, space: TaskSpace) -> None:
+def _rows(logged: dict) -> list[dict]:
+    """Every logged attempt of the complete iterations (musel_ros.run.resume.logged_iterations), in order."""
+    return [row for iteration in sorted(logged) for row in logged[iteration].rows]
+
+
+def _summarize(folder: RunFolder, writer: RunWriter | None, status: int, space: TaskSpace, spent: str) -> None:
     """summary.yaml: the final RMSE over all effects (in their unit, where they share one), units-free and per
     effect with its unit (musel_ros.task.units), and the same in words; the model that served the last round and
     auto's last decision."""
@@ -204,7 +216,8 @@ def _summarize(folder: RunFolder, writer: RunWriter | None, status: int, space: 
                                                     zip(space.effects, last.rmse_per_output)} if last else {},
                           "final": words, "evaluations": len(evaluations),
                           "model": writer.serving if writer else "",
-                          "model_choice": writer.last_choice if writer else ""})
+                          "model_choice": writer.last_choice if writer else "",
+                          "ended_by": spent or ("n_iter" if status == EXIT_DONE else "")})
     print(f"{PROGRAM}: {outcome(status, n_experiences, words, n_failed)}; results in {folder.path}")
 
 

@@ -92,7 +92,8 @@ class InProcessBackend:
         selection, _ = self.selector.finish(pending, prediction.sigma, prediction.mean, features)
         return SelectionRecord(pending.candidates[selection.picks], selection.pick_sigma,
                                selection.pick_min_distance, selection.pick_learning_progress, selection.pick_utility,
-                               pending.candidates[:shown], selection.candidate_utility[:shown])
+                               pending.candidates[:shown], selection.candidate_utility[:shown],
+                               np.asarray(prediction.mean)[selection.picks])
 
     def predict(self, raw):
         prediction = self._predict(raw)

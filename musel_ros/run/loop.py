@@ -15,6 +15,7 @@ from tqdm import tqdm
 
 from musel_ros.records import ExecutionRecord, ExperienceRecord, IterationRecord
 from musel_ros.run.backend import INIT_STREAM, SELECT_STREAM, Backend, Sink, stream_seed
+from musel_ros.run.budget import Budget
 from musel_ros.run.config import RunConfig
 from musel_ros.run.evaluation import evaluate
 from musel_ros.run.failures import FailureCount, execute_with_retries, learned
@@ -25,22 +26,27 @@ INIT_STRATEGY = "init"      # strategy name of the m_init random experiences
 
 
 def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, progress: bool = True,
-             resume=None) -> int:
+             resume=None, budget: Budget | None = None) -> int:
     """Algorithm 1. Every record goes to sink as soon as it exists; returns the number of experiences.
 
     With resume (a musel_ros.run.resume.Resumption, after `replay`), the loop continues after resume.iteration
     instead of starting over (evaluating that iteration first if its evaluation was lost).
     A KeyboardInterrupt propagates after the records so far were handed to the sink; so does TooManyFailures
-    (musel_ros.run.failures), after the iteration whose attempts made the share too high."""
+    (musel_ros.run.failures), after the iteration whose attempts made the share too high. With a budget (default:
+    the config's, nothing spent; musel_ros.run.budget) the loop ends after the iteration that spends it, that
+    iteration evaluated."""
     space = backend.task_space
+    budget = Budget.of(config) if budget is None else budget
     if resume is None:
         failures = FailureCount(config.max_failure_share)
-        n_experiences, first = initial_experiences(backend, config, sink, failures), 1
+        n_experiences, first = initial_experiences(backend, config, sink, failures, budget), 1
     else:
         failures = resume.failures
         n_experiences, first = resume.experiences, resume.iteration + 1
         if resume.evaluate_first:  # the interruption came between that iteration's push and its evaluation
             sink(evaluate(backend, grid, resume.iteration, n_experiences))
+    if budget.spent():  # resumed with nothing left to spend
+        return n_experiences
     latest = "not yet measured"
     serving = None  # the model family auto last said it serves
     bar = tqdm(total=config.n_iter, initial=first - 1, desc=f"{config.task} {config.strategy} seed {config.seed}",
@@ -59,9 +65,11 @@ def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, pr
             sink(ExperienceRecord(iteration, config.strategy, chosen.inputs[j], space.encode(chosen.inputs[j])[0],
                                   a.effect, float(chosen.sigma[j]), float(chosen.min_distance[j]),
                                   float(chosen.learning_progress[j]), float(chosen.utility[j]), a.settled,
-                                  t1 - t0, t2 - t1, a.push_time, bool(a.failure), a.failure, a.attempt))
+                                  t1 - t0, t2 - t1, a.push_time, bool(a.failure), a.failure, a.attempt,
+                                  chosen.mean[j]))
         n_experiences += n_learned
         failures.count(attempts)
+        budget.spend(attempts)
         sink(IterationRecord(iteration, config.strategy, chosen.candidates, chosen.candidate_utility,
                              chosen.inputs, outcomes))
         if status.incident:
@@ -69,7 +77,8 @@ def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, pr
         if status.choice and status.family != serving:  # auto's decisions, said when the family changes
             bar.write(f"iteration {iteration}: {status.choice}")
             serving = status.family
-        if config.evaluates_at(iteration):
+        spent = budget.spent()
+        if config.evaluates_at(iteration) or spent:
             evaluation = evaluate(backend, grid, iteration, n_experiences)
             latest = rmse_text(space, evaluation.rmse, evaluation.rmse_per_output, evaluation.nrmse)
             sink(evaluation)
@@ -77,13 +86,17 @@ def run_loop(backend: Backend, config: RunConfig, grid: TestGrid, sink: Sink, pr
                                                               else ""), refresh=False)
         bar.update()
         failures.check()
+        if spent:
+            bar.write(f"iteration {iteration}: the run ends: {spent}")
+            break
     bar.close()
     if config.n_iter == 0:
         sink(evaluate(backend, grid, 0, n_experiences))
     return n_experiences
 
 
-def initial_experiences(backend: Backend, config: RunConfig, sink: Sink, failures: FailureCount) -> int:
+def initial_experiences(backend: Backend, config: RunConfig, sink: Sink, failures: FailureCount,
+                        budget: Budget) -> int:
     """Algorithm 1, lines 1-3: a fresh model and m_init random experiences, an input that fails (after its
     retries) replaced by the next random draw (musel_ros.run.failures); returns how many (m_init)."""
     space = backend.task_space
@@ -101,6 +114,7 @@ def initial_experiences(backend: Backend, config: RunConfig, sink: Sink, failure
                              outcomes))
         n_learned += n_new
         failures.count(attempts)
+        budget.spend(attempts)
         failures.check()
     return n_learned
 

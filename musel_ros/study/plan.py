@@ -38,9 +38,11 @@ def _recorded_run(run_dir: Path) -> dict:
 
 # Run fields added after runs had been recorded, with the value that does what the code before them did: a run
 # recorded without one ran as with this value (settings: none; no execution could fail before execution_retries,
-# max_failure_share and unsettled existed, and a push that hit its settle cap was learned as it is). The values are
+# max_failure_share and unsettled existed, and a push that hit its settle cap was learned as it is; no run had a
+# budget). The values are
 # history, not today's defaults: a later change of a default must not make old records count as made with it.
-FORMER_BEHAVIOUR = {"settings": [], "execution_retries": 0, "max_failure_share": 0.5, "unsettled": UNSETTLED_LEARN}
+FORMER_BEHAVIOUR = {"settings": [], "execution_retries": 0, "max_failure_share": 0.5, "unsettled": UNSETTLED_LEARN,
+                    "budget_executions": 0, "budget_s": 0.0}
 
 
 def check_finished(run_dir: Path, config: RunConfig) -> None:
