@@ -30,6 +30,7 @@ PROPERTY = "cpu_s"  # (own, children) seconds of one test phase, in report.user_
 MACHINE_AT_START = pytest.StashKey[dict | None]()
 PHASE_START = pytest.StashKey[tuple[float, float]]()
 SESSION_START = pytest.StashKey[float]()
+SESSION_COMMIT = pytest.StashKey[str]()
 SUITE_RECORDS = 30
 
 
@@ -60,6 +61,8 @@ def is_controller(config) -> bool:
 def pytest_sessionstart(session):
     session.config.stash[MACHINE_AT_START] = machine_cpu_seconds()
     session.config.stash[SESSION_START] = time.monotonic()
+    if session.config.getoption("record_suite"):  # the code under test, before the session writes its records
+        session.config.stash[SESSION_COMMIT] = _commit(session.config.rootpath)
 
 
 @pytest.hookimpl(tryfirst=True)
@@ -121,7 +124,7 @@ def pytest_terminal_summary(terminalreporter, config):
         counts = {outcome: len(terminalreporter.stats.get(outcome, [])) for outcome in ("passed", "failed", "skipped",
                                                                                          "error")}
         record_suite(Path(config.getoption("record_suite")), {
-            "finished": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "commit": _commit(config.rootpath),
+            "finished": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "commit": config.stash[SESSION_COMMIT],
             "wall_s": round(time.monotonic() - config.stash[SESSION_START], 1), **counts,
             "workers": getattr(config.option, "numprocesses", None), "cores": os.cpu_count(), "machine_cpu_s": used})
 
