@@ -33,8 +33,11 @@ class Unanswered(RuntimeError):
 
     def __init__(self, service: str, why: str, timeout: float = 0.0):
         self.service, self.why = service, why
-        self.discovered = why != NOT_AVAILABLE
         super().__init__(f"{service} did not answer within {timeout:g} s" if why == NO_ANSWER else f"{service} {why}")
+
+    @property
+    def discovered(self) -> bool:
+        return self.why != NOT_AVAILABLE
 
 
 def wait_for_future(executor, future, timeout: float | None = None, step: float = 0.5) -> bool:

@@ -24,7 +24,8 @@ from musel_ros.run.config import RunConfig
 from musel_ros.run.failures import TooManyFailures
 from musel_ros.run.folder import RunFolder, default_run_id
 from musel_ros.run.loop import run_loop
-from musel_ros.run.resume import ReplayMismatch, logged_iterations, rebuild, replay, with_lost_evaluation
+from musel_ros.run.resume import (ReplayMismatch, logged_iterations, logged_rows, rebuild, replay,
+                                  with_lost_evaluation)
 from musel_ros.run.writer import Codec, RunWriter
 from musel_ros.task import TaskSpace
 from musel_ros.task.units import rmse_text
@@ -123,7 +124,7 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
             writer(scene)  # the static world, for viewers (each log segment has it)
         what = f"resumed after iteration {resumption.iteration}" if resumption else f"{config.n_iter} iterations"
         report(f"{record['mode']} run {folder.name}, {what}, test grid of {len(grid.inputs)} points")
-        budget = Budget.of(config, _rows(logged) if resumption is not None else ())
+        budget = Budget.of(config, logged_rows(logged) if resumption is not None else ())
         budget = _run_with_reconnects(backend, config, grid, writer, folder, resumption, budget, options, report)
         status = EXIT_DONE
     except KeyboardInterrupt:
@@ -190,14 +191,9 @@ def _run_with_reconnects(backend, config, grid, writer, folder, resumption, budg
             resumption = with_lost_evaluation(
                 rebuild(backend, config, logged, options.reconnect_timeout, options.progress), config,
                 {e.iteration for e in writer.evaluations})
-            budget = Budget.of(config, _rows(logged))  # spent: what the log holds
+            budget = Budget.of(config, logged_rows(logged))  # spent: what the log holds
             where = f"after iteration {resumption.iteration}" if resumption else "from the start"
             report(f"reconnected, state rebuilt from the log; continuing {where}")
-
-
-def _rows(logged: dict) -> list[dict]:
-    """Every logged attempt of the complete iterations (musel_ros.run.resume.logged_iterations), in order."""
-    return [row for iteration in sorted(logged) for row in logged[iteration].rows]
 
 
 def _summarize(folder: RunFolder, writer: RunWriter | None, status: int, space: TaskSpace, spent: str) -> None:

@@ -100,8 +100,12 @@ def replay(backend: Backend, config: RunConfig, logged: dict[int, LoggedIteratio
         if len(done.inputs):
             backend.add(done.inputs, done.effects)
         count += len(done.inputs)
-    rows = [row for iteration in sorted(logged) for row in logged[iteration].rows]
-    return Resumption(last, count, FailureCount.from_log(rows, config.max_failure_share))
+    return Resumption(last, count, FailureCount.from_log(logged_rows(logged), config.max_failure_share))
+
+
+def logged_rows(logged: dict[int, LoggedIteration]) -> list[dict]:
+    """Every logged attempt of the complete iterations, in order: what a resumed run has spent and failed."""
+    return [row for iteration in sorted(logged) for row in logged[iteration].rows]
 
 
 def rebuild(backend: Backend, config: RunConfig, logged: dict, timeout: float, progress: bool = True):

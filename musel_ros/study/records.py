@@ -12,10 +12,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Callable
 
-import yaml
-
 from musel_ros.run.folder import RunFolder
-from musel_ros.study.tables import RUNS_DIR, STUDY_FILE, completed_runs
+from musel_ros.study.tables import RUNS_DIR, STUDY_FILE, completed_runs, read_study_file, write_study_file
 
 
 def export_records(study_dir: Path, to: Path, out: Callable[[str], None] = print) -> int:
@@ -25,18 +23,18 @@ def export_records(study_dir: Path, to: Path, out: Callable[[str], None] = print
     runs = completed_runs(Path(study_dir), out, "export")
     for run in runs:
         RunFolder(run.path).copy_record(Path(to) / RUNS_DIR / run.run_id)
-    _merge_study_file(Path(study_dir) / STUDY_FILE, Path(to) / STUDY_FILE)
+    _merge_study_file(Path(study_dir), Path(to))
     out(f"export: the records of {len(runs)} completed runs -> {Path(to) / RUNS_DIR}")
     return len(runs)
 
 
 def _merge_study_file(source: Path, target: Path) -> None:
-    """target becomes source's study.yaml with the parts (timed invocations of `run`) of both, each once: a study
+    """target's study.yaml becomes source's with the parts (timed invocations of `run`) of both, each once: a study
     exported part by part from several sessions keeps every part's timing."""
-    if not source.exists():
+    if not (source / STUDY_FILE).exists():
         return
-    record = yaml.safe_load(source.read_text()) or {}
-    earlier = (yaml.safe_load(target.read_text()) or {}).get("parts", []) if target.exists() else []
-    parts = {part.get("started"): part for part in [*earlier, *record.get("parts", [])]}
+    record = read_study_file(source)
+    parts = {part.get("started"): part for part in [*read_study_file(target).get("parts", []),
+                                                    *record.get("parts", [])]}
     record["parts"] = sorted(parts.values(), key=lambda part: str(part.get("started")))
-    target.write_text(yaml.safe_dump(record, sort_keys=False))
+    write_study_file(target, record)

@@ -16,8 +16,6 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Sequence
 
-import yaml
-
 from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import COMPLETED, RunFolder
 from musel_ros.study import StudyError
@@ -27,7 +25,7 @@ from musel_ros.study.local_pool import LocalGroups
 from musel_ros.study.plan import grid_pushes_needed, plan_study, prepare_grids
 from musel_ros.study.presets import DEFAULT_GROUP_SIZE, Preset, run_id
 from musel_ros.study.progress import PROGRESS_INTERVAL_S, Progress
-from musel_ros.study.tables import RUNS_DIR, STUDY_FILE
+from musel_ros.study.tables import RUNS_DIR, read_study_file, write_study_file
 
 LOGS_DIR = "logs"
 
@@ -95,8 +93,8 @@ def _start_folders(study_dir: Path, preset: Preset, todo: Sequence[RunConfig], p
     runs_dir.mkdir(parents=True, exist_ok=True)
     logs_dir.mkdir(parents=True, exist_ok=True)
     part = {"started": time.strftime("%Y-%m-%dT%H:%M:%S%z"), **how, "to_run": len(todo)}
-    _write_record(study_dir, {"preset": preset.to_dict(), **how, "runs": planned,
-                              "parts": [*_read_record(study_dir).get("parts", []), part]})
+    write_study_file(study_dir, {"preset": preset.to_dict(), **how, "runs": planned,
+                              "parts": [*read_study_file(study_dir).get("parts", []), part]})
     for config in todo:  # an unfinished folder: musel-run would otherwise pick a new name beside it
         shutil.rmtree(runs_dir / run_id(config), ignore_errors=True)
     return runs_dir, logs_dir
@@ -105,22 +103,11 @@ def _start_folders(study_dir: Path, preset: Preset, todo: Sequence[RunConfig], p
 def _finish_record(study_dir: Path, result: StudyResult, elapsed_s: float) -> None:
     """The part of study.yaml this invocation started, completed with its wall time (test grids included) and what
     it ran: a study's timings are its own record (docs/STUDIES.md)."""
-    record = _read_record(study_dir)
+    record = read_study_file(study_dir)
     record["parts"][-1].update({"finished": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
                                 "elapsed_s": round(elapsed_s, 1), "ran": len(result.ran),
                                 "failed": len(result.failed), "interrupted": result.interrupted})
-    _write_record(study_dir, record)
-
-
-def _read_record(study_dir: Path) -> dict:
-    try:
-        return yaml.safe_load((study_dir / STUDY_FILE).read_text()) or {}
-    except (OSError, yaml.YAMLError):
-        return {}
-
-
-def _write_record(study_dir: Path, record: dict) -> None:
-    (study_dir / STUDY_FILE).write_text(yaml.safe_dump(record, sort_keys=False))
+    write_study_file(study_dir, record)
 
 
 def _run_groups(groups: list[list[RunConfig]], executor, pool_size: int, tracker: Progress, result: StudyResult,

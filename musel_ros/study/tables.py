@@ -127,6 +127,18 @@ def write_csv(path: Path, rows: Sequence[dict], columns: Sequence[str]) -> Path:
     return path
 
 
+def read_study_file(study_dir: Path) -> dict:
+    """A study folder's study.yaml ({} where there is none or it cannot be read)."""
+    try:
+        return yaml.safe_load((Path(study_dir) / STUDY_FILE).read_text()) or {}
+    except (OSError, yaml.YAMLError):
+        return {}
+
+
+def write_study_file(study_dir: Path, record: dict) -> None:
+    (Path(study_dir) / STUDY_FILE).write_text(yaml.safe_dump(record, sort_keys=False))
+
+
 def completed_runs(study_dir: Path, out: Callable[[str], None], who: str) -> list[RunInfo]:
     """The completed runs of a study folder (StudyError when there is none); unfinished folders are reported."""
     runs, unfinished = discover_runs(study_dir)
