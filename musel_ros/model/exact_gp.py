@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 
 import numpy as np
 import torch
@@ -344,13 +344,17 @@ class ExactGPModel(TrainingSetViews):
 
     # ------------------------------------------------------------------------------------------------- checkpoints
     def state(self) -> dict:
-        return {"raw": self.raw.clone(), "fitted_at": self.fitted_at, **self._data.state()}
+        """The hyperparameters, the data and the posterior as it stands: the factor grows block by block as
+        experiences come (_extended), which a fresh factorisation matches only to the last bits, and a loaded model
+        predicts what this one predicts, bit for bit."""
+        posterior = {} if self._posterior is None else {"posterior": asdict(self._posterior)}
+        return {"raw": self.raw.clone(), "fitted_at": self.fitted_at, **self._data.state(), **posterior}
 
     def load_state(self, state: dict) -> None:
         self.raw = state["raw"].to(DTYPE)
         self.fitted_at = int(state["fitted_at"])
         self._data.load_state(state)
-        self._posterior = None
+        self._posterior = Posterior(**state["posterior"]) if "posterior" in state else None
 
     def save(self, path) -> None:
         checkpoints.write(path, self)
