@@ -33,7 +33,7 @@ from rclpy.node import Node
 from musel_msgs.action import RunExperiment
 from musel_msgs.srv import Lease
 from musel_ros import names
-from musel_ros.orchestrator import CALL_TIMEOUT_S, RESUME_OVERRIDES, WAIT_TIMEOUT_S, recorded_run, run_graph
+from musel_ros.orchestrator import CALL_TIMEOUT_S, RESUME_OVERRIDES, WAIT_TIMEOUT_S, given, recorded_run, run_graph
 from musel_ros.records import EvaluationRecord, IterationRecord
 from musel_ros.ros.calls import Unanswered, ask_async
 from musel_ros.ros.convert import RecordCodec
@@ -43,8 +43,9 @@ from musel_ros.run.config import RunConfig
 from musel_ros.run.execute import EXIT_DONE, EXIT_INTERRUPTED, RunOptions, outcome
 from musel_ros.settings import setting
 
-GOAL_FIELDS = ("task", "strategy", "seed", "n_iter", "m_init", "m_cand", "k", "eval_every", "grid", "execution_retries",
-               "max_failure_share", "unsettled", "budget_executions", "budget_s", "settings")
+GOAL_FIELDS = ("task", "strategy", "seed", "n_iter", "m_init", "m_cand", "k", "eval_every", "grid", "holdout",
+               "stop_rule", "stop_window", "stop_threshold", "execution_retries", "max_failure_share", "unsettled",
+               "budget_executions", "budget_s", "settings")
 CLIENT = "experiment_node"  # who holds the lease, in the line a refused run sees
 STOP_WAIT_S = 1.5  # [s] a SIGTERM waits this long for the run to close its log before the process ends
 
@@ -77,7 +78,7 @@ def goal_run(goal) -> tuple[RunConfig, Path | None, int, str | None]:
     values["grid"], values["settings"] = [int(n) for n in values["grid"]], list(values["settings"])
     try:
         if resume is not None:
-            raised = {k: values[k] for k in RESUME_OVERRIDES if values[k]}  # a budget may be raised
+            raised = given(values, RESUME_OVERRIDES)  # a budget raised, the stopping rule changed
             values, mode = recorded_run(resume)
             values.update(raised)
             if mode != "graph":
@@ -96,7 +97,7 @@ class Progress:
     def __init__(self, goal_handle, n_iter: int, period: float, clock=time.monotonic):
         self.goal_handle, self.n_iter, self.period, self.clock = goal_handle, n_iter, period, clock
         self.writer = None
-        self.rmse = math.nan
+        self.rmse, self.measure = math.nan, ""
         self.first: tuple[int, float] | None = None  # (iteration, time) of the first iteration of this goal
         self.sent_at = -math.inf
 
@@ -106,7 +107,7 @@ class Progress:
 
     def __call__(self, record) -> None:
         if isinstance(record, EvaluationRecord):
-            self.rmse = record.rmse
+            self.rmse, self.measure = record.rmse, record.measure
             self._send(record.iteration)
         elif isinstance(record, IterationRecord):
             now = self.clock()
@@ -123,7 +124,7 @@ class Progress:
         eta = (self.n_iter - iteration) / rate if rate > 0 else math.nan
         self.goal_handle.publish_feedback(RunExperiment.Feedback(
             iteration=iteration, n_iter=self.n_iter, samples=self.writer.experiences if self.writer else 0,
-            rmse=self.rmse, iterations_per_second=rate, eta_s=eta))
+            rmse=self.rmse, measure=self.measure, iterations_per_second=rate, eta_s=eta))
         self.sent_at = now
 
 
@@ -253,7 +254,8 @@ class ExperimentNode(Node):
         self.get_logger().info(message)
         return RunExperiment.Result(run_folder=str(folder.path.resolve()) if folder is not None else "",
                                     experiences=experiences, final_rmse=final, completed=status == EXIT_DONE,
-                                    message=message)
+                                    message=message, measure=str(summary.get("measure", "")),
+                                    ended_by=str(summary.get("ended_by", "")))
 
     def destroy_node(self):
         """Going down (SIGTERM, SIGINT): a run in progress stops after its iteration and closes its log first."""

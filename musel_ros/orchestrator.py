@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import signal
 import sys
 import time
 from pathlib import Path
@@ -26,9 +27,35 @@ from musel_ros.run.execute import EXIT_FAILED, EXIT_INTERRUPTED, RunOptions, exe
 from musel_ros.run.folder import RunFolder
 from musel_ros.run.task_refs import SERVED
 from musel_ros.settings import describe, to_dict
+from musel_ros.task import test_grid
 
 CALL_TIMEOUT_S, WAIT_TIMEOUT_S = 60.0, 30.0  # per service call; for the graph's services to appear
-RESUME_OVERRIDES = ("budget_executions", "budget_s")  # what --resume takes from the command line, not the record
+RESUME_OVERRIDES = ("budget_executions", "budget_s", "stop_rule", "stop_window", "stop_threshold")  # what --resume
+# takes from the command line, not the record: the budget and the stopping rule (they change no experience before)
+
+
+def given(values: dict, names) -> dict:
+    """The values among `names` that differ from RunConfig's defaults: what a resume was told to change (a
+    default, e.g. budget 0, keeps the recorded value)."""
+    defaults = {f.name: f.default for f in dataclasses.fields(RunConfig)}
+    return {k: values[k] for k in names if k in values and values[k] != defaults[k]}
+
+
+def grid_count(text: str) -> int:
+    """A --grid count; `none` is 0 (--grid none: no test grid)."""
+    return 0 if text.lower() == "none" else int(text)
+
+
+def run_grid(source, config: RunConfig, progress: bool, shape=None):
+    """The run's test grid (musel_ros.task.test_grid), or None for --grid none or a task that names no grid of
+    its own when none is given: such a run measures by its held-out set or the prequential error
+    (musel_ros.run.measures). shape: the grid's shape where the caller knows it (a served task's)."""
+    if not config.has_grid:
+        return None
+    shape = shape or config.grid or None
+    if shape is None and not source.has_own_grid():
+        return None
+    return test_grid.load(source, shape, config.grid_workers, progress=progress)
 
 
 def build_parser() -> OneLineParser:
@@ -39,8 +66,8 @@ def build_parser() -> OneLineParser:
         flag = "--" + field.name.replace("_", "-")
         if field.name == "settings":
             parser.add_argument(flag, nargs="+", metavar="NAME=VALUE", help=docs[field.name])
-        elif isinstance(field.default, tuple):  # grid: a count per input dimension of the task
-            parser.add_argument(flag, type=int, nargs="+", metavar="N", help=docs[field.name])
+        elif isinstance(field.default, tuple):  # grid: a count per input dimension of the task, or none
+            parser.add_argument(flag, type=grid_count, nargs="+", metavar="N", help=docs[field.name])
         else:
             parser.add_argument(flag, type=type(field.default), default=field.default, help=docs[field.name])
     parser.add_argument("--in-process", action="store_true",
@@ -81,7 +108,7 @@ def parse(argv=None) -> tuple[argparse.Namespace, RunConfig]:
     values = {k: v for k, v in vars(args).items() if k in fields and v is not None}
     try:
         if args.resume is not None:
-            raised = {k: v for k, v in values.items() if k in RESUME_OVERRIDES}  # a budget may be raised
+            raised = given(values, RESUME_OVERRIDES)  # a budget raised, the stopping rule changed
             values, mode = recorded_run(args.resume)
             values.update(raised)
             args.in_process = mode == "in-process"
@@ -123,8 +150,9 @@ def group_spec(args) -> list[tuple[str, RunConfig]]:
 def run_record(config: RunConfig, task_ref, grid, mode: str, command: list | None = None) -> dict:
     """The configuration record of a run (config.yaml) before the backend adds its own part; command: what started
     it (default: this process's command line)."""
-    return {"run": to_dict(config), "mode": mode, **task_ref.record(), "test_grid": str(grid.path),
-            "test_points": len(grid.inputs), "numerics": numerics.record(), "code": provenance.this_process(),
+    return {"run": to_dict(config), "mode": mode, **task_ref.record(),
+            "test_grid": str(grid.path) if grid is not None else "", "test_points": len(grid.inputs) if grid is not None else 0,
+            "numerics": numerics.record(), "code": provenance.this_process(),
             "command": command or sys.argv, "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
 
 
@@ -140,13 +168,11 @@ def main(argv=None) -> int:
                          progress=not args.no_progress)
     if not args.in_process:
         return run_on_graph(args, config, RecordCodec(), options)
-    from musel_ros.task import test_grid
     from musel_ros.run.task_kinds import grid_source
 
     task = config.task_ref()
     try:
-        grid = test_grid.load(grid_source(task), config.grid or None, config.grid_workers,
-                              progress=not args.no_progress)
+        grid = run_grid(grid_source(task), config, progress=not args.no_progress)
     except ValueError as exc:  # a grid the task cannot have
         say(f"error: {exc}")
         return EXIT_FAILED
@@ -177,12 +203,10 @@ def run_lockstep_group(args, spec, codec) -> int:
 
     configs = [config for _, config in spec]
     torch.set_num_threads(args.torch_threads)
-    from musel_ros.task import test_grid
     from musel_ros.run.task_kinds import grid_source
 
     try:
-        grid = test_grid.load(grid_source(configs[0].task_ref()), configs[0].grid or None, configs[0].grid_workers,
-                              progress=not args.no_progress)
+        grid = run_grid(grid_source(configs[0].task_ref()), configs[0], progress=not args.no_progress)
     except ValueError as exc:
         say(f"error: {exc}")
         return EXIT_FAILED
@@ -217,7 +241,6 @@ def run_graph(node, executor, config, codec, options, *, call_timeout: float, wa
     musel_ros.run.execute. wrap: backend -> the backend the run uses (the experiment action's, which stops on a
     cancel). Returns the exit status; errors are one line to options.report."""
     from musel_ros.ros.graph_backend import GraphBackend
-    from musel_ros.task import test_grid
     from musel_ros.run.task_kinds import grid_source
     from musel_ros.run.backend import ServiceError
 
@@ -227,17 +250,14 @@ def run_graph(node, executor, config, codec, options, *, call_timeout: float, wa
         task = config.task_ref()
         if config.task == SERVED:  # known from the graph: its test grid is executed there
             task.bind(backend.name, backend.task_space, backend.world_hash)
-            shape = tuple(config.grid or backend.description.test_grid)
-            if len(shape) != backend.task_space.input_dim:
-                report(f"error: the served task {backend.name} has inputs {backend.task_space.columns}: give "
-                       f"--grid {backend.task_space.input_dim} point counts (it names no test grid of its own)"
-                       if not shape else f"error: --grid has {len(shape)} counts, the served task {backend.name} "
-                       f"has {backend.task_space.input_dim} inputs {backend.task_space.columns}")
+            shape = tuple(config.grid or backend.description.test_grid) if config.has_grid else ()
+            if shape and len(shape) != backend.task_space.input_dim:
+                report(f"error: --grid has {len(shape)} counts, the served task {backend.name} has "
+                       f"{backend.task_space.input_dim} inputs {backend.task_space.columns}")
                 return EXIT_FAILED
-            grid = test_grid.load(test_grid.TaskGrid(backend), shape, progress=options.progress)
+            grid = run_grid(test_grid.TaskGrid(backend), config, options.progress, shape) if shape else None
         else:
-            grid = test_grid.load(grid_source(task), config.grid or None, config.grid_workers,
-                                  progress=options.progress)
+            grid = run_grid(grid_source(task), config, progress=options.progress)
     except (ServiceError, ValueError) as exc:  # a graph that is not there, or serves a task that cannot be
         report(f"error: {exc}")  # (an invalid description, a grid it cannot have)
         return EXIT_FAILED
@@ -247,6 +267,9 @@ def run_graph(node, executor, config, codec, options, *, call_timeout: float, wa
 
 def entry_point():
     numerics.pin_process()
+    # SIGTERM (a supervisor, `kill`, a robot's e-stop script) ends a run as Ctrl-C does: the log so far complete
+    # and resumable, exit status EXIT_INTERRUPTED.
+    signal.signal(signal.SIGTERM, signal.default_int_handler)
     sys.exit(main())
 
 

@@ -125,8 +125,12 @@ class IterationRecord:
 
 @dataclass(frozen=True)
 class EvaluationRecord:
-    """A test-grid evaluation (musel_ros.run.evaluation says what each quantity is); NaN where not measured
-    (metrics of runs made before the uncertainty quality was recorded)."""
+    """An evaluation of the model after an iteration (musel_ros.run.evaluation and musel_ros.run.measures say what
+    each quantity is); NaN where not measured (metrics of runs made before a quantity was recorded).
+
+    rmse ... sigma_error_spearman are the run's `measure`: its test grid, its held-out set, or (a run with neither)
+    the prequential error of the experiences since the last evaluation. The rest are measured in every run, for
+    its stopping rule (musel_ros.run.stopping)."""
 
     iteration: int
     n_train: int
@@ -138,6 +142,12 @@ class EvaluationRecord:
     within_1_sigma: float = float("nan")
     within_2_sigma: float = float("nan")
     sigma_error_spearman: float = float("nan")
+    measure: str = "grid"                    # grid, holdout or prequential (musel_ros.run.measures)
+    holdout_rmse: float = float("nan")       # over the held-out set, where the run has one
+    prequential_rmse: float = float("nan")   # over the experiences learned since the last evaluation
+    n_prequential: int = 0                   # how many
+    max_sigma: float = float("nan")          # the largest sigma over the run's stop set (unlabelled inputs)
+    prediction_change: float = float("nan")  # units-free change of the stop set's predictions since the last one
 
 
 @dataclass(frozen=True)

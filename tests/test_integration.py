@@ -21,6 +21,7 @@ from musel_ros.run.config import RunConfig
 from musel_ros.run.in_process import InProcessBackend
 from musel_ros.run.task_kinds import open_task
 from musel_ros.run.loop import run_loop
+from musel_ros.run.measures import Measures
 from musel_ros.log.reader import experiences_table, read_log
 from musel_ros.ros.convert import RecordCodec
 from musel_ros.run.folder import RunFolder
@@ -77,7 +78,7 @@ def graph_loop(config, grid, run_dir, domain_id=None):
         backend.acquire("integration-test", "tests/test_integration.py")
         backend.attach(writer)
         writer(config.world_config().scene_record())  # as execute does: the scene the markers are drawn in
-        count = run_loop(backend, config, grid, writer, progress=False)
+        count = run_loop(backend, config, Measures.of(config, backend.task_space, grid), writer, progress=False)
         deadline = time.monotonic() + 10
         while len(live_markers) < config.n_iter + 1 and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.1)
@@ -98,7 +99,7 @@ def in_process_table(config, grid, run_dir):
     writer = RunWriter(RunFolder(run_dir), {"run": "in-process"}, RecordCodec())
     backend = InProcessBackend(open_task(config.task_ref()), sink=writer)
     try:
-        run_loop(backend, config, grid, writer, progress=False)
+        run_loop(backend, config, Measures.of(config, backend.task_space, grid), writer, progress=False)
     finally:
         writer.close()
         backend.close()

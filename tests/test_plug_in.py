@@ -118,13 +118,15 @@ def test_settings_that_do_not_fit_the_task_are_refused_before_the_run():
         RunConfig(task=SPEC, grid=(3, 3, 3))
 
 
-def test_a_task_without_a_test_grid_needs_grid_in_one_line(tmp_path):
+def test_a_task_without_a_test_grid_runs_on_its_prequential_error_and_grid_gives_it_one(tmp_path):
     plain = tmp_path / "plain.py"
     plain.write_text((REPO / "examples" / "planar_arm.py").read_text().replace("    test_grid = (25, 25)", ""))
-    result = subprocess.run([str(VENV_BIN / "musel-run"), "--in-process", "--task", f"{plain}:TASK", "--runs-dir",
-                             str(tmp_path)], capture_output=True, text=True, timeout=120)
-    lines = [line for line in result.stderr.splitlines() if "pybullet build time" not in line]
-    assert result.returncode == 1 and len(lines) == 1 and "names no test grid of its own" in lines[0], lines
+    for name, grid in (("none", ()), ("given", ("--grid", "3", "3"))):
+        done = musel_run_here("--in-process", "--task", f"{plain}:TASK", "--n-iter", "4", "--eval-every", "2",
+                              *grid, "--runs-dir", tmp_path, "--run-id", name, "--no-progress")
+        assert done.returncode == 0, done.stderr
+    assert RunFolder(tmp_path / "none").summary()["measure"] == "prequential"
+    assert [e.n_test for e in RunFolder(tmp_path / "given").evaluations()] == [9, 9]  # 3 x 3
 
 
 def test_a_run_of_a_task_given_by_a_path_is_named_after_the_task(tmp_path):

@@ -16,6 +16,7 @@ from musel_ros.run.folder import RunFolder
 from musel_ros.run.in_process import InProcessBackend
 from musel_ros.run.task_kinds import open_task
 from musel_ros.run.loop import run_loop
+from musel_ros.run.measures import Measures
 from musel_ros.world import test_grid as test_grids
 
 COLUMNS = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effect_dy", "sigma", "utility")
@@ -90,7 +91,7 @@ def on_two_sims(context, break_second: bool = False):
         backend = GraphBackend(nodes[-1], executor, sims=2)
         assert backend.configuration()["sim_nodes"] == ["/musel/sim", "/musel/sim_1"]
         backend.acquire("test-sims", "tests/test_sims.py")
-        run_loop(backend, CONFIG, grid, records, progress=False)
+        run_loop(backend, CONFIG, Measures.of(CONFIG, backend.task_space, grid), records, progress=False)
     finally:
         executor.shutdown()
         served = [s.pushes_served for s in sims]
@@ -107,7 +108,7 @@ def alone_records():
     alone = InProcessBackend(open_task(CONFIG.task_ref()), CONFIG.model_config(), CONFIG.progress_config(),
                              sink=records)
     try:
-        run_loop(alone, CONFIG, grid, records, progress=False)
+        run_loop(alone, CONFIG, Measures.of(CONFIG, alone.task_space, grid), records, progress=False)
     finally:
         alone.close()
     return records

@@ -31,7 +31,11 @@ def to_message(record) -> Encoded:
                                                     nrmse=record.nrmse,
                                                     nll=record.nll, within_1_sigma=record.within_1_sigma,
                                                     within_2_sigma=record.within_2_sigma,
-                                                    sigma_error_spearman=record.sigma_error_spearman))
+                                                    sigma_error_spearman=record.sigma_error_spearman,
+                                                    measure=record.measure, holdout_rmse=record.holdout_rmse,
+                                                    prequential_rmse=record.prequential_rmse,
+                                                    n_prequential=record.n_prequential, max_sigma=record.max_sigma,
+                                                    prediction_change=record.prediction_change))
     if isinstance(record, TrainingRecord):
         return Encoded(TRAINING_STATUS_TOPIC, TrainingStatus(
             round=record.round, n_samples=record.n_samples, samples_trained=record.samples_trained,

@@ -38,8 +38,8 @@ class Backend(Protocol):
     task_space: TaskSpace
     world_hash: str     # config hash of the world that pushes (musel_ros.world.config.WorldConfig.config_hash)
 
-    def set_effect_spread(self, spread: np.ndarray) -> None: ...  # each effect's spread on the run's test grid:
-    # every later reset's model scales the effects of no declared scale by it (musel_ros.model.scales)
+    def set_effect_spread(self, spread: np.ndarray) -> None: ...  # each effect's spread on the run's test set
+    # (empty: none): every later reset's model scales the effects of no declared scale by it (musel_ros.model.scales)
     def reset(self, seed: int) -> None: ...
     def execute(self, raw: np.ndarray) -> ExecutionRecord: ...   # k inputs run on the task, in the order of raw's rows
     def add(self, raw: np.ndarray, effects: np.ndarray) -> None: ...

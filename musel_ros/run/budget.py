@@ -1,6 +1,7 @@
 """A run's budget: on a robot an execution costs seconds to minutes, so a researcher plans in executions or robot
 time, not iterations. `budget_executions` counts every attempt (the m_init random ones and retries too; the test
-grid's executions do not count: they are no part of learning); `budget_s` sums each execution's wall time as the loop
+grid's executions do not count: they are no part of learning; a held-out set's do, made on the robot by the run,
+musel_ros.run.measures); `budget_s` sums each execution's wall time as the loop
 measures it (an Experience's push_time). The run ends cleanly after the iteration that spends a budget: its last
 iteration is evaluated and its log is complete, and a resume with a larger budget goes on (what was spent is read
 back from the log).
@@ -35,7 +36,9 @@ class Budget:
         return ""
 
     @classmethod
-    def of(cls, config: RunConfig, logged_rows: list[dict] = ()) -> Budget:
-        """The run's budgets, with every attempt of its log (experience rows of musel_ros.log.reader) spent."""
-        return cls(config.budget_executions, config.budget_s, len(logged_rows),
-                   sum(float(r["push_time"]) for r in logged_rows))
+    def of(cls, config: RunConfig, logged_rows: list[dict] = (), holdout=None) -> Budget:
+        """The run's budgets, with every attempt of its log (experience rows of musel_ros.log.reader) and of its
+        held-out set (musel_ros.run.measures.Holdout, or None) spent."""
+        made, seconds = (holdout.executions, holdout.seconds) if holdout is not None else (0, 0.0)
+        return cls(config.budget_executions, config.budget_s, made + len(logged_rows),
+                   seconds + sum(float(r["push_time"]) for r in logged_rows))

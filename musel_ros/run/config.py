@@ -14,12 +14,14 @@ from typing import Any
 from musel_ros.model.config import ModelConfig
 from musel_ros.run.failures import MIN_ATTEMPTS, UNSETTLED_CHOICES, UNSETTLED_FAIL, UNSETTLED_LEARN
 from musel_ros.selection.config import LearningProgressConfig
+from musel_ros.run.stopping import AUTO_RULE, CHOICES, NO_RULE, StopRule
 from musel_ros.settings import setting
 from musel_ros.selection.strategies import STRATEGIES, check_request
 from musel_ros.world.config import ARM_MODES, TASKS, WorldConfig
 
 LABEL_SEPARATOR, SETTING_SEPARATOR = "@", "+"
 NOT_OVERRIDABLE = ("seed",)  # the model's seed is the run's
+NO_GRID = (0,)  # RunConfig.grid of a run without a test grid (--grid none)
 
 
 def parse_value(field: dataclasses.Field, text: str) -> Any:
@@ -83,7 +85,18 @@ class RunConfig:
     k: int = setting(1, "inputs selected and executed per iteration (paper: 1)")
     eval_every: int = setting(100, "test-RMSE evaluation every this many iterations (and after the last)")
     grid: tuple[int, ...] = setting((), "test grid points per input dimension (push tasks: alpha x y); empty: the "
-                                        "paper's grid of the task")
+                                        "paper's grid of the task; none (0): no test grid, the run measures by "
+                                        "--holdout or the prequential error (musel_ros/run/measures.py)")
+    holdout: int = setting(0, "random executions made once before the first iteration and never learned, whose "
+                              "RMSE is the curve of a run without a test grid (they count toward the budget); 0: "
+                              "none")
+    stop_set: int = setting(500, "random inputs, never executed, whose largest sigma and prediction change each "
+                                 "evaluation records for the stopping rules")
+    stop_rule: str = setting(AUTO_RULE, f"the stopping rule: {', '.join(CHOICES)} ({AUTO_RULE}: {NO_RULE} with a "
+                                        "test grid, else the measured best the run can apply; "
+                                        "musel_ros/run/stopping.py)")
+    stop_window: int = setting(0, "the stopping rule's window, in evaluations; 0: the rule's default")
+    stop_threshold: float = setting(0.0, "the stopping rule's threshold; 0: the rule's default")
     grid_workers: int = setting(2, "worker processes that simulate a missing test grid")
     arm_mode: str = setting("full", f"arm mode of the world: {', '.join(ARM_MODES)}")
     lp_log_every: int = setting(10, "log the LP of every region every this many training rounds (7^3 values)")
@@ -113,7 +126,8 @@ class RunConfig:
         if self.seed < 0:
             raise ValueError(f"seed must be >= 0, got {self.seed}")
         minimums = {"n_iter": 0, "m_init": 1, "eval_every": 1, "grid_workers": 1, "lp_log_every": 1,
-                    "marker_candidates": 0, "execution_retries": 0, "budget_executions": 0, "budget_s": 0}
+                    "marker_candidates": 0, "execution_retries": 0, "budget_executions": 0, "budget_s": 0,
+                    "holdout": 0, "stop_set": 1, "stop_window": 0, "stop_threshold": 0}
         for name, minimum in minimums.items():
             if getattr(self, name) < minimum:
                 raise ValueError(f"{name} must be at least {minimum}, got {getattr(self, name)}")
@@ -121,11 +135,12 @@ class RunConfig:
             raise ValueError(f"unsettled must be one of {', '.join(UNSETTLED_CHOICES)}, got {self.unsettled!r}")
         if not 0 <= self.max_failure_share <= 1:
             raise ValueError(f"max_failure_share must be a share in [0, 1], got {self.max_failure_share}")
-        if self.grid and min(self.grid) < 1:
-            raise ValueError(f"grid counts must be positive, got {list(self.grid)}")
-        if self.grid and space is not None and len(self.grid) != space.input_dim:
+        if self.grid and self.grid != NO_GRID and min(self.grid) < 1:
+            raise ValueError(f"grid counts must be positive (or one 0: no grid), got {list(self.grid)}")
+        if self.has_grid and self.grid and space is not None and len(self.grid) != space.input_dim:
             raise ValueError(f"grid must be {space.input_dim} positive point counts ({' x '.join(space.input_names)}), "
                              f"got {list(self.grid)}")
+        self.stopping()  # a known rule
         object.__setattr__(self, "settings", tuple(sorted(self.settings)))
         self.model_config()  # the overrides make valid settings
         progress = self.progress_config()
@@ -141,6 +156,16 @@ class RunConfig:
     def evaluates_at(self, iteration: int) -> bool:
         """Algorithm 1 evaluates the test RMSE after this iteration (every eval_every, and after the last)."""
         return iteration % self.eval_every == 0 or iteration == self.n_iter
+
+    @property
+    def has_grid(self) -> bool:
+        """False for --grid none; a task that names no test grid of its own has none either (the run learns that
+        from the task: musel_ros.orchestrator)."""
+        return self.grid != NO_GRID
+
+    def stopping(self, has_grid: bool = True) -> StopRule:
+        """The run's stopping rule, its parameters resolved (auto: none when the run has a test grid)."""
+        return StopRule.named(self.stop_rule, self.stop_window, self.stop_threshold, has_grid, self.holdout > 0)
 
     @property
     def label(self) -> str:
@@ -173,4 +198,4 @@ class RunConfig:
         """What runs must share to run as one lockstep group (musel_ros.run.lockstep): then they ask for the same
         model computations in the same order, on models of the same sizes."""
         return (self.task, self.arm_mode, self.n_iter, self.m_init, self.k, self.eval_every, tuple(self.grid),
-                self.model_config().group_key())
+                self.holdout, self.stop_set, self.model_config().group_key())

@@ -15,6 +15,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
+import numpy as np
+
 from musel_ros.model.config import ModelConfig
 from musel_ros.model.scales import SCALE_SETTINGS, EffectScales, grid_spread
 from musel_ros.model.scales import resolve as resolve_scales
@@ -23,12 +25,13 @@ from musel_ros.run.budget import Budget
 from musel_ros.run.config import RunConfig
 from musel_ros.run.failures import TooManyFailures
 from musel_ros.run.folder import RunFolder, default_run_id
-from musel_ros.run.loop import run_loop
+from musel_ros.run.loop import measured_text, run_loop
+from musel_ros.run.measures import GRID, HOLDOUT, Holdout, Measures, make_holdout
 from musel_ros.run.resume import (ReplayMismatch, logged_iterations, logged_rows, rebuild, replay,
                                   with_lost_evaluation)
+from musel_ros.run.stopping import NO_RULE, StopRule
 from musel_ros.run.writer import Codec, RunWriter
 from musel_ros.task import TaskSpace
-from musel_ros.task.units import rmse_text
 from musel_ros.task.test_grid import TestGrid
 
 EXIT_DONE, EXIT_FAILED, EXIT_INTERRUPTED = 0, 1, 130
@@ -60,10 +63,10 @@ def say(line: str) -> None:
     print(f"{PROGRAM}: {line}", file=sys.stderr)
 
 
-def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, codec: Codec,
+def execute(backend: Backend, config: RunConfig, grid: TestGrid | None, record: dict, codec: Codec,
             options: RunOptions) -> int:
-    """Run (or resume) `config` on `backend` into a run folder; `record` is the configuration to write there.
-    Returns the exit status."""
+    """Run (or resume) `config` on `backend` into a run folder; `record` is the configuration to write there; grid:
+    the run's test grid, None for a run without one (musel_ros.run.measures). Returns the exit status."""
     report = options.report or say
     if backend.world_hash != record["world_hash"]:
         report(f"error: the backend's world has configuration {backend.world_hash}, this run expects "
@@ -80,9 +83,11 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
         return EXIT_FAILED
     try:
         record["effect_scales"] = effect_scales(backend, grid, settings).record(backend.task_space)
+        rule = config.stopping(grid is not None)
     except ValueError as exc:
         report(f"error: {exc}")
         return EXIT_FAILED
+    record["stopping"] = rule.describe()
     # The graph's lease first (musel_ros.lease), so that a run refused because another run holds the graph touches
     # nothing: no folder, no call that changes state. A resumed run takes its own lease back with its run_uuid.
     resumed = RunFolder(options.resume) if options.resume is not None else None
@@ -97,7 +102,7 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
     record["run_uuid"] = run_uuid
     # Whatever ends the run, an exception nobody expected too (the context shut down under a node's run), the log
     # is closed and the summary written; until the loop returns, the status is "failed".
-    status, folder, writer, budget = EXIT_FAILED, None, None, None
+    status, folder, writer, budget, measures = EXIT_FAILED, None, None, None, None
     try:
         resumption = None
         if resumed is not None:
@@ -106,12 +111,21 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
                 report(f"error: {resumed.path} holds no complete experience to resume from")
                 return EXIT_FAILED
             folder = resumed
-            resumption = with_lost_evaluation(replay(backend, config, logged, progress=options.progress), config,
+        else:
+            folder = RunFolder.create(options.runs_dir, name)
+        measures, holdout = open_measures(backend, config, grid, folder, report)
+        if holdout is not None:  # the held-out set's spread scales effects of no declared scale
+            record["effect_scales"] = effect_scales(backend, holdout.set if grid is None else grid,
+                                                    settings).record(backend.task_space)
+            record["holdout"] = {"points": len(holdout.set.inputs), "executions": holdout.executions}
+        record["measure"] = measures.measure
+        if resumed is not None:
+            resumption = with_lost_evaluation(_replay(backend, config, logged, measures, folder.evaluations(),
+                                                      options.progress), config,
                                               {e.iteration for e in folder.evaluations()})
             record["resumed"] = record.pop("started")
             folder.write_resumed_config(record, resumption.iteration)
         else:
-            folder = RunFolder.create(options.runs_dir, name)
             folder.write_config(record)
         writer = RunWriter(folder, record, codec, config.lp_log_every, resumed=resumption is not None)
         if resumption is not None:
@@ -123,19 +137,22 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid, record: dict, c
         if scene is not None:
             writer(scene)  # the static world, for viewers (each log segment has it)
         what = f"resumed after iteration {resumption.iteration}" if resumption else f"{config.n_iter} iterations"
-        report(f"{record['mode']} run {folder.name}, {what}, test grid of {len(grid.inputs)} points")
-        budget = Budget.of(config, logged_rows(logged) if resumption is not None else ())
-        budget = _run_with_reconnects(backend, config, grid, writer, folder, resumption, budget, options, report)
+        report(f"{record['mode']} run {folder.name}, {what}, {measured_by(measures)}"
+               + (f", {rule.describe()}" if rule.name != NO_RULE else ""))
+        budget = Budget.of(config, logged_rows(logged) if resumption is not None else (), holdout)
+        budget = _run_with_reconnects(backend, config, measures, rule, writer, folder, resumption, budget, holdout,
+                                      options, report)
         status = EXIT_DONE
     except KeyboardInterrupt:
         status = EXIT_INTERRUPTED
-    except (ServiceError, ReplayMismatch, TooManyFailures) as exc:  # one line; the log is still closed below
+    except (ServiceError, ReplayMismatch, TooManyFailures, ValueError) as exc:  # one line; the log is closed below
         report(f"error: {exc}")
     finally:
         if writer is not None:
             writer.close()
-        if folder is not None:
-            _summarize(folder, writer, status, backend.task_space, budget.spent() if budget else "")
+        if folder is not None and folder.has_config():
+            _summarize(folder, writer, status, backend.task_space, ended_by(budget, rule, measures),
+                       measures.measure if measures else "")
         if writer is not None:  # after the record: a process told to end may be gone before the model is
             _keep_model(backend, folder, report)
         backend.release()
@@ -154,11 +171,12 @@ def _keep_model(backend: Backend, folder: RunFolder, report: Callable[[str], Non
         report(f"the run's model was not kept in {folder.model_path}: {exc}")
 
 
-def effect_scales(backend: Backend, grid: TestGrid, settings: dict) -> EffectScales:
-    """The scale of each effect in the run's models (musel_ros.model.scales): the backend is told the test grid's
-    spread, which its models use for effects of no declared scale; the same rules here give the run record."""
-    spread = grid_spread(grid.effects)
-    backend.set_effect_spread(spread)
+def effect_scales(backend: Backend, grid: TestGrid | None, settings: dict) -> EffectScales:
+    """The scale of each effect in the run's models (musel_ros.model.scales): the backend is told the test set's
+    spread (the grid's, or the held-out set's; none: empty), which its models use for effects of no declared
+    scale; the same rules here give the run record."""
+    spread = grid_spread(grid.effects) if grid is not None else None
+    backend.set_effect_spread(spread if spread is not None else np.zeros(0))
     model = {name: settings[name] for name in SCALE_SETTINGS}
     return resolve_scales(backend.task_space, ModelConfig(**model), spread)
 
@@ -172,13 +190,54 @@ def settings_mismatch(config: RunConfig, effective: dict) -> str:
     return ", ".join(wrong)
 
 
-def _run_with_reconnects(backend, config, grid, writer, folder, resumption, budget, options, report) -> Budget:
+def open_measures(backend: Backend, config: RunConfig, grid: TestGrid | None, folder: RunFolder,
+                  report: Callable[[str], None]) -> tuple[Measures, Holdout | None]:
+    """What the run measures by (musel_ros.run.measures), its held-out set made (or read back) in the folder."""
+    holdout = None
+    if config.holdout:
+        if not folder.holdout_path.exists():
+            report(f"making the held-out set: {config.holdout} executions, never learned")
+        holdout = make_holdout(backend, config, folder.holdout_path)
+    return Measures.of(config, backend.task_space, grid, holdout.set if holdout is not None else None), holdout
+
+
+def measured_by(measures: Measures) -> str:
+    """'test grid of 9000 points', 'held-out set of 50 executions', 'the prequential error (no test grid)'."""
+    if measures.measure == GRID:
+        return f"test grid of {len(measures.test.inputs)} points"
+    if measures.measure == HOLDOUT:
+        return f"held-out set of {len(measures.test.inputs)} executions (no test grid)"
+    return "the prequential error (no test grid, no held-out set)"
+
+
+def ended_by(budget: Budget | None, rule: StopRule, measures: Measures | None) -> str:
+    """What ended the run early, in words: a spent budget or the stopping rule ('' otherwise)."""
+    spent = budget.spent() if budget else ""
+    return spent or (rule.reason(measures.history) if measures else "")
+
+
+def _replay(backend, config, logged, measures: Measures, evaluations, progress, timeout=None):
+    """The learner's and selector's state rebuilt from the log (resume.replay, or resume.rebuild after an outage
+    with a timeout), the measures' state taken up as the log left it."""
+    prior = measures.resume(logged_rows(logged), evaluations, max(logged),
+                            tuple(d.name for d in backend.task_space.effects))
+    stop_set = (prior, measures.stop_inputs) if prior else None
+    resumption = replay(backend, config, logged, progress=progress, stop_set=stop_set) if timeout is None else \
+        rebuild(backend, config, logged, timeout, progress, stop_set=stop_set)
+    if resumption is not None:
+        measures.last_stop_mean = resumption.stop_mean
+    return resumption
+
+
+def _run_with_reconnects(backend, config, measures, rule, writer, folder, resumption, budget, holdout, options,
+                         report) -> Budget:
     """The loop; a node of the graph that went away is waited for, the state rebuilt from the log, and the loop
     goes on, at most options.max_reconnects times. Returns the budget as the run left it."""
     reconnects = 0
     while True:
         try:
-            run_loop(backend, config, grid, writer, progress=options.progress, resume=resumption, budget=budget)
+            run_loop(backend, config, measures, writer, progress=options.progress, resume=resumption,
+                     budget=budget, rule=rule)
             return budget
         except ServiceError as exc:
             if not exc.unavailable or reconnects >= options.max_reconnects:
@@ -188,25 +247,30 @@ def _run_with_reconnects(backend, config, grid, writer, folder, resumption, budg
                 f"(reconnect {reconnects} of {options.max_reconnects})")
             writer.log.flush()
             logged = logged_iterations(folder.experiences(), config)
-            resumption = with_lost_evaluation(
-                rebuild(backend, config, logged, options.reconnect_timeout, options.progress), config,
-                {e.iteration for e in writer.evaluations})
-            budget = Budget.of(config, logged_rows(logged))  # spent: what the log holds
+            if logged:
+                resumption = with_lost_evaluation(
+                    _replay(backend, config, logged, measures, writer.evaluations, options.progress,
+                            options.reconnect_timeout), config, {e.iteration for e in writer.evaluations})
+            else:
+                resumption = rebuild(backend, config, logged, options.reconnect_timeout, options.progress)
+                measures.resume([], [], 0, ())
+            budget = Budget.of(config, logged_rows(logged), holdout)  # spent: what the log holds
             where = f"after iteration {resumption.iteration}" if resumption else "from the start"
             report(f"reconnected, state rebuilt from the log; continuing {where}")
 
 
-def _summarize(folder: RunFolder, writer: RunWriter | None, status: int, space: TaskSpace, spent: str) -> None:
-    """summary.yaml: the final RMSE over all effects (in their unit, where they share one), units-free and per
-    effect with its unit (musel_ros.task.units), and the same in words; the model that served the last round and
-    auto's last decision."""
+def _summarize(folder: RunFolder, writer: RunWriter | None, status: int, space: TaskSpace, spent: str,
+               measure: str) -> None:
+    """summary.yaml: the final RMSE of the run's measure (musel_ros.run.measures) over all effects (in their unit,
+    where they share one), units-free and per effect with its unit (musel_ros.task.units), and the same in words;
+    the model that served the last round and auto's last decision; what ended the run."""
     evaluations = writer.evaluations if writer else []
     n_experiences, n_failed = (writer.experiences, writer.failed) if writer else (0, 0)
     last = evaluations[-1] if evaluations else None
     final = last.rmse if last else math.nan
-    words = rmse_text(space, last.rmse, last.rmse_per_output, last.nrmse) if last else "RMSE not measured"
+    words = measured_text(space, last) if last else "RMSE not measured"
     folder.write_summary({"experiences": n_experiences, "failed_executions": n_failed,
-                          "completed": status == EXIT_DONE, "final_rmse": final,
+                          "completed": status == EXIT_DONE, "measure": measure, "final_rmse": final,
                           "final_nrmse": last.nrmse if last else math.nan,
                           "final_rmse_per_effect": {d.name: {"rmse": float(r), "unit": d.unit} for d, r in
                                                     zip(space.effects, last.rmse_per_output)} if last else {},

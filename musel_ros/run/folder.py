@@ -7,6 +7,7 @@
     <run>/rmse.png                    RMSE vs. iteration
     <run>/summary.yaml                experiences, final RMSE, completed or not
     <run>/model.pt                    the model the run learned, as at its end or its last stop (a checkpoint)
+    <run>/holdout.npz                 a run's held-out set, when it has one (musel_ros.run.measures)
     <run>/metadata.yaml               rosbag2's description of the segments: the folder is a bag (musel_ros.log.bag)
 
 The run's *record* is the small part (configuration, summary, metrics, some kB): what a study aggregates, kept in
@@ -34,16 +35,20 @@ from musel_ros.records import EvaluationRecord
 
 LOG_STEM = "experiences"
 CONFIG, SUMMARY, METRICS, RMSE_PLOT, MODEL = "config.yaml", "summary.yaml", "metrics.csv", "rmse.png", "model.pt"
+HOLDOUT = "holdout.npz"
 NRMSE = "nrmse"  # absent from the metrics of runs made before it was recorded
 QUALITY_COLUMNS = ("nll", "within_1_sigma", "within_2_sigma", "sigma_error_spearman")  # absent from the metrics of
-# runs made before they were recorded
+# runs made before they were recorded, like the measure's columns (musel_ros.run.measures: a run of before measured
+# by its test grid, NaN for the rest)
+MEASURE = "measure"
+SIGNAL_COLUMNS = ("holdout_rmse", "prequential_rmse", "n_prequential", "max_sigma", "prediction_change")
 
 
 def metrics_columns(effects: tuple[str, ...] = ("dx", "dy")) -> tuple[str, ...]:
     """The header of metrics.csv: the RMSE overall, per effect dimension (rmse_<name>, in its unit) and units-free
     (nrmse, musel_ros.task.units), then the rest."""
     return ("iteration", "n_train", "n_test", "rmse", *(f"rmse_{name}" for name in effects), NRMSE, "elapsed_s",
-            *QUALITY_COLUMNS)
+            *QUALITY_COLUMNS, MEASURE, *SIGNAL_COLUMNS)
 MISSING, COMPLETED, UNFINISHED = "missing", "completed", "unfinished"
 
 
@@ -72,6 +77,10 @@ class RunFolder:
         return self.path / RMSE_PLOT
 
     @property
+    def holdout_path(self) -> Path:
+        return self.path / HOLDOUT
+
+    @property
     def model_path(self) -> Path:
         """The learned model's checkpoint (musel_ros.model.checkpoints), written at the run's end and each stop."""
         return self.path / MODEL
@@ -83,6 +92,11 @@ class RunFolder:
         if not isinstance(record, dict):
             raise ValueError(f"{self.path / CONFIG} holds no configuration mapping")
         return record
+
+    def has_config(self) -> bool:
+        """Whether the run got as far as recording its configuration (a run stopped while it made its held-out set
+        did not: it starts again)."""
+        return (self.path / CONFIG).exists()
 
     def write_config(self, record: dict) -> None:
         (self.path / CONFIG).write_text(yaml.safe_dump(record, sort_keys=False))
@@ -165,7 +179,8 @@ class RunFolder:
         with open(self.path / METRICS, "a", newline="") as f:
             csv.writer(f).writerow([record.iteration, record.n_train, record.n_test, record.rmse,
                                     *record.rmse_per_output, record.nrmse, round(elapsed_s, 3),
-                                    *(getattr(record, name) for name in QUALITY_COLUMNS)])
+                                    *(getattr(record, name) for name in QUALITY_COLUMNS), record.measure,
+                                    *(getattr(record, name) for name in SIGNAL_COLUMNS)])
 
     def evaluations(self) -> list[EvaluationRecord]:
         """The evaluations of metrics.csv (empty when there is none)."""
@@ -177,7 +192,10 @@ class RunFolder:
         per_output = [name for name in (rows[0] if rows else ()) if name.startswith("rmse_")]
         return [EvaluationRecord(int(r["iteration"]), int(r["n_train"]), int(r["n_test"]), float(r["rmse"]),
                                  np.array([float(r[name]) for name in per_output]), float(r.get(NRMSE) or "nan"),
-                                 **{name: float(r.get(name) or "nan") for name in QUALITY_COLUMNS}) for r in rows]
+                                 **{name: float(r.get(name) or "nan") for name in QUALITY_COLUMNS},
+                                 measure=r.get(MEASURE) or "grid", n_prequential=int(r.get("n_prequential") or 0),
+                                 **{name: float(r.get(name) or "nan") for name in SIGNAL_COLUMNS
+                                    if name != "n_prequential"}) for r in rows]
 
     def metrics(self) -> tuple[np.ndarray, np.ndarray]:
         """(iterations, rmse [m]) of metrics.csv."""

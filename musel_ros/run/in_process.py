@@ -59,7 +59,7 @@ class InProcessBackend:
         """Nothing to give back."""
 
     def set_effect_spread(self, spread) -> None:
-        self.effect_spread = np.asarray(spread, dtype=float)
+        self.effect_spread = np.asarray(spread, dtype=float) if len(spread) else None  # empty: no test set
 
     def reset(self, seed: int) -> None:
         config = dataclasses.replace(self.model_config, seed=seed)

@@ -164,7 +164,7 @@ class LockstepGroup:
         return dict(zip(members, self._group_of(members).predict(range(len(members)), list(posted.values()))))
 
 
-def run_group(configs: Sequence[RunConfig], grid: TestGrid, records: Sequence[dict], codec,
+def run_group(configs: Sequence[RunConfig], grid: TestGrid | None, records: Sequence[dict], codec,
               options: Sequence[RunOptions], out: Callable[[str], None] = print) -> list[int]:
     """Execute the runs as one lockstep group; their exit statuses (musel_ros.run.execute), in order.
 

@@ -22,12 +22,14 @@ RECONNECT_PAUSE = 1.0  # [s] between attempts to rebuild the state in a graph th
 class Resumption:
     """Where a resumed run picks up: the last complete iteration, the experiences learned up to it and its count of
     failed executions. evaluate_first: that iteration was due an evaluation that the interruption lost (redo it
-    before going on)."""
+    before going on). stop_mean: the stop set's predictions as the run had them at its last logged evaluation (the
+    next evaluation's prediction change is measured from them; musel_ros.run.measures), None if none was asked."""
 
     iteration: int
     experiences: int
     failures: FailureCount
     evaluate_first: bool = False
+    stop_mean: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -76,7 +78,7 @@ def logged_iterations(rows: list[dict], config: RunConfig) -> dict[int, LoggedIt
 
 
 def replay(backend: Backend, config: RunConfig, logged: dict[int, LoggedIteration],
-           progress: bool = True) -> Resumption:
+           progress: bool = True, stop_set: tuple[int, np.ndarray] | None = None) -> Resumption:
     """Rebuild the learner's and selector's state from logged experiences by redoing the run with the logged
     effects.
 
@@ -84,11 +86,13 @@ def replay(backend: Backend, config: RunConfig, logged: dict[int, LoggedIteratio
     training round and selection is repeated in the original order (training and selection are deterministic), so
     the state after the replay equals the one the interrupted run had; each replayed selection is checked against
     the logged inputs. The effects come from the log and nothing is executed again: a push's effect depends on its
-    input alone (docs/SIMULATION.md, "Determinism"), so the pushes after the resume are the uninterrupted run's."""
+    input alone (docs/SIMULATION.md, "Determinism"), so the pushes after the resume are the uninterrupted run's.
+    stop_set: (iteration, inputs): predict the inputs as the run did when it evaluated after that iteration."""
     backend.reset(config.seed)
     backend.add(logged[0].inputs, logged[0].effects)
     count = len(logged[0].inputs)
     last = max(logged)
+    stop_mean = None
     for iteration in tqdm(range(1, last + 1), desc="replaying the log", unit="it", disable=not progress):
         backend.train()
         chosen = backend.select(config.strategy, config.m_cand, config.k,
@@ -100,7 +104,10 @@ def replay(backend: Backend, config: RunConfig, logged: dict[int, LoggedIteratio
         if len(done.inputs):
             backend.add(done.inputs, done.effects)
         count += len(done.inputs)
-    return Resumption(last, count, FailureCount.from_log(logged_rows(logged), config.max_failure_share))
+        if stop_set is not None and iteration == stop_set[0]:
+            stop_mean = backend.predict(stop_set[1])[0]
+    return Resumption(last, count, FailureCount.from_log(logged_rows(logged), config.max_failure_share),
+                      stop_mean=stop_mean)
 
 
 def logged_rows(logged: dict[int, LoggedIteration]) -> list[dict]:
@@ -108,7 +115,8 @@ def logged_rows(logged: dict[int, LoggedIteration]) -> list[dict]:
     return [row for iteration in sorted(logged) for row in logged[iteration].rows]
 
 
-def rebuild(backend: Backend, config: RunConfig, logged: dict, timeout: float, progress: bool = True):
+def rebuild(backend: Backend, config: RunConfig, logged: dict, timeout: float, progress: bool = True,
+            stop_set: tuple[int, np.ndarray] | None = None):
     """After a node went away: wait for the graph, then replay the log into it, retrying while nodes are still
     coming up (a dead node can look available until DDS drops it) or late requests disturb the replay, for at
     most `timeout` seconds. Returns the Resumption, or None when nothing was logged yet (the run starts over)."""
@@ -116,7 +124,7 @@ def rebuild(backend: Backend, config: RunConfig, logged: dict, timeout: float, p
     while True:
         try:
             backend.wait_until_ready(max(deadline - time.monotonic(), 0.0))
-            return replay(backend, config, logged, progress=progress) if logged else None
+            return replay(backend, config, logged, progress=progress, stop_set=stop_set) if logged else None
         except ServiceError as exc:
             if not exc.unavailable or time.monotonic() > deadline:
                 raise

@@ -90,8 +90,12 @@ class RunWriter:
             plot_rmse(self.evaluations, self.folder.name, self.folder.rmse_plot, self.task_space)
 
 
+MEASURE_LABELS = {"grid": "test", "holdout": "held-out", "prequential": "prequential"}  # musel_ros.run.measures
+
+
 def plot_rmse(evaluations: list[EvaluationRecord], title: str, path, space: TaskSpace) -> None:
-    """Test RMSE vs iteration: in the effects' unit (metres as mm), or units-free for mixed units (musel_ros.task.units).
+    """The RMSE of the run's measure (test grid, held-out set or prequential error) vs iteration: in the effects'
+    unit (metres as mm), or units-free for mixed units (musel_ros.task.units).
     Drawn on a bare Figure (Agg by the file's suffix): no pyplot, whose import and global state every run would pay
     for (matplotlib's "Embedding in a web application server")."""
     from matplotlib.figure import Figure
@@ -101,7 +105,7 @@ def plot_rmse(evaluations: list[EvaluationRecord], title: str, path, space: Task
     values = [headline(space, e.rmse, e.nrmse) for e in evaluations]
     ax.plot([e.iteration for e in evaluations], [v for v, _ in values], "o-")
     ax.set_xlabel("iteration")
-    ax.set_ylabel(f"test {values[0][1]}")
+    ax.set_ylabel(f"{MEASURE_LABELS.get(evaluations[-1].measure, evaluations[-1].measure)} {values[0][1]}")
     ax.set_title(title, fontsize=9)
     ax.grid(alpha=0.3)
     fig.tight_layout()

@@ -2,7 +2,7 @@
 with n_seeds), ``auc.csv`` (RMSE-AUC per task x strategy: trapezoid area under RMSE vs iteration over each run's
 checkpoints, mean and SEM over seeds), ``effects.csv`` (each effect dimension's RMSE, in its unit), ``paired.csv``
 (musel_ros.study.paired) and the leaderboard (musel_ros.study.leaderboard). The `unit` column says each task's
-RMSE unit (musel_ros.study.tables)."""
+RMSE unit, the `measure` column what it measures (musel_ros.study.tables)."""
 from __future__ import annotations
 
 import math
@@ -14,18 +14,19 @@ import numpy as np
 from musel_ros.run.folder import RunFolder
 from musel_ros.study.leaderboard import write_leaderboard
 from musel_ros.study.paired import PAIRED_COLUMNS, PAIRED_CSV, paired_rows
-from musel_ros.study.tables import (RunInfo, by_task_and_strategy, completed_runs, figure, mean_sem, require_study,
-                                    rmse_auc, write_csv)
+from musel_ros.study.tables import (RunInfo, by_task_and_strategy, completed_runs, figure, mean_sem, measure_of,
+                                    require_study, rmse_auc, write_csv)
 
 SUMMARY_CSV, AUC_CSV, EFFECTS_CSV = "summary.csv", "auc.csv", "effects.csv"
 
 
 SUMMARY_COLUMNS = ("task", "strategy", "iteration", "n_seeds", "rmse_mean", "rmse_sem", "rmse_std", "nll_mean",
-                   "within_1_sigma_mean", "within_2_sigma_mean", "sigma_error_spearman_mean", "unit")
+                   "within_1_sigma_mean", "within_2_sigma_mean", "sigma_error_spearman_mean", "unit",
+                   "measure")
 QUALITY = ("nll", "within_1_sigma", "within_2_sigma", "sigma_error_spearman")
 AUC_COLUMNS = ("task", "strategy", "n_seeds", "iteration_first", "iteration_last", "auc_mean", "auc_sem", "auc_std",
-               "unit")
-EFFECTS_COLUMNS = ("task", "strategy", "iteration", "effect", "unit", "n_seeds", "rmse_mean", "rmse_sem")
+               "unit", "measure")
+EFFECTS_COLUMNS = ("task", "strategy", "iteration", "effect", "unit", "n_seeds", "rmse_mean", "rmse_sem", "measure")
 
 
 def summarize(runs: Sequence[RunInfo]) -> tuple[list[dict], list[dict]]:
@@ -52,11 +53,11 @@ def summarize(runs: Sequence[RunInfo]) -> tuple[list[dict], list[dict]]:
             summary.append({"task": task, "strategy": strategy, "iteration": iteration,
                             "n_seeds": len(per_iteration[iteration]), "rmse_mean": mean, "rmse_sem": sem,
                             "rmse_std": std, **{f"{q}_mean": float(m) for q, m in zip(QUALITY, means)},
-                            "unit": group[0].unit})
+                            "unit": group[0].unit, "measure": measure_of(group)})
         mean, sem, std = mean_sem(areas)
         aucs.append({"task": task, "strategy": strategy, "n_seeds": len(group), "iteration_first": min(firsts),
                      "iteration_last": max(lasts), "auc_mean": mean, "auc_sem": sem, "auc_std": std,
-                     "unit": group[0].unit})
+                     "unit": group[0].unit, "measure": measure_of(group)})
     return summary, aucs
 
 
@@ -73,7 +74,8 @@ def effect_rows(runs: Sequence[RunInfo]) -> list[dict]:
             for d, (name, unit) in enumerate(group[0].effects):
                 mean, sem, _ = mean_sem(values[:, d])
                 rows.append({"task": task, "strategy": strategy, "iteration": iteration, "effect": name,
-                             "unit": unit, "n_seeds": len(values), "rmse_mean": mean, "rmse_sem": sem})
+                             "unit": unit, "n_seeds": len(values), "rmse_mean": mean, "rmse_sem": sem,
+                             "measure": measure_of(group)})
     return rows
 
 

@@ -3,7 +3,8 @@ are summarised by (mean and SEM over seeds, the RMSE-AUC) and the CSV writer. SE
 NaN for n = 1. Only completed runs count.
 
 A task's RMSE is in its effects' unit (the push tasks: m) where they share one, else the normalised RMSE
-(musel_ros.task.units); RunInfo.unit says which."""
+(musel_ros.task.units); RunInfo.unit says which, and RunInfo.measure what it measures (the test grid, a held-out
+set or the prequential error: musel_ros.run.measures)."""
 from __future__ import annotations
 
 import csv
@@ -43,6 +44,7 @@ class RunInfo:
     world: dict          # the push world's configuration ({} for a task of your own)
     effects: tuple = (("dx", METRE), ("dy", METRE))  # (name, unit) of each effect dimension
     unit: str = METRE    # of the run's RMSE figure (musel_ros.task.units.measure_unit)
+    measure: str = "grid"  # what the figure measures (musel_ros.run.measures; runs of before: their test grid)
 
     def world_config(self) -> WorldConfig:
         return from_dict(WorldConfig, self.world)
@@ -85,7 +87,7 @@ def discover_runs(study_dir: Path) -> tuple[list[RunInfo], list[str]]:
             effects = tuple((d.name, d.unit) for d in space.effects) if space else RunInfo.effects
             runs.append(RunInfo(path.name, path, record.get("task_name", run["task"]), strategy, int(run["seed"]),
                                 int(run["n_iter"]), int(run.get("k", 1)), world, effects,
-                                measure_unit(space) if space else METRE))
+                                measure_unit(space) if space else METRE, str(record.get("measure", "grid"))))
         except (OSError, yaml.YAMLError, ValueError, KeyError, TypeError):
             unfinished.append(path.name)
     order = {name: i for i, name in enumerate(STRATEGIES)}
@@ -115,6 +117,11 @@ def by_task_and_strategy(runs: Sequence[RunInfo]) -> dict[tuple[str, str], list[
     for run in runs:
         groups.setdefault((run.task, run.strategy), []).append(run)
     return groups
+
+
+def measure_of(group: Sequence[RunInfo]) -> str:
+    """What a group of runs' figures measure: 'grid', or e.g. 'grid/holdout' when it mixes measures."""
+    return "/".join(sorted({run.measure for run in group}))
 
 
 def write_csv(path: Path, rows: Sequence[dict], columns: Sequence[str]) -> Path:

@@ -42,6 +42,7 @@ class GridSource(Protocol):
     name: str
 
     def config_hash(self) -> str: ...
+    def has_own_grid(self) -> bool: ...                       # the task names a grid shape of its own
     def grid_shape(self, shape=None) -> tuple[int, ...]: ...   # the shape given, else the task's own (ValueError)
     def grid_inputs(self, shape: tuple[int, ...]) -> np.ndarray: ...
     def execute_grid(self, inputs: np.ndarray, workers: int, progress: bool) -> tuple[np.ndarray, np.ndarray]: ...
@@ -127,6 +128,9 @@ class TaskGrid:
 
     def config_hash(self) -> str:
         return self.task.config_hash()
+
+    def has_own_grid(self) -> bool:
+        return bool(getattr(self.task, "test_grid", None))
 
     def grid_shape(self, shape=None) -> tuple[int, ...]:
         shape = shape or getattr(self.task, "test_grid", None)

@@ -62,6 +62,9 @@ class PushGrid:
     def config_hash(self) -> str:
         return self.config.config_hash()
 
+    def has_own_grid(self) -> bool:
+        return True  # the paper's
+
     def grid_shape(self, shape=None) -> tuple[int, ...]:
         return tuple(shape or PAPER_GRID_SHAPES[self.config.task])
 
