@@ -37,6 +37,7 @@ from musel_ros.orchestrator import CALL_TIMEOUT_S, RESUME_OVERRIDES, WAIT_TIMEOU
 from musel_ros.records import EvaluationRecord, IterationRecord
 from musel_ros.ros.calls import Unanswered, ask_async
 from musel_ros.ros.convert import RecordCodec
+from musel_ros.ros.diagnostics import Diagnostics
 from musel_ros.ros.node_support import declare_settings, end_process, refuse_undeclared_parameters, run_node
 from musel_ros.run.backend import Stoppable
 from musel_ros.run.config import RunConfig
@@ -132,9 +133,10 @@ class ExperimentNode(Node):
     def __init__(self, context=None):
         super().__init__(names.EXPERIMENT_NODE, namespace=names.NAMESPACE, context=context)
         self.settings = declare_settings(self, ExperimentSettings)
+        self._active: str | None = None  # the goal that holds this node, as a line for refusals
+        self.diagnostics = Diagnostics(self, state=lambda: f"running {self._active}" if self._active else "idle")
         refuse_undeclared_parameters(self)
         self._lock = threading.Lock()
-        self._active: str | None = None  # the goal that holds this node, as a line for refusals
         self._stopping = threading.Event()  # the node is going down: stop the run
         self._idle = threading.Event()
         self._idle.set()

@@ -15,6 +15,7 @@ from rclpy.node import Node
 from learner_node.node import MAX_ROWS, answer_predict
 from musel_msgs.srv import DescribeTask, Predict
 from musel_ros import names
+from musel_ros.ros.diagnostics import Diagnostics
 from musel_ros.ros.node_support import declare_limit, end_process, refuse_undeclared_parameters, run_node, serve
 from musel_ros.ros.task_client import description_message
 from musel_ros.run.folder import RunFolder
@@ -27,6 +28,8 @@ class ModelNode(Node):
         folder = self.declare_parameter("run_folder", (overrides or {}).get("run_folder", ""), ParameterDescriptor(
             description="the finished run whose model.pt this node serves", read_only=True)).value
         self.max_rows = declare_limit(self, "max_rows", MAX_ROWS, "most rows one predict call may carry")
+        self.diagnostics = Diagnostics(self, lambda: {"run_folder": folder, "family": self.model.family,
+                                                      "samples": self.model.n_samples})
         refuse_undeclared_parameters(self)
         if not folder:
             raise ValueError("model_node needs a run folder: --ros-args -p run_folder:=runs/<id>")

@@ -28,6 +28,7 @@ from musel_ros.model import checkpoints, families
 from musel_ros.model.config import ModelConfig
 from musel_ros.model.family import EffectLearner
 from musel_ros.model.scales import resolve as resolve_scales
+from musel_ros.ros.diagnostics import Diagnostics
 from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, end_process, flat,
                                         refuse_undeclared_parameters, rows, run_node, serve)
 from musel_ros.ros.task_client import TaskDescriptionClient
@@ -57,6 +58,9 @@ class LearnerNode(Node):
             "lease_timeout", DEFAULT_TIMEOUT_S), ParameterDescriptor(
             description="seconds after the holding run's last call until its lease of the graph lapses (a run "
                         "that died blocks a new one this long)", read_only=True)).value
+        self.last_round: TrainingStatus | None = None
+        self.diagnostics = Diagnostics(self, self.diagnostic_values,
+                                       lambda: "serving" if self.model is not None else "waiting for the task")
         refuse_undeclared_parameters(self)
         self.lease = GraphLease(float(lease_timeout))
         torch.set_num_threads(threads)
@@ -121,12 +125,23 @@ class LearnerNode(Node):
                                     wall_time=result.wall_time, incident=result.incident, family=result.family,
                                     choice=result.choice)
             self.status_publisher.publish(status)
+            self.last_round = status
             if result.incident:
                 self.get_logger().warning(f"round {self.rounds}: {result.incident}")
             if result.choice:
                 self.get_logger().info(f"round {self.rounds}: {result.choice}")
         response.status = status
         response.message = status.incident
+
+    def diagnostic_values(self) -> dict:
+        """The model and the last training round, for /diagnostics."""
+        values = {"model": self.config.model, "samples": self.model.n_samples if self.model else 0,
+                  "rounds": self.rounds}
+        if self.last_round is not None:
+            r = self.last_round
+            values.update(family=r.family, last_round_loss=r.loss, last_round_wall_time_s=r.wall_time,
+                          last_round_samples_trained=r.samples_trained, last_round_incident=r.incident or "none")
+        return values
 
     def on_predict(self, request, response):
         answer_predict(self.model, self.space, self.max_rows, request, response)

@@ -48,6 +48,7 @@ ACQUIRE_GRAPH_SERVICE = _under(LEARNER_NODE, ACQUIRE_GRAPH)   # the graph's leas
 RELEASE_GRAPH_SERVICE = _under(LEARNER_NODE, RELEASE_GRAPH)
 SELECT_SERVICE = _under(SELECTOR_NODE, SELECT)
 
+DIAGNOSTICS_TOPIC = "/diagnostics"  # every node's health (musel_ros.ros.diagnostics), where ROS tools look
 RUN_EXPERIMENT_ACTION = f"/{NAMESPACE}/run_experiment"   # musel_msgs/action/RunExperiment
 ACTION_SEND_GOAL = f"{RUN_EXPERIMENT_ACTION}/_action/send_goal"  # the service an action server offers first
 

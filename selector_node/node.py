@@ -23,6 +23,7 @@ from musel_msgs.srv import Features, Predict, Select, TrainingErrors
 from musel_ros import names
 from musel_ros.ros.calls import Unanswered, ask_async
 from musel_ros.ros.convert import to_message
+from musel_ros.ros.diagnostics import Diagnostics
 from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, end_process, flat,
                                         refuse_undeclared_parameters, run_node, serve)
 from musel_ros.ros.task_client import TaskDescriptionClient
@@ -66,12 +67,14 @@ class SelectorNode(Node):
                                      "Features service of the learner (for LCMD and BAIT)")
         self.max_candidates = declare_limit(self, "max_candidates", MAX_CANDIDATES,
                                             "most candidates one select may ask for")
+        self.selector: Selector | None = None
+        self.diagnostics = Diagnostics(self, state=lambda: "serving" if self.selector is not None else
+                                       "waiting for the task")
         refuse_undeclared_parameters(self)
         self.clients_group = ReentrantCallbackGroup()
         self.predict_client = self.create_client(Predict, predict_service, callback_group=self.clients_group)
         self.errors_client = self.create_client(TrainingErrors, errors_service, callback_group=self.clients_group)
         self.features_client = self.create_client(Features, features_service, callback_group=self.clients_group)
-        self.selector: Selector | None = None
         self.task = TaskDescriptionClient(self, task_service, self._on_task)
         self.snapshot_publisher = self.create_publisher(LearningProgressSnapshot, f"~/{names.LEARNING_PROGRESS}",
                                                         SNAPSHOT_QUEUE)

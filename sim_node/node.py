@@ -14,6 +14,7 @@ from rclpy.node import Node
 from musel_msgs.msg import PushResult
 from musel_msgs.srv import Push, PushBatch
 from musel_ros import names
+from musel_ros.ros.diagnostics import Diagnostics, executions
 from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, end_process, flat,
                                         refuse_undeclared_parameters, rows, run_node, serve)
 from musel_ros.ros.task_server import TaskServer
@@ -36,6 +37,8 @@ class SimNode(Node):
         self.max_batch_rows = declare_limit(self, "max_batch_rows", MAX_BATCH_ROWS,
                                             "most pushes one Execute or PushBatch call may ask for (each takes "
                                             "~15 ms)")
+        rate = executions(lambda: self.pushes_served)  # (the task server, below, counts its own)
+        self.diagnostics = Diagnostics(self, lambda: {"task": self.config.task, **rate()})
         refuse_undeclared_parameters(self)
         self.world = PushWorld(self.config, gui=gui)
         self._pushes = 0  # by push and push_batch (the task server counts its own)

@@ -16,6 +16,7 @@ musel_run.
 from __future__ import annotations
 
 import contextlib
+import csv
 import io
 import subprocess
 import sys
@@ -60,3 +61,13 @@ def musel_run_here(*argv) -> subprocess.CompletedProcess:
     if status == EXIT_INTERRUPTED:
         raise KeyboardInterrupt
     return subprocess.CompletedProcess(["musel-run", *args], status, out.getvalue(), err.getvalue())
+
+
+def musel_model_predict(folder, inputs, out) -> list[dict]:
+    """`musel-model predict FOLDER --inputs INPUTS --out OUT` as a user runs it: OUT's rows (the test fails with
+    the command's line when it refuses)."""
+    done = subprocess.run([str(VENV_BIN / "musel-model"), "predict", str(folder), "--inputs", str(inputs), "--out",
+                           str(out)], capture_output=True, text=True, timeout=RUN_TIMEOUT_S)
+    assert done.returncode == 0, done.stderr
+    with open(out, newline="") as f:
+        return list(csv.DictReader(f))

@@ -2,7 +2,6 @@
 (tests/tasks/robot.py) on the graph, with a held-out set, a budget and the default stopping rule; stopped by
 SIGTERM mid-run, resumed on the same graph, ended by its rule; then its model, from the run folder, answers
 `musel-model predict` and model_node with the numbers the learner gives for the same inputs at the end."""
-import csv
 import os
 import signal
 import subprocess
@@ -12,9 +11,10 @@ import pytest
 
 from conftest import REPO, VENV_BIN, graph_domain
 from logutil import wait_for_experiences
-from musel_ros.names import PREDICT_SERVICE
+from musel_ros.log.reader import read_log
+from musel_ros.names import DIAGNOSTICS_TOPIC, PREDICT_SERVICE
 from musel_ros.run.folder import RunFolder
-from runutil import musel_run
+from runutil import musel_model_predict, musel_run
 
 TASK_NODE = REPO / "tests" / "tasks" / "robot.py"
 HOLDOUT, BUDGET = 5, 60
@@ -107,13 +107,20 @@ def test_the_runs_model_answers_musel_model_and_model_node_with_the_learners_num
     assert folder.evaluations()[-1].rmse == pytest.approx(float(np.sqrt(np.mean((mean - effects) ** 2))), rel=1e-9)
     table = tmp_path / "inputs.csv"
     table.write_text("u,v\n" + "".join(f"{float(u)!r},{float(v)!r}\n" for u, v in inputs))
-    out = tmp_path / "predicted.csv"
-    done = subprocess.run([str(VENV_BIN / "musel-model"), "predict", str(folder.path), "--inputs", str(table),
-                           "--out", str(out)], capture_output=True, text=True, timeout=120)
-    assert done.returncode == 0, done.stderr
-    with open(out, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = musel_model_predict(folder.path, table, tmp_path / "predicted.csv")
     np.testing.assert_array_equal([[float(r["dx_mean"]), float(r["dy_mean"])] for r in rows], mean)
     np.testing.assert_array_equal([[float(r["dx_std"]), float(r["dy_std"])] for r in rows], std)
     np.testing.assert_array_equal(served_mean, mean)
     np.testing.assert_array_equal(served_std, std)
+
+
+def test_the_runs_bag_holds_every_nodes_diagnostics(robot_run):
+    folder = robot_run[0]
+    statuses = {}
+    for segment in folder.log_segments():
+        for message in read_log(segment, topics=[DIAGNOSTICS_TOPIC]).on(DIAGNOSTICS_TOPIC):
+            statuses.update({s.name: s for s in message.status})
+    assert {"/musel/sim", "/musel/learner", "/musel/selector"} <= set(statuses)
+    assert statuses["/musel/learner"].message == "serving"
+    assert any(kv.key == "family" for kv in statuses["/musel/learner"].values)  # it has trained
+    assert any(kv.key == "executions_per_second" for kv in statuses["/musel/sim"].values)

@@ -18,7 +18,7 @@ from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import RunFolder
 from musel_ros.run.task_kinds import grid_source
 from musel_ros.task import test_grid as test_grids
-from runutil import musel_run_here
+from runutil import musel_model_predict, musel_run_here
 
 GRID = ("2", "3", "3")
 NODE_START_S = 60.0
@@ -58,12 +58,7 @@ def test_musel_model_predict_writes_the_models_numbers_beside_the_inputs(finishe
         writer.writerow(["label", "pos_y", "alpha", "pos_x"])  # any order, with a column of the user's own
         for i, (alpha, x, y) in enumerate(grid.inputs):
             writer.writerow([f"p{i}", repr(float(y)), repr(float(alpha)), repr(float(x))])
-    out = tmp_path / "predicted.csv"
-    done = subprocess.run([str(VENV_BIN / "musel-model"), "predict", str(folder.path), "--inputs", str(inputs),
-                           "--out", str(out)], capture_output=True, text=True, timeout=120)
-    assert done.returncode == 0, done.stderr
-    with open(out, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = musel_model_predict(folder.path, inputs, tmp_path / "predicted.csv")
     assert [r["label"] for r in rows] == [f"p{i}" for i in range(len(grid.inputs))]
     expected = load_run(folder.path).predict(grid.inputs)
     mean = np.array([[float(r["dx_mean"]), float(r["dy_mean"])] for r in rows])

@@ -17,6 +17,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray
 from rcl_interfaces.srv import GetParameters, ListParameters
 from rclpy.node import Node
 from rclpy.parameter import parameter_value_to_python
@@ -33,7 +34,7 @@ from musel_ros.ros.convert import from_snapshot_message, from_training_status
 from musel_ros.ros.node_support import flat
 from musel_ros.ros.task_client import task_space_from_description
 from musel_ros.run.backend import ServiceError
-from musel_ros.run.writer import LATCHED
+from musel_ros.run.writer import LATCHED, Encoded
 from musel_ros.task.space import execute_timeout
 
 SERVICES = {
@@ -115,9 +116,12 @@ class GraphBackend:
         return result
 
     def attach(self, writer) -> None:
-        """The selector's LP snapshots go to writer; writer publishes the orchestrator's own topics live."""
+        """The selector's LP snapshots and every node's /diagnostics go to writer (the run's bag); writer publishes
+        the orchestrator's own topics live."""
         self.node.create_subscription(LearningProgressSnapshot, names.LEARNING_PROGRESS_TOPIC,
                                       lambda msg: writer(from_snapshot_message(msg)), QUEUE)
+        self.node.create_subscription(DiagnosticArray, names.DIAGNOSTICS_TOPIC,
+                                      lambda msg: writer(Encoded(names.DIAGNOSTICS_TOPIC, msg)), QUEUE)
         writer.publish = self.publish
 
     def close(self) -> None:

@@ -12,12 +12,14 @@ from typing import Callable
 
 import numpy as np
 import rclpy
+from diagnostic_msgs.msg import DiagnosticStatus
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.exceptions import ParameterException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 
 from musel_ros import names, numerics
+from musel_ros.ros.diagnostics import requests_of
 from musel_ros.settings import DOC_KEY, from_dict
 
 
@@ -45,14 +47,24 @@ def serve(node: Node, srv_type, name: str, callback, **kwargs):
 
     callback(request, response) fills the response (sync or async). It answers success=true when the callback
     returns; a refusal (REFUSED) answers success=false with its message; any other exception answers success=false
-    with "internal error: ..." and its traceback goes to the node's log. Either way the node keeps serving."""
+    with "internal error: ..." and its traceback goes to the node's log. Either way the node keeps serving. Every
+    outcome is counted for the node's /diagnostics (musel_ros.ros.diagnostics)."""
+    counts, full_name = requests_of(node), node.resolve_service_name(name)
+
     def answer_error(response, exc: BaseException):
         if isinstance(exc, REFUSED):
             node.get_logger().warning(f"refused {name}: {exc}")
             response.success, response.message = False, str(exc)
+            counts.count(DiagnosticStatus.WARN, f"refused {full_name}: {exc}")
         else:
             node.get_logger().error(f"internal error in {name}: {traceback.format_exc()}")
             response.success, response.message = False, f"{names.INTERNAL_ERROR} {type(exc).__name__}: {exc}"
+            counts.count(DiagnosticStatus.ERROR, f"{full_name}: {response.message}")
+        return response
+
+    def answered(response):
+        counts.count(DiagnosticStatus.OK)
+        response.success = True
         return response
 
     if inspect.iscoroutinefunction(callback):
@@ -61,16 +73,14 @@ def serve(node: Node, srv_type, name: str, callback, **kwargs):
                 await callback(request, response)
             except Exception as exc:  # noqa: BLE001: every exception becomes an answer (see the docstring)
                 return answer_error(response, exc)
-            response.success = True
-            return response
+            return answered(response)
     else:
         def guarded(request, response):
             try:
                 callback(request, response)
             except Exception as exc:  # noqa: BLE001
                 return answer_error(response, exc)
-            response.success = True
-            return response
+            return answered(response)
     return node.create_service(srv_type, name, guarded, **kwargs)
 
 

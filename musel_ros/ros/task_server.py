@@ -8,7 +8,8 @@ from rclpy.node import Node
 
 from musel_msgs.srv import DescribeTask, Execute
 from musel_ros import names
-from musel_ros.ros.node_support import check_limit, flat, rows, run_node, serve
+from musel_ros.ros.diagnostics import Diagnostics, executions
+from musel_ros.ros.node_support import check_limit, flat, refuse_undeclared_parameters, rows, run_node, serve
 from musel_ros.ros.task_client import description_message
 
 
@@ -52,6 +53,9 @@ def run_task_node(task, args=None, node_name: str = names.SIM_NODE) -> int:
     (examples/planar_arm.py). The learner and the selector take the task's description from it."""
     def make() -> Node:
         node = Node(node_name, namespace=names.NAMESPACE)
+        rate = executions(lambda: node.task_server.executed)
+        node.diagnostics = Diagnostics(node, lambda: {"task": task.name, **rate()})
+        refuse_undeclared_parameters(node)
         node.task_server = TaskServer(node, task, getattr(task, "test_grid", ()))
         node.get_logger().info(f"serving task {task.name} (config hash {task.config_hash()})")
         return node

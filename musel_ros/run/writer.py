@@ -61,6 +61,10 @@ class RunWriter:
         self.serving, self.last_choice = "", ""  # the model that served the last round; auto's last decision
 
     def __call__(self, record):
+        if isinstance(record, Encoded):  # a message of the graph's own (its nodes' /diagnostics): logged as it
+            if not self.log.closed:      # came, while the log is open (they arrive until the run's node is gone)
+                self.log.write(record.topic, record.message)
+            return
         if isinstance(record, LearningProgressRecord) and record.round % self.lp_log_every:
             return
         if isinstance(record, SceneRecord) and self.scene is None:
