@@ -9,7 +9,8 @@
 #
 # With a COMMAND, it runs with the graph up and the graph stops when it ends (its exit status is returned);
 # without one, the graph runs until Ctrl-C.
-#   --domain-id N|auto     ROS_DOMAIN_ID for the graph and COMMAND (auto: a free-looking id from this PID)
+#   --domain-id N|auto     ROS_DOMAIN_ID for the graph and COMMAND (auto: an id of 10..99 with no process on it on
+#                          this machine, musel_ros.ros.domains, tried from one drawn from this PID on)
 #   --params-file FILE     ROS parameters file passed to every node (--ros-args --params-file FILE)
 #   --sims N               start N sim nodes: /musel/sim, /musel/sim_1, ... (musel-run --sims N spreads each
 #                          iteration's k pushes over them)
@@ -45,12 +46,15 @@ while [ $# -gt 0 ]; do
     --log-dir) log_dir=${2:?}; shift 2 ;;
     --supervise) supervise=${2:?}; [[ "$supervise" =~ ^[0-9]+$ ]] || die "--supervise takes a count"; shift 2 ;;
     --) shift; break ;;
-    -h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) die "unknown option $1 (see --help)" ;;
   esac
 done
 [ -x "$BIN/sim_node" ] || die "no project venv at $BIN: run 'make setup' first"
-if [ "$domain" = auto ]; then domain=$(( 10 + $$ % 90 )); fi
+if [ "$domain" = auto ]; then
+  domain=$("$BIN/python" -m musel_ros.ros.domains --from 10 --to 99 --start $(( 10 + $$ % 90 ))) || exit 1
+  echo "start_nodes: --domain-id auto: $domain, a domain no process on this machine is on" >&2
+fi
 if [ -n "$domain" ]; then
   [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || die "--domain-id must be 0..232 or auto, got $domain"
   export ROS_DOMAIN_ID=$domain

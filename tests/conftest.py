@@ -2,9 +2,12 @@
 workers take the test files in; and the suite's CPU accounting (tests/cpu_accounting.py, registered here).
 
 The suite runs in pytest-xdist workers (gw0, gw1, ...; pyproject.toml), each a process with its own block of
-DOMAINS_PER_WORKER domain ids: the first for the nodes a test spins in this process, the others, in turn, for the
-graphs tests start in subprocesses (`graph_domain()`), so that no two workers' graphs ever meet. A session's blocks
-start at an offset drawn from its run id, so two sessions on one host most likely differ too.
+DOMAINS_PER_WORKER domain ids: the first free one for the nodes a test spins in this process, the others, in turn, for
+the graphs tests start in subprocesses (`graph_domain()`), so that no two workers' graphs ever meet. A session's
+blocks start at an offset drawn from its run id, so two sessions on one host most likely differ too; and as that is
+not sure, nor is an offset any use against another graph on the machine (a `make run`, a node left serving), a
+domain is taken only when musel_ros.ros.domains finds no port of it bound, and held by a claim (a bound port of its
+own) from then on: the process's own domain for the whole session, a graph's until the next `graph_domain()`.
 
 The workers take the files costliest first (longest processing time first, `--no-loadscope-reorder` in
 pyproject.toml): by the seconds each file took when tests/file_seconds.json was last recorded (`pytest
@@ -23,26 +26,44 @@ from pathlib import Path
 import pytest
 
 import cpu_accounting
+from musel_ros.ros.domains import claim_free
 
 DOMAINS_PER_WORKER = 8
 MAX_WORKERS = 4            # workers of one session with blocks of their own (-n 3 in pyproject.toml)
-SESSION_OFFSETS = 3        # x MAX_WORKERS x DOMAINS_PER_WORKER + 1 <= 101, FastDDS's limit for one host
+SESSION_OFFSETS = 3        # x MAX_WORKERS x DOMAINS_PER_WORKER + 1 <= 101, the ROS docs' safe ids on Linux
 
 
-def _first_domain() -> int:
+def _block() -> range:
+    """This process's block of domain ids: by its xdist worker and its session's run id."""
     worker = int(os.environ.get("PYTEST_XDIST_WORKER", "gw0").removeprefix("gw")) % MAX_WORKERS
     session = os.environ.get("PYTEST_XDIST_TESTRUNUID") or str(os.getpid())
     offset = int(hashlib.sha256(session.encode()).hexdigest(), 16) % SESSION_OFFSETS
-    return 1 + (offset * MAX_WORKERS + worker) * DOMAINS_PER_WORKER
+    first = 1 + (offset * MAX_WORKERS + worker) * DOMAINS_PER_WORKER
+    return range(first, first + DOMAINS_PER_WORKER)
 
 
-FIRST_DOMAIN = _first_domain()
-_graph_domains = itertools.cycle(range(FIRST_DOMAIN + 1, FIRST_DOMAIN + DOMAINS_PER_WORKER))
+BLOCK = _block()
+# The domain of the nodes this process spins: the block's first id, or the next free one where another graph (or
+# another session's worker, by its claim) is on it; claimed for the whole session. The controller process, which
+# imports this file too, claims one as well (it spins no node, and costs a worker at most one id of its block).
+FIRST_DOMAIN, _own_claim = claim_free(BLOCK)
+_graph_domains = itertools.cycle([domain for domain in BLOCK if domain != FIRST_DOMAIN])
+_graph_claim = None
 
 
 def graph_domain() -> str:
-    """A ROS domain id of this worker's block for a graph a test starts in subprocesses (start_nodes.sh)."""
-    return str(next(_graph_domains))
+    """A ROS domain id of this worker's block for a graph a test starts in subprocesses (start_nodes.sh): the next
+    one that no process on this machine is on (the graph of an earlier test still stopping, another session's, any
+    other), claimed until the next call; the test fails when none of the block is free."""
+    global _graph_claim
+    if _graph_claim is not None:
+        _graph_claim.close()
+        _graph_claim = None
+    try:
+        domain, _graph_claim = claim_free(next(_graph_domains) for _ in range(DOMAINS_PER_WORKER - 1))
+    except ValueError as exc:
+        pytest.fail(f"no ROS domain for a graph: {exc} (graph_domain, tests/conftest.py)", pytrace=False)
+    return str(domain)
 
 
 # A test process started with SIGINT ignored (a background job of a non-interactive shell) would hand that on to
