@@ -19,7 +19,7 @@ from runutil import musel_model_predict, musel_run
 TASK_NODE = REPO / "tests" / "tasks" / "robot.py"
 HOLDOUT, BUDGET = 5, 60
 RUN = ("--task", "served", "--holdout", str(HOLDOUT), "--budget-executions", str(BUDGET), "--n-iter", "1000",
-       "--eval-every", "2", "--no-progress")
+       "--eval-every", "1", "--no-progress")
 STOP_AFTER = 6  # experiences logged before the SIGTERM
 START_S = 120.0
 
@@ -91,11 +91,11 @@ def test_the_resumed_run_is_ended_by_the_default_rule_before_its_budget(robot_ru
     folder, _, resumed, _, _ = robot_run
     assert resumed.returncode == 0, resumed.stderr
     summary = folder.summary()
-    assert summary["completed"] and summary["ended_by"].startswith("stopped by holdout_plateau"), summary
+    assert summary["completed"] and summary["ended_by"].startswith("stopped by prequential_plateau"), summary
     assert HOLDOUT + summary["experiences"] < BUDGET
-    assert folder.config()["stopping"].startswith("holdout_plateau")  # auto, on a task without a grid
+    assert folder.config()["stopping"].startswith("prequential_plateau")  # auto, on a task without a grid
     evaluations = folder.evaluations()
-    assert [e.iteration for e in evaluations] == list(range(2, evaluations[-1].iteration + 1, 2))
+    assert [e.iteration for e in evaluations] == list(range(1, evaluations[-1].iteration + 1))
     assert folder.rmse_plot.stat().st_size > 0
 
 

@@ -7,7 +7,7 @@ import pytest
 
 from musel_ros.records import EvaluationRecord, ExperienceRecord
 from musel_ros.run.measures import PrequentialWindow, prediction_change, rmse_of
-from musel_ros.run.stopping import NO_RULE, StopRule
+from musel_ros.run.stopping import NO_RULE, RULES, StopRule
 
 NAN = math.nan
 
@@ -49,10 +49,10 @@ def test_stable_predictions_stop_after_window_small_changes_in_a_row():
 
 def test_auto_is_no_rule_with_a_grid_and_otherwise_the_first_rule_the_run_can_apply():
     assert StopRule.named("auto", has_grid=True).name == NO_RULE
-    assert StopRule.named("auto", has_grid=False, has_holdout=True).name == "holdout_plateau"
+    assert StopRule.named("auto", has_grid=False, has_holdout=True).name == "prequential_plateau"  # measured
     assert StopRule.named("auto", has_grid=False, has_holdout=False).name == "prequential_plateau"
-    defaults = StopRule.named("max_sigma")
-    assert (defaults.window, defaults.threshold) == (3, 0.5)
+    defaults = StopRule.named("max_sigma")  # 0: the rule's defaults
+    assert (defaults.window, defaults.threshold) == (RULES["max_sigma"].window, RULES["max_sigma"].threshold)
     assert StopRule.named("max_sigma", 4, 0.25) == StopRule("max_sigma", 4, 0.25)
     with pytest.raises(ValueError, match="reads the held-out RMSE: give --holdout H"):
         StopRule.named("holdout_plateau", has_grid=False, has_holdout=False)

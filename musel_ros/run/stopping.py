@@ -42,14 +42,18 @@ class RuleKind:
     needs_holdout: bool = False
 
 
+# Each rule's defaults are its best parameters against the oracle stop over 40 runs (the sphere tasks and both
+# examples, 10 seeds each; results/stopping_rules.json, scripts/tools/stopping_rules.py, docs/PLUG_IN.md).
 RULES = {
-    "holdout_plateau": RuleKind("holdout_rmse", PLATEAU, 3, 0.02, needs_holdout=True),
-    "prequential_plateau": RuleKind("prequential_rmse", PLATEAU, 5, 0.05),
-    "max_sigma": RuleKind("max_sigma", BELOW_FIRST, 3, 0.5),
-    "stable_predictions": RuleKind("prediction_change", BELOW, 3, 0.02),
+    "holdout_plateau": RuleKind("holdout_rmse", PLATEAU, 8, 0.2, needs_holdout=True),
+    "prequential_plateau": RuleKind("prequential_rmse", PLATEAU, 8, 0.1),
+    "max_sigma": RuleKind("max_sigma", BELOW_FIRST, 3, 0.3),
+    "stable_predictions": RuleKind("prediction_change", BELOW, 3, 0.1),
 }
-AUTO_ORDER = ("holdout_plateau", "prequential_plateau")  # auto's choice: the first one a run can apply
-DEFAULT_RULE = AUTO_ORDER[0]
+# auto's choice, the first one a run can apply: the plateau rules tie against the oracle (paired Wilcoxon on
+# |stop - oracle| over the 40 runs, p = 0.92); the prequential one costs no execution and more of its stops come
+# within 5 % of the final RMSE (72 % against 60 %).
+AUTO_ORDER = ("prequential_plateau",)
 CHOICES = (AUTO_RULE, NO_RULE, *RULES)
 
 
