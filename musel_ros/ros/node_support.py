@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import array
 import dataclasses
+import faulthandler
 import inspect
 import os
 import sys
@@ -135,6 +136,28 @@ def spin_until_shutdown(executor, context) -> None:
         executor.spin_once(timeout_sec=SPIN_STEP_S)
 
 
+# [s] longest the clean-up after a SIGTERM or SIGINT (destroying the node, shutting rclpy down) may take before the
+# process ends without it (exit status 1, the stacks in the node's log), so that a node ends within 2 s of its first
+# SIGTERM even where the clean-up hangs. Seen (issue 37: 1 node of 960 in 320 starts of the whole graph, SIGTERMed
+# 1-10 s after its start, on a loaded machine): a learner spinning with the GIL held in rclpy's wait for its node
+# handle to be unused (Node.destroy_node -> destroy_when_not_in_use, rclpy/node.py:1965) for over 4 s.
+CLEANUP_S = 1.0
+
+
+def bound_cleanup(seconds: float = CLEANUP_S) -> None:
+    """End the process (_exit(1)) unless cancel_cleanup_bound() comes within `seconds`, writing every thread's stack
+    to stderr first. faulthandler's watchdog is a C thread of its own: it needs no GIL, so it fires even where the
+    main thread hangs in native code that holds it (a Python timer thread would wait for the GIL forever)."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    faulthandler.dump_traceback_later(seconds, exit=True)
+
+
+def cancel_cleanup_bound() -> None:
+    """The clean-up ended in time: no watchdog."""
+    faulthandler.cancel_dump_traceback_later()
+
+
 def end_process(code: int):
     """Leave now with `code`, once run_node has closed what the node held (the node, its context, ROS logging).
 
@@ -151,7 +174,7 @@ def run_node(make_node: Callable[[], Node], executor_factory=SingleThreadedExecu
     line, exit 2."""
     numerics.pin_process()
     rclpy.init(args=args)
-    node = None
+    node, ending = None, False
     try:
         node = make_node()
         executor = executor_factory()
@@ -161,13 +184,22 @@ def run_node(make_node: Callable[[], Node], executor_factory=SingleThreadedExecu
         print(f"error: {exc}", file=sys.stderr)
         return 2
     except (KeyboardInterrupt, ExternalShutdownException):  # SIGINT; SIGTERM (rclpy shut the context down)
-        pass
+        ending = True
     except Exception:
         if rclpy.ok():
             raise
         # A SIGTERM during the set-up: the context went down under make_node, whose next ROS call then failed.
     finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+        # A signal (SIGTERM, SIGINT: the context is down) or a shutdown from elsewhere: the process is ending, and
+        # must end within 2 s of the signal however long the node's clean-up takes.
+        ending = ending or not rclpy.ok()
+        if ending:
+            bound_cleanup()
+        try:
+            if node is not None:
+                node.destroy_node()
+            rclpy.try_shutdown()
+        finally:
+            if ending:
+                cancel_cleanup_bound()
     return 0
