@@ -124,6 +124,8 @@ def test_goal_feedback_result_and_bitwise_musel_run(graph, completed):
     assert result.completed and result.experiences == N_ITER + 1
     assert result.run_folder == str(base / "runs" / "whole")
     assert RunFolder(result.run_folder).summary()["final_rmse"] == result.final_rmse
+    assert result.measure == "grid" and result.ended_by == "n_iter"  # the run went to its end
+    assert {f.measure for _, f in feedback if np.isfinite(f.rmse)} == {"grid"}
     iterations = [f.iteration for _, f in feedback]
     assert iterations == sorted(iterations) and iterations[-1] == N_ITER and len(feedback) >= 5
     last = feedback[-1][1]
