@@ -276,7 +276,9 @@ def goal_summary(goal) -> list[str]:
 
 
 def main(args=None):
-    end_process(run_node(ExperimentNode, executor_factory=lambda: MultiThreadedExecutor(num_threads=4), args=args))
+    # The end bound leaves the run its STOP_WAIT_S to close its log (the node still ends within 2 s of a SIGTERM).
+    end_process(run_node(ExperimentNode, executor_factory=lambda: MultiThreadedExecutor(num_threads=4), args=args,
+                         end_within_s=STOP_WAIT_S + 0.3))
 
 
 if __name__ == "__main__":

@@ -8,6 +8,8 @@ import faulthandler
 import inspect
 import os
 import sys
+import threading
+import time
 import traceback
 from typing import Callable
 
@@ -136,26 +138,50 @@ def spin_until_shutdown(executor, context) -> None:
         executor.spin_once(timeout_sec=SPIN_STEP_S)
 
 
-# [s] longest the clean-up after a SIGTERM or SIGINT (destroying the node, shutting rclpy down) may take before the
-# process ends without it (exit status 1, the stacks in the node's log), so that a node ends within 2 s of its first
-# SIGTERM even where the clean-up hangs. Seen (issue 37: 1 node of 960 in 320 starts of the whole graph, SIGTERMed
-# 1-10 s after its start, on a loaded machine): a learner spinning with the GIL held in rclpy's wait for its node
-# handle to be unused (Node.destroy_node -> destroy_when_not_in_use, rclpy/node.py:1965) for over 4 s.
-CLEANUP_S = 1.0
+# [s] how long after its context went down (SIGTERM, SIGINT) a node may still take to end before EndBound ends the
+# process (run_node's end_within_s: the experiment node's is longer, it waits for its run to close its log), so that
+# a node ends within 2 s of its first SIGTERM whatever it was doing. Seen (issue 37, the whole graph started and
+# SIGTERMed together, 918 nodes): a learner spinning, GIL held, in rclpy's destruction of its node handle
+# (Node.destroy_node -> destroy_when_not_in_use) for over 4 s; learners still building their model (torch importing
+# sympy) for 2.5 s on a loaded machine.
+END_WITHIN_S = 1.25
+WATCH_STEP_S = 0.1  # [s] how often EndBound's watcher looks whether the context went down
 
 
-def bound_cleanup(seconds: float = CLEANUP_S) -> None:
-    """End the process (_exit(1)) unless cancel_cleanup_bound() comes within `seconds`, writing every thread's stack
-    to stderr first. faulthandler's watchdog is a C thread of its own: it needs no GIL, so it fires even where the
-    main thread hangs in native code that holds it (a Python timer thread would wait for the GIL forever)."""
-    sys.stdout.flush()
-    sys.stderr.flush()
-    faulthandler.dump_traceback_later(seconds, exit=True)
+class EndBound:
+    """Ends the process (_exit(1), every thread's stack written to stderr: the node's log) END_WITHIN_S after it
+    is armed, unless disarmed first. The timer is faulthandler's watchdog, a C thread that needs no GIL, so it
+    fires even where the main thread hangs in native code that holds it (a Python timer would wait for it).
 
+    Armed by a watcher thread as soon as the context is down (rclpy's signal handler shuts it down from its own
+    thread, while the main thread may still be inside a callback: the single-threaded executor runs them there),
+    and by run_node before its clean-up, in case the watcher has not looked since."""
 
-def cancel_cleanup_bound() -> None:
-    """The clean-up ended in time: no watchdog."""
-    faulthandler.cancel_dump_traceback_later()
+    def __init__(self, seconds: float = END_WITHIN_S):
+        self._seconds, self._lock = seconds, threading.Lock()
+        self._state = "idle"  # -> "armed" -> "done"
+
+    def arm(self) -> None:
+        """Start the countdown (once)."""
+        with self._lock:
+            if self._state == "idle":
+                self._state = "armed"
+                faulthandler.dump_traceback_later(self._seconds, exit=True)
+
+    def disarm(self) -> None:
+        """For good: the process ends now (or goes on in-process), a later shutdown arms nothing."""
+        with self._lock:
+            if self._state == "armed":
+                faulthandler.cancel_dump_traceback_later()
+            self._state = "done"
+
+    def watch(self, context) -> None:
+        """Arm as soon as `context` is down, from a daemon thread of its own."""
+        def run():
+            while self._state == "idle" and context.ok():
+                time.sleep(WATCH_STEP_S)
+            self.arm()
+        threading.Thread(target=run, name="end_bound", daemon=True).start()
 
 
 def end_process(code: int):
@@ -169,11 +195,14 @@ def end_process(code: int):
     os._exit(code)
 
 
-def run_node(make_node: Callable[[], Node], executor_factory=SingleThreadedExecutor, args=None) -> int:
+def run_node(make_node: Callable[[], Node], executor_factory=SingleThreadedExecutor, args=None,
+             end_within_s: float = END_WITHIN_S) -> int:
     """rclpy.init, build the node, spin until SIGINT, SIGTERM or shutdown, clean up: exit 0. Bad settings: one
-    line, exit 2."""
+    line, exit 2. Still going end_within_s after a SIGINT or SIGTERM: exit 1 (EndBound)."""
     numerics.pin_process()
     rclpy.init(args=args)
+    bound = EndBound(end_within_s)
+    bound.watch(rclpy.get_default_context())
     node, ending = None, False
     try:
         node = make_node()
@@ -190,16 +219,12 @@ def run_node(make_node: Callable[[], Node], executor_factory=SingleThreadedExecu
             raise
         # A SIGTERM during the set-up: the context went down under make_node, whose next ROS call then failed.
     finally:
-        # A signal (SIGTERM, SIGINT: the context is down) or a shutdown from elsewhere: the process is ending, and
-        # must end within 2 s of the signal however long the node's clean-up takes.
-        ending = ending or not rclpy.ok()
-        if ending:
-            bound_cleanup()
+        if ending or not rclpy.ok():  # a signal: the clean-up is bounded too
+            bound.arm()
         try:
             if node is not None:
                 node.destroy_node()
             rclpy.try_shutdown()
         finally:
-            if ending:
-                cancel_cleanup_bound()
+            bound.disarm()
     return 0
