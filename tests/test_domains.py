@@ -90,10 +90,14 @@ def test_a_node_makes_its_domain_busy_while_it_runs_and_the_tests_go_around_it()
                             stderr=subprocess.DEVNULL)
     try:
         wait_until(lambda: domain_in_use(domain), NODE_UP_S, f"in use on domain {domain}", node)
-        ports = bound_udp_ports() & set(ports_of(domain))
-        participants = [p for p in range(3) if well_known_port(domain, "discovery unicast", p) in ports]
-        assert participants, f"no discovery unicast port of the formula among {sorted(ports)}"
-        assert well_known_port(domain, "user unicast", participants[0]) in ports, sorted(ports)
+
+        def participants() -> list[int]:  # those with both unicast ports of the formula bound (one after the other)
+            ports = bound_udp_ports() & set(ports_of(domain))
+            return [p for p in range(3) if {well_known_port(domain, "discovery unicast", p),
+                                            well_known_port(domain, "user unicast", p)} <= ports]
+
+        wait_until(participants, NODE_UP_S, f"a participant's two unicast ports of the formula on domain {domain}",
+                   node)
         assert free_domain([domain, *(d for d in BLOCK if d not in (domain, FIRST_DOMAIN))]) != domain
         taken = [int(graph_domain()) for _ in range(DOMAINS_PER_WORKER)]  # every id of the block's cycle, once
         assert domain not in taken and FIRST_DOMAIN not in taken, taken
