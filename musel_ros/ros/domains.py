@@ -78,13 +78,7 @@ def domain_in_use(domain: int, bound: set[int] | None = None) -> bool:
 
 def free_domain(candidates: Iterable[int]) -> int:
     """The first of `candidates` no process on this machine is on; ValueError naming them when none is free."""
-    bound = bound_udp_ports()
-    tried = []
-    for domain in candidates:
-        tried.append(domain)
-        if not domain_in_use(domain, bound):
-            return domain
-    raise ValueError(f"every ROS domain of {describe(tried)} is in use on this machine")
+    return _first_free(candidates, lambda domain: True)[0]
 
 
 def claim(domain: int) -> socket.socket | None:
@@ -102,12 +96,18 @@ def claim(domain: int) -> socket.socket | None:
 def claim_free(candidates: Iterable[int]) -> tuple[int, socket.socket]:
     """The first of `candidates` that is free and that this process could claim, with its claim; ValueError when
     none is. Takes `candidates` one by one, no further than the one it returns."""
+    return _first_free(candidates, claim)
+
+
+def _first_free(candidates: Iterable[int], take) -> tuple:
+    """(domain, what take(domain) gave) for the first candidate not in use whose take() is not None; ValueError
+    naming the candidates tried when there is none."""
     bound = bound_udp_ports()
     tried = []
     for domain in candidates:
         tried.append(domain)
-        if not domain_in_use(domain, bound) and (held := claim(domain)) is not None:
-            return domain, held
+        if not domain_in_use(domain, bound) and (taken := take(domain)) is not None:
+            return domain, taken
     raise ValueError(f"every ROS domain of {describe(tried)} is in use on this machine")
 
 

@@ -114,9 +114,9 @@ def execute(backend: Backend, config: RunConfig, grid: TestGrid | None, record: 
         else:
             folder = RunFolder.create(options.runs_dir, name)
         measures, holdout = open_measures(backend, config, grid, folder, report)
-        if holdout is not None:  # the held-out set's spread scales effects of no declared scale
-            record["effect_scales"] = effect_scales(backend, holdout.set if grid is None else grid,
-                                                    settings).record(backend.task_space)
+        if holdout is not None:
+            if grid is None:  # the held-out set's spread scales effects of no declared scale
+                record["effect_scales"] = effect_scales(backend, holdout.set, settings).record(backend.task_space)
             record["holdout"] = {"points": len(holdout.set.inputs), "executions": holdout.executions}
         record["measure"] = measures.measure
         if resumed is not None:
