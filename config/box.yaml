@@ -35,8 +35,7 @@
   ros__parameters:
     runs_dir: runs                # where run folders are created (relative: to the node's working directory)
     call_timeout: 60.0            # s per service call of a run
-    wait_timeout: 30.0            # s a run waits for the graph's services
+    wait_timeout: 30.0            # s a run waits for the graph, and a goal for it to come up
     max_reconnects: 3
     reconnect_timeout: 120.0
     feedback_period: 0.25         # least s between two feedback messages (evaluations: always)
-    lease_check_timeout: 2.0      # s to wait for the learner's lease service when a goal arrives

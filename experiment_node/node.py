@@ -28,17 +28,18 @@ import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
 from rclpy.executors import MultiThreadedExecutor, SingleThreadedExecutor
-from rclpy.node import Node
 
 from musel_msgs.action import RunExperiment
 from musel_msgs.srv import Lease
 from musel_ros import names
 from musel_ros.orchestrator import CALL_TIMEOUT_S, RESUME_OVERRIDES, WAIT_TIMEOUT_S, given, recorded_run, run_graph
 from musel_ros.records import EvaluationRecord, IterationRecord
-from musel_ros.ros.calls import Unanswered, ask_async
+from musel_ros.ros.calls import Unanswered, ask_async, sleep
 from musel_ros.ros.convert import RecordCodec
 from musel_ros.ros.diagnostics import Diagnostics
-from musel_ros.ros.node_support import declare_settings, end_process, refuse_undeclared_parameters, run_node
+from musel_ros.ros.lifecycle import ACTIVE, ManagedNode
+from musel_ros.ros.node_support import (declare_parameters_of, end_process, read_settings,
+                                        refuse_undeclared_parameters, run_node)
 from musel_ros.run.backend import Stoppable
 from musel_ros.run.config import RunConfig
 from musel_ros.run.execute import EXIT_DONE, EXIT_INTERRUPTED, RunOptions, outcome
@@ -49,6 +50,7 @@ GOAL_FIELDS = ("task", "strategy", "seed", "n_iter", "m_init", "m_cand", "k", "e
                "budget_executions", "budget_s", "settings")
 CLIENT = "experiment_node"  # who holds the lease, in the line a refused run sees
 STOP_WAIT_S = 1.5  # [s] a SIGTERM waits this long for the run to close its log before the process ends
+ACTIVE_POLL_S = 0.1  # [s] how often a goal that waits for the graph looks again
 
 
 @dataclass(frozen=True)
@@ -57,12 +59,12 @@ class ExperimentSettings:
 
     runs_dir: str = setting("runs", "where run folders are created (relative: to the node's working directory)")
     call_timeout: float = setting(CALL_TIMEOUT_S, "seconds per service call of a run")
-    wait_timeout: float = setting(WAIT_TIMEOUT_S, "seconds a run waits for the graph's services")
+    wait_timeout: float = setting(WAIT_TIMEOUT_S, "seconds a run waits for the graph's services, and a goal for "
+                                                  "the graph to come up (this node active, the learner serving)")
     max_reconnects: int = setting(RunOptions.max_reconnects, "times a run waits for a node that went away, "
                                                              "rebuilds the state from its log and goes on")
     reconnect_timeout: float = setting(RunOptions.reconnect_timeout, "seconds to wait for the graph to come back")
     feedback_period: float = setting(0.25, "least seconds between two feedback messages (evaluations: always)")
-    lease_check_timeout: float = setting(2.0, "seconds to wait for the learner's lease service when a goal arrives")
 
 
 class GoalRefused(ValueError):
@@ -129,12 +131,18 @@ class Progress:
         self.sent_at = now
 
 
-class ExperimentNode(Node):
+class ExperimentNode(ManagedNode):
+    """A managed node (musel_ros.ros.lifecycle): configure reads the settings; goals are accepted only while it is
+    active, and a goal that arrives before (the graph coming up) waits up to wait_timeout. Its lifecycle manager
+    activates it last, once the rest of the graph serves."""
+
     def __init__(self, context=None):
-        super().__init__(names.EXPERIMENT_NODE, namespace=names.NAMESPACE, context=context)
-        self.settings = declare_settings(self, ExperimentSettings)
+        super().__init__(names.EXPERIMENT_NODE, context=context)
+        declare_parameters_of(self, ExperimentSettings)
+        self.settings = None
         self._active: str | None = None  # the goal that holds this node, as a line for refusals
-        self.diagnostics = Diagnostics(self, state=lambda: f"running {self._active}" if self._active else "idle")
+        self.diagnostics = Diagnostics(self, state=lambda: f"{self.describe_state()}, running {self._active}"
+                                       if self._active else self.describe_state())
         refuse_undeclared_parameters(self)
         self._lock = threading.Lock()
         self._stopping = threading.Event()  # the node is going down: stop the run
@@ -148,12 +156,20 @@ class ExperimentNode(Node):
         self._server = ActionServer(self, RunExperiment, names.RUN_EXPERIMENT_ACTION, execute_callback=self._execute,
                                     goal_callback=self._on_goal, cancel_callback=lambda _: CancelResponse.ACCEPT,
                                     callback_group=ReentrantCallbackGroup())
+        if self.autostart:
+            self.bring_up()
+
+    def configure(self):
+        self.settings = read_settings(self, ExperimentSettings)
 
     def _refuse(self, reason: str) -> GoalResponse:
         self.get_logger().error(f"goal rejected: {reason}")
         return GoalResponse.REJECT
 
     async def _on_goal(self, goal) -> GoalResponse:
+        if not await self._until_active():
+            return self._refuse(f"{self.get_fully_qualified_name()} is {self.lifecycle_state}, not active, after "
+                                f"{self._wait_timeout():g} s (wait_timeout)")
         try:
             config, resume, _, run_id = goal_run(goal)
         except GoalRefused as exc:
@@ -174,16 +190,34 @@ class ExperimentNode(Node):
         self.get_logger().info(f"goal accepted: {what}")
         return GoalResponse.ACCEPT
 
+    def _wait_timeout(self) -> float:
+        return self.get_parameter("wait_timeout").value
+
+    async def _until_active(self) -> bool:
+        """Whether this node is active, waiting up to wait_timeout (a goal sent while the graph comes up)."""
+        deadline = time.monotonic() + self._wait_timeout()
+        while self.lifecycle_state != ACTIVE:
+            if time.monotonic() > deadline or not self.context.ok():
+                return False
+            await sleep(self, ACTIVE_POLL_S, self._probe_timers)
+        return True
+
     async def _lease_holder(self) -> str:
         """'' when the graph's lease is free (probed by taking and giving it back), else why a run cannot have it.
         A run of another process that takes the lease between this probe and the run's own acquire is refused
         by the lease then, and the goal aborts with that line."""
         probe = Lease.Request(run_id=f"probe-{uuid.uuid4().hex}", holder=f"{CLIENT} (checking a goal)")
         # Asked again while unanswered (calls.ask_async): taking and giving back one run id is idempotent.
-        timeout, discovery = self.settings.call_timeout, self.settings.lease_check_timeout
+        # An unmanaged graph started together: the learner may come up after this node (wait_timeout, as a run).
+        timeout, discovery = self.settings.call_timeout, self.settings.wait_timeout
+        deadline = time.monotonic() + discovery
         try:
             answer = await ask_async(self, self._lease, probe, timeout, self._probe_timers,
                                      discovery_timeout=discovery)
+            while not answer.success and answer.message.startswith(names.UNAVAILABLE) and \
+                    time.monotonic() < deadline:  # a managed learner not active yet
+                await sleep(self, ACTIVE_POLL_S, self._probe_timers)
+                answer = await ask_async(self, self._lease, probe, timeout, self._probe_timers)
             if not answer.success:
                 return answer.message
             await ask_async(self, self._release, probe, timeout, self._probe_timers, discovery_timeout=discovery)

@@ -17,7 +17,7 @@ import dataclasses
 
 import torch
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.node import Node
+from rclpy.executors import MultiThreadedExecutor
 
 from musel_msgs.msg import TrainingStatus
 from musel_msgs.srv import (AddExperiences, Checkpoint, ExportModel, Features, Lease, Predict, Reset, Train,
@@ -29,9 +29,10 @@ from musel_ros.model.config import ModelConfig
 from musel_ros.model.family import EffectLearner
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.ros.diagnostics import Diagnostics
-from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, end_process, flat,
-                                        refuse_undeclared_parameters, rows, run_node, serve)
-from musel_ros.ros.task_client import TaskDescriptionClient
+from musel_ros.ros.lifecycle import ManagedNode
+from musel_ros.ros.node_support import (check_limit, declare_limit, declare_parameters_of, end_process, flat,
+                                        read_settings, refuse_undeclared_parameters, rows, run_node)
+from musel_ros.ros.task_client import TASK_TIMEOUT_S, TaskDescriptionClient
 from musel_ros.task.test_grid import default_cache_dir
 
 STATUS_QUEUE = 10
@@ -39,12 +40,18 @@ MAX_ROWS = 100_000
 MAX_ROUNDS = 100
 
 
-class LearnerNode(Node):
+class LearnerNode(ManagedNode):
+    """A managed node (musel_ros.ros.lifecycle): configure takes the task's description (waiting up to
+    `task_timeout`), builds the model and creates the services; with autostart (the default) that happens as soon
+    as the description arrives. Its services appear only then, so a client that sees them can rely on the model."""
+
     def __init__(self, overrides: dict | None = None, **node_kwargs):
-        super().__init__(names.LEARNER_NODE, namespace=names.NAMESPACE, **node_kwargs)
-        self.config = declare_settings(self, ModelConfig, overrides)
+        super().__init__(names.LEARNER_NODE, **node_kwargs)
+        declare_parameters_of(self, ModelConfig, overrides)
         task_service = self.declare_parameter("task_service", names.DESCRIBE_TASK_SERVICE, ParameterDescriptor(
             description="DescribeTask service of the task's node (defines the input encoding)", read_only=True)).value
+        self.task_timeout = self.declare_parameter("task_timeout", TASK_TIMEOUT_S, ParameterDescriptor(
+            description="seconds configure waits for the task's description", read_only=True)).value
         threads = self.declare_parameter("torch_threads", 1, ParameterDescriptor(
             description="torch CPU threads (the model is small and shares the CPU with the graph)",
             read_only=True)).value
@@ -59,21 +66,22 @@ class LearnerNode(Node):
             description="seconds after the holding run's last call until its lease of the graph lapses (a run "
                         "that died blocks a new one this long)", read_only=True)).value
         self.last_round: TrainingStatus | None = None
-        self.diagnostics = Diagnostics(self, self.diagnostic_values,
-                                       lambda: "serving" if self.model is not None else "waiting for the task")
+        self.model: EffectLearner | None = None
+        self.diagnostics = Diagnostics(self, self.diagnostic_values, self.describe_state)
         refuse_undeclared_parameters(self)
+        # autostart: a bad value ends the node now, not once the task is there
+        self.config = read_settings(self, ModelConfig) if self.autostart else None
         self.lease = GraphLease(float(lease_timeout))
         torch.set_num_threads(threads)
-        self.model: EffectLearner | None = None
         self.rounds = 0
         self.status_publisher = self.create_publisher(TrainingStatus, f"~/{names.TRAINING_STATUS}", STATUS_QUEUE)
-        self.task = TaskDescriptionClient(self, task_service, self._on_task)
+        self.task = TaskDescriptionClient(self, task_service, lambda *_: self.autostart and self.bring_up_soon())
 
-    def _on_task(self, space, description):
-        """Services appear only now: a client that sees them can rely on the model being ready."""
-        self.space = space  # the task's, for the sizes of requests
-        self.config = self.config.for_task(description.task)  # the family of `model: default` for this task
-        self.model = families.build(space, self.config)
+    def configure(self):
+        config = read_settings(self, ModelConfig)
+        self.space, description = self.task.wait(self.task_timeout)  # the task's, for the sizes of requests
+        self.config = config.for_task(description.task)  # the family of `model: default` for this task
+        self.model, self.rounds = families.build(self.space, self.config), 0
         for srv, name, callback in [
             (AddExperiences, names.ADD_EXPERIENCES, self.on_add_experiences),
             (Train, names.TRAIN, self.on_train),
@@ -87,9 +95,15 @@ class LearnerNode(Node):
             (Lease, names.ACQUIRE_GRAPH, self.on_acquire),
             (Lease, names.RELEASE_GRAPH, self.on_release),
         ]:
-            serve(self, srv, f"~/{name}", callback)
+            self.serve(srv, f"~/{name}", callback)
         self.get_logger().info(f"task {description.task} (config {description.config_hash}): model "
                                f"{self.config.model} ready, seed {self.config.seed}")
+
+    def release(self):
+        """The model and its data go; the next configure takes the task's description again."""
+        if self.model is not None:
+            self.task.forget()
+        self.model, self.last_round = None, None
 
     def on_acquire(self, request, response):
         holder = self.lease.acquire(request.run_id, request.holder or f"run {request.run_id}")
@@ -135,7 +149,8 @@ class LearnerNode(Node):
 
     def diagnostic_values(self) -> dict:
         """The model and the last training round, for /diagnostics."""
-        values = {"model": self.config.model, "samples": self.model.n_samples if self.model else 0,
+        values = {"model": self.config.model if self.config else "-",
+                  "samples": self.model.n_samples if self.model else 0,
                   "rounds": self.rounds}
         if self.last_round is not None:
             r = self.last_round
@@ -200,7 +215,9 @@ def answer_predict(model: EffectLearner, space, max_rows: int, request, response
 
 
 def main(args=None):
-    end_process(run_node(LearnerNode, args=args))
+    # Multi-threaded so that a managed configure can wait for the task's description (the fetch runs on another
+    # thread); the services, the transitions and the diagnostics share the default group: one at a time.
+    end_process(run_node(LearnerNode, executor_factory=MultiThreadedExecutor, args=args))
 
 
 if __name__ == "__main__":

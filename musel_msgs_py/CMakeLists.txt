@@ -3,6 +3,7 @@ project(musel_msgs)
 
 find_package(ament_cmake REQUIRED)
 find_package(rosidl_default_generators REQUIRED)
+find_package(builtin_interfaces REQUIRED)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/PushResult.msg"
@@ -13,6 +14,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/InputDimension.msg"
   "msg/EffectDimension.msg"
   "msg/TaskDescription.msg"
+  "msg/GraphState.msg"
   "srv/Push.srv"
   "srv/PushBatch.srv"
   "srv/DescribeTask.srv"
@@ -27,7 +29,10 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "srv/ExportModel.srv"
   "srv/Select.srv"
   "srv/Lease.srv"
+  "srv/ManageGraph.srv"
+  "srv/GetGraphState.srv"
   "action/RunExperiment.action"
+  DEPENDENCIES builtin_interfaces
 )
 
 ament_export_dependencies(rosidl_default_runtime)

@@ -13,6 +13,7 @@ NODES = (SIM_NODE, LEARNER_NODE, SELECTOR_NODE)
 EXPERIMENT_NODE = "experiment"          # serves the experiment action (experiment_node.node)
 MODEL_NODE = "model"                    # serves a finished run's model (learner_node.model_node)
 EXPERIMENT_RUN_NODE = "experiment_run"  # the client node of the run an experiment goal runs
+LIFECYCLE_MANAGER_NODE = "lifecycle_manager"  # brings the managed nodes up in order (musel_ros.ros.lifecycle_manager)
 
 
 def node_path(node: str) -> str:
@@ -47,6 +48,11 @@ EXPORT_MODEL_SERVICE = _under(LEARNER_NODE, EXPORT_MODEL)       # the model as a
 ACQUIRE_GRAPH_SERVICE = _under(LEARNER_NODE, ACQUIRE_GRAPH)   # the graph's lease (musel_ros.lease) is the learner's
 RELEASE_GRAPH_SERVICE = _under(LEARNER_NODE, RELEASE_GRAPH)
 SELECT_SERVICE = _under(SELECTOR_NODE, SELECT)
+
+MANAGE_GRAPH, GET_GRAPH_STATE = "manage_graph", "get_graph_state"
+MANAGE_GRAPH_SERVICE = _under(LIFECYCLE_MANAGER_NODE, MANAGE_GRAPH)
+GET_GRAPH_STATE_SERVICE = _under(LIFECYCLE_MANAGER_NODE, GET_GRAPH_STATE)
+GRAPH_STATE_TOPIC = f"/{NAMESPACE}/graph_state"  # the managed graph's state, latched (musel_msgs/GraphState)
 
 DIAGNOSTICS_TOPIC = "/diagnostics"  # every node's health (musel_ros.ros.diagnostics), where ROS tools look
 RUN_EXPERIMENT_ACTION = f"/{NAMESPACE}/run_experiment"   # musel_msgs/action/RunExperiment

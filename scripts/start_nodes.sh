@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Start sim_node, learner_node and selector_node (and, with --experiment, experiment_node: runs as a ROS 2 action)
-# as separate processes (ros2-run style), wait until they serve,
+# as separate processes (ros2-run style), as managed nodes with lifecycle_manager bringing them up in order (task
+# node, learner, selector, experiment), wait until the graph is active (musel-graph wait: /musel/graph_state),
 # and stop exactly the processes started here (by PID) on exit, Ctrl-C or TERM. Each executable comes from
 # `ros2 run musel_ros` (a ros2 CLI and a sourced colcon install), else the ament index, else this venv
 # (musel_ros.ros.executables decides and the start line says which).
@@ -20,7 +21,9 @@
 #   --experiment           also start experiment_node: /musel/run_experiment, a run as an action (docs/ROS2.md)
 #   --experiment-args "ARGS" extra --ros-args for experiment_node (e.g. "-p runs_dir:=/data/runs")
 #   --only NAMES           start only these nodes (comma-separated: sim,learner,selector,experiment)
-#   --wait-timeout S       seconds to wait for the services (default 60)
+#   --wait-timeout S       seconds to wait for the graph to be active (default 60)
+#   --unmanaged            no lifecycle manager: each node brings itself up (autostart) and the wait is for the
+#                          services
 #   --log-dir DIR          node logs (default: a temporary folder, printed)
 #   --supervise N          restart a node that exits, up to N times per node (musel-run reconnects and goes on)
 set -euo pipefail
@@ -28,7 +31,7 @@ set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BIN=${MUSEL_VENV:-$ROOT/.venv}/bin
 domain="" params="" sim_args="" learner_args="" selector_args="" experiment_args="" only="sim,learner,selector"
-wait_timeout=60
+wait_timeout=60 managed=1
 log_dir="" supervise=0 sims=1
 die() { echo "start_nodes: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
@@ -43,10 +46,11 @@ while [ $# -gt 0 ]; do
     --experiment-args) experiment_args=${2:?}; shift 2 ;;
     --only) only=${2:?}; shift 2 ;;
     --wait-timeout) wait_timeout=${2:?}; shift 2 ;;
+    --unmanaged) managed=0; shift ;;
     --log-dir) log_dir=${2:?}; shift 2 ;;
     --supervise) supervise=${2:?}; [[ "$supervise" =~ ^[0-9]+$ ]] || die "--supervise takes a count"; shift 2 ;;
     --) shift; break ;;
-    -h|--help) sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) die "unknown option $1 (see --help)" ;;
   esac
 done
@@ -91,6 +95,7 @@ declare -A params_of=()  # key -> its own parameters file (the extra sims: the f
 launch() {  # key (log and pid file name), executable, extra args: start the node, print its PID
   local key=$1 executable=$2 extra=$3 args=(--ros-args) file=${params_of[$1]:-$params}
   [ -n "$file" ] && args+=(--params-file "$file")
+  [ "$managed" = 1 ] && [ "$key" != lifecycle_manager ] && args+=(-p autostart:=false)
   # shellcheck disable=SC2206
   [ -n "$extra" ] && args+=($extra)
   local command
@@ -136,13 +141,23 @@ fi
 [[ ",$only," == *",experiment,"* ]] && start experiment_node experiment_node "$experiment_args" experiment
 [ ${#pids[@]} -gt 0 ] || die "--only names none of sim, learner, selector, experiment"
 
-# Ready = every started node's services are visible (the learner and selector serve only once they have the task).
-if ! "$BIN/python" -m musel_ros.ros.wait_for_services --timeout "$wait_timeout" --nodes "${nodes[@]}"; then
+if [ "$managed" = 1 ]; then  # the manager brings the nodes up in the order started; ready = the graph is active
+  managed_nodes=$(IFS=,; echo "${nodes[*]}") seconds=$wait_timeout
+  [[ "$seconds" == *.* ]] || seconds=$seconds.0  # a double parameter
+  start lifecycle_manager lifecycle_manager "-p node_names:=[$managed_nodes] -p wait_timeout:=$seconds" \
+    lifecycle_manager
+  ready=("$BIN/musel-graph" wait --timeout "$wait_timeout")
+else  # ready = every started node's services are visible (each node serves once it brought itself up)
+  ready=("$BIN/python" -m musel_ros.ros.wait_for_services --timeout "$wait_timeout" --nodes "${nodes[@]}")
+fi
+if ! "${ready[@]}" 2>>"$log_dir/ready.log"; then
+  tail -n 20 "$log_dir/ready.log" >&2
   for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null || echo "start_nodes: pid $pid exited early" >&2; done
   echo "start_nodes: logs in $log_dir" >&2
   exit 1
 fi
-echo "start_nodes: graph ready in ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-0}" >&2
+echo "start_nodes: graph ready in ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-0}$([ "$managed" = 1 ] && echo \
+  ', managed: /musel/graph_state active')" >&2
 supervisor=""
 if [ "$supervise" -gt 0 ]; then
   supervise_nodes &

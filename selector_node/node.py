@@ -16,7 +16,6 @@ import numpy as np
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
-from rclpy.node import Node
 
 from musel_msgs.msg import LearningProgressSnapshot
 from musel_msgs.srv import Features, Predict, Select, TrainingErrors
@@ -24,9 +23,10 @@ from musel_ros import names
 from musel_ros.ros.calls import Unanswered, ask_async
 from musel_ros.ros.convert import to_message
 from musel_ros.ros.diagnostics import Diagnostics
-from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, end_process, flat,
-                                        refuse_undeclared_parameters, run_node, serve)
-from musel_ros.ros.task_client import TaskDescriptionClient
+from musel_ros.ros.lifecycle import ManagedNode
+from musel_ros.ros.node_support import (check_limit, declare_limit, declare_parameters_of, end_process, flat,
+                                        read_settings, refuse_undeclared_parameters, run_node)
+from musel_ros.ros.task_client import TASK_TIMEOUT_S, TaskDescriptionClient
 from musel_ros.selection.config import LearningProgressConfig
 from musel_ros.selection.selector import Selector, learning_progress_record, needs_features
 from musel_ros.selection.strategies import check_request
@@ -46,10 +46,14 @@ class LearnerRefused(RuntimeError):
     """The learner answered success=false."""
 
 
-class SelectorNode(Node):
+class SelectorNode(ManagedNode):
+    """A managed node (musel_ros.ros.lifecycle): configure takes the task's description (waiting up to
+    `task_timeout`), builds the selection and its service; with autostart (the default) as soon as the description
+    arrives."""
+
     def __init__(self, overrides: dict | None = None, **node_kwargs):
-        super().__init__(names.SELECTOR_NODE, namespace=names.NAMESPACE, **node_kwargs)
-        self.config = declare_settings(self, LearningProgressConfig, overrides)
+        super().__init__(names.SELECTOR_NODE, **node_kwargs)
+        declare_parameters_of(self, LearningProgressConfig, overrides)
 
         def parameter(name, default, description):
             value = (overrides or {}).get(name, default)
@@ -60,6 +64,8 @@ class SelectorNode(Node):
                                           "service to be discovered, then for its answer")
         task_service = parameter("task_service", names.DESCRIBE_TASK_SERVICE,
                                  "DescribeTask service of the sim node")
+        self.task_timeout = parameter("task_timeout", TASK_TIMEOUT_S, "seconds configure waits for the task's "
+                                      "description")
         predict_service = parameter("predict_service", names.PREDICT_SERVICE, "Predict service of the learner")
         errors_service = parameter("errors_service", names.TRAINING_ERRORS_SERVICE,
                                    "TrainingErrors service of the learner")
@@ -68,27 +74,35 @@ class SelectorNode(Node):
         self.max_candidates = declare_limit(self, "max_candidates", MAX_CANDIDATES,
                                             "most candidates one select may ask for")
         self.selector: Selector | None = None
-        self.diagnostics = Diagnostics(self, state=lambda: "serving" if self.selector is not None else
-                                       "waiting for the task")
+        self.diagnostics = Diagnostics(self, state=self.describe_state)
         refuse_undeclared_parameters(self)
+        # autostart: a bad value ends the node now, not once the task is there
+        self.config = read_settings(self, LearningProgressConfig) if self.autostart else None
         self.clients_group = ReentrantCallbackGroup()
         self.predict_client = self.create_client(Predict, predict_service, callback_group=self.clients_group)
         self.errors_client = self.create_client(TrainingErrors, errors_service, callback_group=self.clients_group)
         self.features_client = self.create_client(Features, features_service, callback_group=self.clients_group)
-        self.task = TaskDescriptionClient(self, task_service, self._on_task)
+        self.task = TaskDescriptionClient(self, task_service, lambda *_: self.autostart and self.bring_up_soon())
         self.snapshot_publisher = self.create_publisher(LearningProgressSnapshot, f"~/{names.LEARNING_PROGRESS}",
                                                         SNAPSHOT_QUEUE)
 
-    def _on_task(self, space, description):
+    def configure(self):
         """The select service appears only now, so a client that sees it can rely on the input space."""
+        self.config = read_settings(self, LearningProgressConfig)
+        space, description = self.task.wait(self.task_timeout)
         try:
             self.selector = Selector(space, self.config)
         except ValueError as exc:  # e.g. lp_bins for another number of input dimensions
-            self.get_logger().error(f"cannot select for task {description.task}: {exc}")
-            return
+            raise ValueError(f"cannot select for task {description.task}: {exc}") from None
         self.space = space  # the task's, for the sizes of requests
-        serve(self, Select, f"~/{names.SELECT}", self.on_select)
+        self.serve(Select, f"~/{names.SELECT}", self.on_select)
         self.get_logger().info(f"task {description.task} (config {description.config_hash}): selecting")
+
+    def release(self):
+        """The LP state goes; the next configure takes the task's description again."""
+        if self.selector is not None:
+            self.task.forget()
+        self.selector = None
 
     async def _call(self, client, request):
         """A learner call (calls.ask_async: the service discovered within learner_timeout, on a graph just started

@@ -9,14 +9,14 @@ from __future__ import annotations
 
 import numpy as np
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.node import Node
 
 from musel_msgs.msg import PushResult
 from musel_msgs.srv import Push, PushBatch
 from musel_ros import names
 from musel_ros.ros.diagnostics import Diagnostics, executions
-from musel_ros.ros.node_support import (check_limit, declare_limit, declare_settings, end_process, flat,
-                                        refuse_undeclared_parameters, rows, run_node, serve)
+from musel_ros.ros.lifecycle import ManagedNode
+from musel_ros.ros.node_support import (check_limit, declare_limit, declare_parameters_of, end_process, flat,
+                                        read_settings, refuse_undeclared_parameters, rows, run_node)
 from musel_ros.ros.task_server import TaskServer
 from musel_ros.world.config import WorldConfig
 from musel_ros.world.push import PushWorld
@@ -25,36 +25,47 @@ from musel_ros.world.test_grid import PAPER_GRID_SHAPES
 MAX_BATCH_ROWS = 1000
 
 
-class SimNode(Node):
+class SimNode(ManagedNode):
     """node_name: sim, or sim_<i> for one of several sims (musel_ros.names.sim_node; from a shell, the same
-    executable with `--ros-args -r __node:=sim_1`)."""
+    executable with `--ros-args -r __node:=sim_1`). A managed node (musel_ros.ros.lifecycle): configure builds the
+    world and its services; with autostart (the default) that happens here."""
 
     def __init__(self, overrides: dict | None = None, node_name: str = names.SIM_NODE, **node_kwargs):
-        super().__init__(node_name, namespace=names.NAMESPACE, **node_kwargs)
-        self.config = declare_settings(self, WorldConfig, overrides)
-        gui = self.declare_parameter("gui", False, ParameterDescriptor(
+        super().__init__(node_name, **node_kwargs)
+        declare_parameters_of(self, WorldConfig, overrides)
+        self.gui = self.declare_parameter("gui", False, ParameterDescriptor(
             description="open pybullet's window (needs a display)", read_only=True)).value
         self.max_batch_rows = declare_limit(self, "max_batch_rows", MAX_BATCH_ROWS,
                                             "most pushes one Execute or PushBatch call may ask for (each takes "
                                             "~15 ms)")
-        rate = executions(lambda: self.pushes_served)  # (the task server, below, counts its own)
-        self.diagnostics = Diagnostics(self, lambda: {"task": self.config.task, **rate()})
-        refuse_undeclared_parameters(self)
-        self.world = PushWorld(self.config, gui=gui)
+        self.world = self.task_server = self.config = None
         self._pushes = 0  # by push and push_batch (the task server counts its own)
-        serve(self, Push, f"~/{names.PUSH}", self.on_push)
-        serve(self, PushBatch, f"~/{names.PUSH_BATCH}", self.on_push_batch)
-        c = self.config
+        rate = executions(lambda: self.pushes_served)
+        self.diagnostics = Diagnostics(self, lambda: {"task": self.config.task if self.config else "-", **rate()},
+                                       self.describe_state)
+        refuse_undeclared_parameters(self)
+        if self.autostart:
+            self.bring_up()
+
+    def configure(self):
+        self.config = c = read_settings(self, WorldConfig)
+        self.world = PushWorld(c, gui=self.gui)
+        self.serve(Push, f"~/{names.PUSH}", self.on_push)
+        self.serve(PushBatch, f"~/{names.PUSH_BATCH}", self.on_push_batch)
         second = c.second_sphere_xy if c.has_second_sphere else (np.nan, np.nan)
         self.task_server = TaskServer(self, self.world, PAPER_GRID_SHAPES[c.task], {
             "sphere_radius": c.sphere_radius, "push_distance": c.push_distance, "second_sphere_x": second[0],
             "second_sphere_y": second[1], "arm_mode": c.arm_mode}, self.max_batch_rows)
-        self.get_logger().info(f"serving task {self.config.task} ({self.config.arm_mode} arm), "
-                               f"config hash {self.config.config_hash()}")
+        self.get_logger().info(f"task {c.task} ({c.arm_mode} arm), config hash {c.config_hash()}")
+
+    def release(self):
+        if self.world is not None:
+            self.get_logger().info(f"served {self.pushes_served} pushes")
+            self.world.close()
+        self.world = self.task_server = None
 
     def destroy_node(self):
-        self.get_logger().info(f"served {self.pushes_served} pushes")
-        self.world.close()
+        self.release()
         super().destroy_node()
 
     def _sphere_task_only(self, service: str):
@@ -89,7 +100,7 @@ class SimNode(Node):
     @property
     def pushes_served(self) -> int:
         """Pushes executed for callers (logged at shutdown: how a batch was spread over sims)."""
-        return self._pushes + self.task_server.executed
+        return self._pushes + (self.task_server.executed if self.task_server else 0)
 
 
 def main(args=None):

@@ -58,6 +58,9 @@ def reports_after(graph, names: set[str]) -> dict:
 
 
 def test_each_node_reports_its_requests_and_its_work(graph):
+    seen = []  # every report from here on: the first one that counts the refusal carries its news
+    graph.client_node.create_subscription(DiagnosticArray, DIAGNOSTICS_TOPIC, lambda msg: seen.extend(msg.status), 10)
+    graph.spin_until(lambda: any(s.name == "/musel/sim" for s in seen), timeout=10)
     space = WorldConfig().task_space()
     raw = space.sample(20, np.random.default_rng(0))
     for x in raw[:2]:
@@ -67,15 +70,21 @@ def test_each_node_reports_its_requests_and_its_work(graph):
     assert graph.call(AddExperiences, "/musel/learner/add_experiences", AddExperiences.Request(
         rows=len(raw), inputs=raw.ravel().tolist(), effects=np.zeros(2 * len(raw)).tolist())).success
     trained = graph.call(Train, "/musel/learner/train", Train.Request(rounds=2))
-    reports = reports_after(graph, {"/musel/sim", "/musel/learner"})
-    sim, learner = reports["/musel/sim"], reports["/musel/learner"]
-    assert sim.level == DiagnosticStatus.WARN and sim.message.startswith("refused /musel/sim/push: (pos_x, pos_y) = (5.0000, 0.0000) m is outside")
+
+    def first(name, done):
+        graph.spin_until(lambda: any(s.name == name and done(values_of(s)) for s in seen), timeout=10)
+        return next(s for s in seen if s.name == name and done(values_of(s)))
+
+    sim = first("/musel/sim", lambda v: v["requests_refused"] == "1")
+    assert sim.level == DiagnosticStatus.WARN and sim.message.startswith(
+        "refused /musel/sim/push: (pos_x, pos_y) = (5.0000, 0.0000) m is outside")
     # two pushes and the learner's describe_task
-    assert values_of(sim)["requests_answered"] == "3" and values_of(sim)["requests_refused"] == "1"
-    assert values_of(sim)["executions"] == "2" and values_of(sim)["task"] == "one_sphere"
-    assert learner.level == DiagnosticStatus.OK and learner.message == "serving"
+    assert values_of(sim)["requests_answered"] == "3" and values_of(sim)["executions"] == "2"
+    assert values_of(sim)["task"] == "one_sphere" and values_of(sim)["state"] == "active"
+    learner = first("/musel/learner", lambda v: v["rounds"] == "2")
+    assert learner.level == DiagnosticStatus.OK and learner.message == "active"
     values = values_of(learner)
-    assert values["requests_answered"] == "2" and values["samples"] == "20" and values["rounds"] == "2"
+    assert values["requests_answered"] == "2" and values["samples"] == "20"
     assert values["family"] == trained.status.family and float(values["last_round_loss"]) == pytest.approx(
         trained.status.loss, rel=1e-3)
     assert reports_after(graph, {"/musel/sim"})["/musel/sim"].level == DiagnosticStatus.OK  # no news since

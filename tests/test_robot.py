@@ -121,6 +121,6 @@ def test_the_runs_bag_holds_every_nodes_diagnostics(robot_run):
         for message in read_log(segment, topics=[DIAGNOSTICS_TOPIC]).on(DIAGNOSTICS_TOPIC):
             statuses.update({s.name: s for s in message.status})
     assert {"/musel/sim", "/musel/learner", "/musel/selector"} <= set(statuses)
-    assert statuses["/musel/learner"].message == "serving"
+    assert statuses["/musel/learner"].message == "active"
     assert any(kv.key == "family" for kv in statuses["/musel/learner"].values)  # it has trained
     assert any(kv.key == "executions_per_second" for kv in statuses["/musel/sim"].values)

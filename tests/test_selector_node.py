@@ -143,15 +143,16 @@ def test_a_learner_that_appears_after_the_select_is_waited_for(ros_context):
 def test_the_selectors_lp_and_md_readings_are_its_parameters(ros_context):
     """ROS parameters reach the selection (a node that ignored them would keep the defaults)."""
     from selector_node.node import SelectorNode
+    from sim_node.node import SimNode
 
     node = SelectorNode(overrides={"lp_normalization": "window_mean", "lp_history": "new_samples",
                                    "md_space": "metres"}, context=ros_context)
+    g = Graph(ros_context, SimNode(context=ros_context), node, executor=MultiThreadedExecutor(context=ros_context))
     try:
         assert node.get_parameter("lp_normalization").value == "window_mean"
-        node._on_task(WorldConfig().task_space(), type("Description", (), {"task": "one_sphere",
-                                                                           "config_hash": "-"})())
+        g.spin_until(lambda: node.selector is not None)
         progress = node.selector.progress
         assert (progress.normalization, progress.history_rule, node.selector.config.md_space) == (
             "window_mean", "new_samples", "metres")
     finally:
-        node.destroy_node()
+        g.close()

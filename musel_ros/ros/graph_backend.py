@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
+from lifecycle_msgs.srv import GetState
 from rcl_interfaces.srv import GetParameters, ListParameters
 from rclpy.node import Node
 from rclpy.parameter import parameter_value_to_python
@@ -31,6 +32,7 @@ from musel_ros import names
 from musel_ros.records import ExecutionRecord, SelectionRecord, TrainingRecord
 from musel_ros.ros.calls import DISCOVERY_STEP_S, Unanswered, answer, ask, send
 from musel_ros.ros.convert import from_snapshot_message, from_training_status
+from musel_ros.ros.lifecycle import ACTIVE
 from musel_ros.ros.node_support import flat
 from musel_ros.ros.task_client import task_space_from_description
 from musel_ros.run.backend import ServiceError
@@ -68,6 +70,8 @@ class GraphBackend:
         self.sim_names = [names.sim_node(i) for i in range(sims)]
         self.sim_clients = [node.create_client(Execute, names.task_node_services(i)[1]) for i in range(sims)]
         self.describe_clients = [node.create_client(DescribeTask, names.task_node_services(i)[0]) for i in range(sims)]
+        self.state_clients = [node.create_client(GetState, f"{names.node_path(name)}/get_state")
+                              for name in (names.LEARNER_NODE, names.SELECTOR_NODE, *self.sim_names)]
         self.rotation = list(range(sims))  # the sims that take pushes; a failed one leaves until the next rebuild
         self.wait_until_ready(wait_timeout, every_sim=True)
         descriptions = [self._checked(client, self._query(client, DescribeTask.Request())).description
@@ -128,9 +132,10 @@ class GraphBackend:
         """Nothing to release: the node and its clients belong to the caller."""
 
     def wait_until_ready(self, timeout: float, every_sim: bool = False):
-        """Block until the learner's and the selector's services and the sims are available (again), or raise
-        ServiceError naming the missing. A run starts with every sim (every_sim); a rebuild goes on with the sims
-        that are there once one is (the others rejoin at the next rebuild)."""
+        """Block until the learner's and the selector's services and the sims are available (again), and every
+        managed node among them (musel_ros.ros.lifecycle: it has ~/get_state) is active, or raise ServiceError
+        naming what is missing. A run starts with every sim (every_sim); a rebuild goes on with the sims that are
+        there once one is (the others rejoin at the next rebuild)."""
         deadline = time.monotonic() + timeout
         sim_clients = self.sim_clients + self.describe_clients
         clients = {client.srv_name: client for client in [*self.clients.values(), *sim_clients]}
@@ -139,12 +144,33 @@ class GraphBackend:
             self.executor.spin_once(timeout_sec=DISCOVERY_STEP_S)
             missing = [name for name, client in clients.items() if not client.service_is_ready()]
             enough = not missing or (not every_sim and set(missing) < sims)
+            if enough:
+                missing = self._not_active(deadline)
+                enough = not missing
             if enough or time.monotonic() > deadline:
                 break
         if not enough:
-            raise ServiceError(f"not available after {timeout:g} s: {', '.join(missing)} (are sim_node, "
-                               f"learner_node and selector_node running in this ROS_DOMAIN_ID?)")
+            hint = ("not active: is their lifecycle manager bringing them up? (musel-graph state)" if
+                    all(name.endswith(")") for name in missing) else "are sim_node, learner_node and selector_node "
+                    "running in this ROS_DOMAIN_ID?")
+            raise ServiceError(f"not available after {timeout:g} s: {', '.join(missing)} ({hint})")
         self.rotation = [i for i, client in enumerate(self.sim_clients) if client.service_is_ready()]
+
+    def _not_active(self, deadline: float) -> list[str]:
+        """The managed nodes of the graph that are not active, each as 'NODE (STATE)' (a node whose get_state is
+        not discovered is taken as unmanaged: its services are what counts)."""
+        found = []
+        for client in self.state_clients:
+            if not client.service_is_ready():
+                continue
+            try:
+                state = ask(self.executor, client, GetState.Request(), max(DISCOVERY_STEP_S,
+                                                                           deadline - time.monotonic()))
+            except Unanswered:
+                continue  # it went away: the services' wait sees it
+            if state.current_state.label != ACTIVE:
+                found.append(f"{client.srv_name.rsplit('/', 1)[0]} ({state.current_state.label})")
+        return found
 
     def _call(self, key: str, request):
         """One call; a node that vanishes while the call is pending fails it at once, not after the timeout."""

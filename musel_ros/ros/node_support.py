@@ -27,19 +27,29 @@ from musel_ros.settings import DOC_KEY, from_dict
 
 
 def declare_settings(node: Node, cls, overrides: dict | None = None):
-    """Declare every field of a settings dataclass as a read-only ROS parameter and build the settings from them.
+    """Declare every field of a settings dataclass as a read-only ROS parameter and build the settings from them."""
+    declare_parameters_of(node, cls, overrides)
+    return read_settings(node, cls)
+
+
+def declare_parameters_of(node: Node, cls, overrides: dict | None = None) -> None:
+    """Declare every field of a settings dataclass as a read-only ROS parameter (a value of the wrong type raises
+    here; the values are checked by read_settings, a managed node's configure).
 
     Tuple fields become integer, double or string arrays. overrides replace defaults (e.g. from tests) without
     touching types."""
-    values = {}
     for f in dataclasses.fields(cls):
         default = (overrides or {}).get(f.name, f.default)
         if isinstance(default, tuple):  # INTEGER_ARRAY, STRING_ARRAY where every element is one, else DOUBLE_ARRAY
             kept = all(isinstance(e, int) for e in default) or all(isinstance(e, str) for e in default)
             default = [v if kept else float(v) for v in default]
         descriptor = ParameterDescriptor(description=f.metadata.get(DOC_KEY, ""), read_only=True)
-        values[f.name] = node.declare_parameter(f.name, default, descriptor).value
-    return from_dict(cls, values)
+        node.declare_parameter(f.name, default, descriptor)
+
+
+def read_settings(node: Node, cls):
+    """The settings dataclass from the node's parameters (ValueError, one line, for a value it refuses)."""
+    return from_dict(cls, {f.name: node.get_parameter(f.name).value for f in dataclasses.fields(cls)})
 
 
 REFUSED = (ValueError, RuntimeError, OSError)  # a bad request, no data yet, a file that cannot be read
@@ -51,8 +61,10 @@ def serve(node: Node, srv_type, name: str, callback, **kwargs):
     callback(request, response) fills the response (sync or async). It answers success=true when the callback
     returns; a refusal (REFUSED) answers success=false with its message; any other exception answers success=false
     with "internal error: ..." and its traceback goes to the node's log. Either way the node keeps serving. Every
-    outcome is counted for the node's /diagnostics (musel_ros.ros.diagnostics)."""
+    outcome is counted for the node's /diagnostics (musel_ros.ros.diagnostics). A managed node
+    (musel_ros.ros.lifecycle) refuses every request unless it is active (its check_active)."""
     counts, full_name = requests_of(node), node.resolve_service_name(name)
+    check_active = getattr(node, "check_active", lambda: None)
 
     def answer_error(response, exc: BaseException):
         if isinstance(exc, REFUSED):
@@ -73,6 +85,7 @@ def serve(node: Node, srv_type, name: str, callback, **kwargs):
     if inspect.iscoroutinefunction(callback):
         async def guarded(request, response):
             try:
+                check_active()
                 await callback(request, response)
             except Exception as exc:  # noqa: BLE001: every exception becomes an answer (see the docstring)
                 return answer_error(response, exc)
@@ -80,6 +93,7 @@ def serve(node: Node, srv_type, name: str, callback, **kwargs):
     else:
         def guarded(request, response):
             try:
+                check_active()
                 callback(request, response)
             except Exception as exc:  # noqa: BLE001
                 return answer_error(response, exc)
@@ -126,15 +140,16 @@ def refuse_undeclared_parameters(node: Node):
 SPIN_STEP_S = 0.25  # [s] longest an idle node waits before it looks again whether it was shut down
 
 
-def spin_until_shutdown(executor, context) -> None:
-    """Spin until the context is shut down, never waiting longer than SPIN_STEP_S at a time.
+def spin_until_shutdown(executor, context, ended: Callable[[], bool] = lambda: False) -> None:
+    """Spin until the context is shut down (or `ended()`: a managed node that was shut down), never waiting longer
+    than SPIN_STEP_S at a time.
 
     Not executor.spin(): on SIGTERM, rclpy's deferred signal handler wakes the executors (their signal guard
     condition) and shuts the contexts down, from its own thread. When the executor wakes before the context is
     down, it finds the context still ok, takes the guard condition and goes back to wait, with nothing left to
     wake it: the node outlives its SIGTERM until some other event arrives (a second SIGTERM, a request). Waiting
     in steps bounds that to one step."""
-    while context.ok():
+    while context.ok() and not ended():
         executor.spin_once(timeout_sec=SPIN_STEP_S)
 
 
@@ -197,7 +212,8 @@ def end_process(code: int):
 
 def run_node(make_node: Callable[[], Node], executor_factory=SingleThreadedExecutor, args=None,
              end_within_s: float = END_WITHIN_S) -> int:
-    """rclpy.init, build the node, spin until SIGINT, SIGTERM or shutdown, clean up: exit 0. Bad settings: one
+    """rclpy.init, build the node, spin until SIGINT, SIGTERM, rclpy's shutdown or (a managed node) its shutdown
+    transition, clean up: exit 0. Bad settings: one
     line, exit 2. Still going end_within_s after a SIGINT or SIGTERM: exit 1 (EndBound)."""
     numerics.pin_process()
     rclpy.init(args=args)
@@ -208,7 +224,7 @@ def run_node(make_node: Callable[[], Node], executor_factory=SingleThreadedExecu
         node = make_node()
         executor = executor_factory()
         executor.add_node(node)
-        spin_until_shutdown(executor, node.context)
+        spin_until_shutdown(executor, node.context, lambda: getattr(node, "finalized", False))
     except (ValueError, ParameterException) as exc:  # invalid parameter values or types
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -2,6 +2,8 @@
 task's node (every node that samples or encodes inputs must agree with it)."""
 from __future__ import annotations
 
+import threading
+import time
 from typing import Callable
 
 import numpy as np
@@ -14,6 +16,8 @@ from musel_ros.ros.calls import ASK_AGAIN_AFTER_S, Unanswered, ask_async, sleep
 from musel_ros.ros.node_support import flat
 from musel_ros.task import TaskSpace
 from musel_ros.task.space import checked_execution_time
+
+TASK_TIMEOUT_S = 30.0  # [s] a managed node's configure waits this long for the task's description (task_timeout)
 
 
 def description_message(task: str, config_hash: str, space: TaskSpace, test_grid=(), metadata=None,
@@ -51,20 +55,48 @@ class TaskDescriptionClient:
 
     Nodes that sample or encode inputs must agree with the task on the input space, so they take it from the task's
     node instead of rebuilding it from their own parameters. Until it arrives, `space` is None and the node logs
-    what it waits for every `log_period` seconds. The fetch is a coroutine of the node's executor around
-    calls.ask_async: a call unanswered for `answer_timeout` seconds is sent again (calls.ASK_AGAIN_AFTER_S says
-    why), a refusal asked again after `retry_period`."""
+    what it waits for every `log_period` seconds; then on_ready(space, description) runs (a managed node with
+    autostart configures itself there) and `wait` returns it (a managed node's configure). The fetch is a coroutine
+    of the node's executor around calls.ask_async: a call unanswered for `answer_timeout` seconds is sent again
+    (calls.ASK_AGAIN_AFTER_S says why), a refusal (e.g. a task node not active yet) asked again after
+    `retry_period`."""
 
-    def __init__(self, node: Node, service: str, on_ready: Callable[[TaskSpace, object], None],
+    def __init__(self, node: Node, service: str, on_ready: Callable[[TaskSpace, object], None] = lambda *_: None,
                  retry_period: float = 0.2, log_period: float = 5.0, answer_timeout: float = ASK_AGAIN_AFTER_S):
         self._node, self._service, self._on_ready = node, service, on_ready
         self._group = ReentrantCallbackGroup()  # the fetch's timers run while the fetch awaits
         self._client = node.create_client(DescribeTask, service, callback_group=self._group)
         self.space: TaskSpace | None = None
+        self.description = None
+        self._arrived = threading.Event()
         self._retry_period, self._log_period, self._answer_timeout = retry_period, log_period, answer_timeout
+        self._fetching = False
+        self._begin()
+
+    def _begin(self) -> None:
         # Started by a timer of its own exclusive group: the fetch holds the group while it runs, so the timer cannot
         # start a second fetch before the first has cancelled it.
-        self._start = node.create_timer(0.0, self._fetch, callback_group=MutuallyExclusiveCallbackGroup())
+        self._fetching = True
+        self._start = self._node.create_timer(0.0, self._fetch, callback_group=MutuallyExclusiveCallbackGroup())
+
+    def forget(self) -> None:
+        """Drop the description (a managed node's cleanup: the task's node may have changed); the next `wait`
+        fetches it again."""
+        if not self._fetching:
+            self.space = self.description = None
+            self._arrived.clear()
+
+    def wait(self, timeout: float) -> tuple[TaskSpace, object]:
+        """(space, description), waiting up to `timeout` seconds for it (the fetch must run on another executor
+        thread: a multi-threaded executor); RuntimeError saying what is missing."""
+        if self.space is None and not self._fetching:
+            self._begin()
+        deadline = time.monotonic() + timeout
+        while not self._arrived.wait(0.1):
+            if time.monotonic() > deadline or not self._node.context.ok():
+                raise RuntimeError(f"no task description from {self._service} within {timeout:g} s (is the "
+                                   "task's node, e.g. sim_node, running and active?)")
+        return self.space, self.description
 
     async def _fetch(self):
         self._node.destroy_timer(self._start)  # once: the fetch goes on until the task is known
@@ -80,5 +112,7 @@ class TaskDescriptionClient:
             if not response.success:
                 await sleep(self._node, self._retry_period, self._group)
                 continue
-            self.space = task_space_from_description(response.description)
+            self.space, self.description = task_space_from_description(response.description), response.description
+            self._fetching = False
+            self._arrived.set()
             self._on_ready(self.space, response.description)

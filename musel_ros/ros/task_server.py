@@ -9,6 +9,7 @@ from rclpy.node import Node
 from musel_msgs.srv import DescribeTask, Execute
 from musel_ros import names
 from musel_ros.ros.diagnostics import Diagnostics, executions
+from musel_ros.ros.lifecycle import ManagedNode
 from musel_ros.ros.node_support import check_limit, flat, refuse_undeclared_parameters, rows, run_node, serve
 from musel_ros.ros.task_client import description_message
 
@@ -25,8 +26,10 @@ class TaskServer:
         self.executed = 0  # rows executed
         self.description = description_message(task.name, task.config_hash(), task.task_space, test_grid, metadata,
                                                getattr(task, "execution_time_s", 0.0))
-        serve(node, DescribeTask, f"~/{names.DESCRIBE_TASK}", self.on_describe_task)
-        serve(node, Execute, f"~/{names.EXECUTE}", self.on_execute)
+        # A managed node's own serve: its services go at cleanup.
+        serving = node.serve if isinstance(node, ManagedNode) else lambda *args: serve(node, *args)
+        serving(DescribeTask, f"~/{names.DESCRIBE_TASK}", self.on_describe_task)
+        serving(Execute, f"~/{names.EXECUTE}", self.on_execute)
 
     def on_describe_task(self, request, response):
         response.description = self.description
@@ -48,16 +51,25 @@ class TaskServer:
             f"{failed} of {len(raw)} failed ({next(f for f in outcome.failures if f)})" if failed else "") if part)
 
 
+class TaskNode(ManagedNode):
+    """The graph's task node for a task of your own: a managed node (musel_ros.ros.lifecycle) whose configure serves
+    the task; with autostart (the default) at once."""
+
+    def __init__(self, task, node_name: str = names.SIM_NODE, **node_kwargs):
+        super().__init__(node_name, **node_kwargs)
+        self.task, self.task_server = task, None
+        rate = executions(lambda: self.task_server.executed if self.task_server else 0)
+        self.diagnostics = Diagnostics(self, lambda: {"task": task.name, **rate()}, self.describe_state)
+        refuse_undeclared_parameters(self)
+        if self.autostart:
+            self.bring_up()
+
+    def configure(self):
+        self.task_server = TaskServer(self, self.task, getattr(self.task, "test_grid", ()))
+        self.get_logger().info(f"task {self.task.name} (config hash {self.task.config_hash()})")
+
+
 def run_task_node(task, args=None, node_name: str = names.SIM_NODE) -> int:
     """Serve `task` as the graph's task node (/musel/sim by default) until Ctrl-C: what a node of your own runs
     (examples/planar_arm.py). The learner and the selector take the task's description from it."""
-    def make() -> Node:
-        node = Node(node_name, namespace=names.NAMESPACE)
-        rate = executions(lambda: node.task_server.executed)
-        node.diagnostics = Diagnostics(node, lambda: {"task": task.name, **rate()})
-        refuse_undeclared_parameters(node)
-        node.task_server = TaskServer(node, task, getattr(task, "test_grid", ()))
-        node.get_logger().info(f"serving task {task.name} (config hash {task.config_hash()})")
-        return node
-
-    return run_node(make, args=args)
+    return run_node(lambda: TaskNode(task, node_name), args=args)
