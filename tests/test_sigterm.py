@@ -1,7 +1,10 @@
-"""Every node ends on its first SIGTERM, within 2 s, whatever it is doing (scripts/stress/sigterm_stress.py): 20 tries per
-node, alternately alone (starting, waiting for its task, idle) and busy (a client calling it), the SIGTERM 0.3 to
-2.5 s after the start (the learner's imports take about 2). One survivor fails the test: before the fix, 1 selector
-in 20 lost its SIGTERM, and 4 learners in 20 took over 2 s to end (torch's teardown)."""
+"""Every node ends on its first SIGTERM, within 2 s, whatever it is doing. The stress test starts the graph as
+start_nodes.sh does (sim, learner and selector as managed nodes and their lifecycle manager, all together:
+scripts/stress/sigterm_stress.py --graph), 30 starts, 3
+graphs at a time, each in a domain of its own, and SIGTERMs all of its nodes at once 1 to 10 s after the start
+(importing, coming up in order, idle). One survivor fails the test (before the fix, per node: 1
+selector in 20 lost its SIGTERM, and 4 learners in 20 took over 2 s to end: torch's teardown). A node whose clean-up
+hangs still ends within 2 s."""
 import json
 import os
 import signal
@@ -11,25 +14,28 @@ import time
 
 from conftest import REPO, graph_domain
 
-TRIES = 20
+STARTS = 30
+GRAPH = ("sim", "learner", "selector", "manager")
 
 
-def test_every_node_ends_on_its_first_sigterm_in_every_try(tmp_path):
+def test_every_node_of_the_graph_ends_on_its_first_sigterm(tmp_path):
     out = tmp_path / "sigterm.json"
-    domains = [graph_domain() for _ in range(6)]  # two per node, this worker's
-    result = subprocess.run([sys.executable, str(REPO / "scripts" / "stress" / "sigterm_stress.py"), "--tries", str(TRIES),
-                             "--latest", "2.5", "--domains", *domains, "--out", str(out)],
+    domains = [graph_domain() for _ in range(3)]  # one per parallel graph, this worker's
+    result = subprocess.run([sys.executable, str(REPO / "scripts" / "stress" / "sigterm_stress.py"), "--graph",
+                             "--starts", str(STARTS), "--parallel", "3", "--earliest", "1", "--latest", "10",
+                             "--domains", *domains, "--log-dir", str(tmp_path / "logs"), "--out", str(out)],
                             capture_output=True, text=True, timeout=600)
-    report = json.loads(out.read_text())
+    assert out.exists(), result.stdout + result.stderr
+    results = json.loads(out.read_text())["results"]
     assert result.returncode == 0, result.stdout + result.stderr
-    results = report["results"]
-    assert {node: sum(r["node"] == node for r in results) for node in ("sim", "learner", "selector")} == \
-        {"sim": TRIES, "learner": TRIES, "selector": TRIES}
-    assert not any(r["survived"] for r in results)
-    assert sum(r["busy"] for r in results) == 3 * TRIES // 2  # half of them mid-request
+    assert len(results) == STARTS * len(GRAPH)
+    assert {node: sum(r["node"] == node for r in results) for node in GRAPH} == {node: STARTS for node in GRAPH}
+    assert not [r for r in results if r["survived"]], result.stdout
     # 0: rclpy's handler ended it; -15: the SIGTERM came before rclpy.init installed the handler (imports); 1: it
     # was still busy or cleaning up END_WITHIN_S after the signal, and node_support.EndBound ended it
-    assert all(r["returncode"] in (0, -15, 1) for r in results if not r["exited_before_sigterm"])
+    assert all(r["returncode"] in (0, -15, 1) for r in results if not r["exited_before_sigterm"]), result.stdout
+    sigterms = [r["sigterm_after_s"] for r in results]
+    assert min(sigterms) < 3 and max(sigterms) > 7  # during the imports and set-up, and well after
 
 
 HANGING_NODE = """
