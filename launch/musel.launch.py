@@ -1,5 +1,6 @@
 """The MUSEL node graph: sim_node, learner_node and selector_node of musel_ros, each given one parameters file, as
-scripts/start_nodes.sh starts them (docs/ROS2.md, "A launch file").
+managed nodes that lifecycle_manager brings up in that order, as scripts/start_nodes.sh starts them (docs/ROS2.md,
+"A launch file"). The graph serves once /musel/graph_state says active (musel-graph wait).
 
     ros2 launch musel_ros musel.launch.py [task:=one_sphere|two_sphere|box] [params_file:=FILE]
 
@@ -20,6 +21,8 @@ from launch_ros.actions import Node
 
 PACKAGE = 'musel_ros'
 EXECUTABLES = ('sim_node', 'learner_node', 'selector_node')
+NODE_NAMES = ('sim', 'learner', 'selector')  # the nodes EXECUTABLES start (/musel/<name>), in bring-up order
+MANAGER = 'lifecycle_manager'
 
 
 def _require_params_file(context):
@@ -42,6 +45,7 @@ def generate_launch_description():
             default_value=[PathJoinSubstitution([ThisLaunchFileDir(), '..', 'config', task]), '.yaml'],
             description='ROS parameters file passed to every node (--ros-args --params-file)'),
         OpaqueFunction(function=_require_params_file),
-        *[Node(package=PACKAGE, executable=executable, parameters=[params_file], output='screen')
-          for executable in EXECUTABLES],
+        *[Node(package=PACKAGE, executable=executable, parameters=[params_file, {'autostart': False}],
+               output='screen') for executable in EXECUTABLES],
+        Node(package=PACKAGE, executable=MANAGER, parameters=[{'node_names': list(NODE_NAMES)}], output='screen'),
     ])

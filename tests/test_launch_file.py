@@ -1,7 +1,8 @@
 """launch/musel.launch.py without launch installed (launch and launch_ros are no wheels here): it compiles, starts the
 executables scripts/start_nodes.sh starts by default, each of them a console script of this project, with a
 parameters file that exists for its default task; setup.py installs it to share/musel_ros/launch, where `ros2 launch
-musel_ros musel.launch.py` looks. Where launch_ros is importable, its three Node commands are evaluated too."""
+musel_ros musel.launch.py` looks; the nodes it starts are the ones its lifecycle manager brings up. Where launch_ros
+is importable, its Node commands are evaluated too."""
 import ast
 import os
 import re
@@ -43,6 +44,8 @@ def test_the_launch_file_starts_start_nodes_default_graph_of_console_scripts():
     assert constant(tree, "PACKAGE") == "musel_ros" and set(executables) <= set(scripts)
     default_only = re.search(r'only="([a-z,]+)"', (REPO / "scripts" / "start_nodes.sh").read_text()).group(1)
     assert list(executables) == [f"{name}_node" for name in default_only.split(",")]
+    assert list(constant(tree, "NODE_NAMES")) == default_only.split(",")  # the manager's bring-up order
+    assert constant(tree, "MANAGER") in scripts
 
 
 def test_its_default_task_has_a_parameters_file():
@@ -81,9 +84,10 @@ def test_launch_ros_evaluates_its_node_commands():
     params_file = Path(context.launch_configurations["params_file"])
     assert params_file.resolve() == (REPO / "config" / "one_sphere.yaml").resolve()
     nodes = [e for e in description.entities if isinstance(e, Node)]
-    assert [n.node_executable for n in nodes] == ["sim_node", "learner_node", "selector_node"]
+    assert [n.node_executable for n in nodes] == ["sim_node", "learner_node", "selector_node", "lifecycle_manager"]
     for node in nodes:  # found through the ament index: lib/musel_ros/<executable>
         node._perform_substitutions(context)
         command = [perform_substitutions(context, part) for part in node.cmd if "ros_specific" not in str(part)]
         assert command[0].endswith(f"lib/musel_ros/{node.node_executable}")
-        assert command[command.index("--params-file") + 1] == str(params_file)
+        if node.node_executable != "lifecycle_manager":
+            assert command[command.index("--params-file") + 1] == str(params_file)
