@@ -196,6 +196,8 @@ class ExperimentNode(ManagedNode):
     async def _until_active(self) -> bool:
         """Whether this node is active, waiting up to wait_timeout (a goal sent while the graph comes up)."""
         deadline = time.monotonic() + self._wait_timeout()
+        if self.lifecycle_state != ACTIVE:
+            self.get_logger().info(f"a goal waits for this node to be active (it is {self.lifecycle_state})")
         while self.lifecycle_state != ACTIVE:
             if time.monotonic() > deadline or not self.context.ok():
                 return False

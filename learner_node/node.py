@@ -17,7 +17,6 @@ import dataclasses
 
 import torch
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.executors import MultiThreadedExecutor
 
 from musel_msgs.msg import TrainingStatus
 from musel_msgs.srv import (AddExperiences, Checkpoint, ExportModel, Features, Lease, Predict, Reset, Train,
@@ -29,7 +28,7 @@ from musel_ros.model.config import ModelConfig
 from musel_ros.model.family import EffectLearner
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.ros.diagnostics import Diagnostics
-from musel_ros.ros.lifecycle import ManagedNode
+from musel_ros.ros.lifecycle import ManagedNode, waiting_executor
 from musel_ros.ros.node_support import (check_limit, declare_limit, declare_parameters_of, end_process, flat,
                                         read_settings, refuse_undeclared_parameters, rows, run_node)
 from musel_ros.ros.task_client import TASK_TIMEOUT_S, TaskDescriptionClient
@@ -71,7 +70,8 @@ class LearnerNode(ManagedNode):
         refuse_undeclared_parameters(self)
         # autostart: a bad value ends the node now, not once the task is there
         self.config = read_settings(self, ModelConfig) if self.autostart else None
-        self.lease = GraphLease(float(lease_timeout))
+        self.lease_timeout = float(lease_timeout)
+        self.lease = GraphLease(self.lease_timeout)
         torch.set_num_threads(threads)
         self.rounds = 0
         self.status_publisher = self.create_publisher(TrainingStatus, f"~/{names.TRAINING_STATUS}", STATUS_QUEUE)
@@ -100,10 +100,11 @@ class LearnerNode(ManagedNode):
                                f"{self.config.model} ready, seed {self.config.seed}")
 
     def release(self):
-        """The model and its data go; the next configure takes the task's description again."""
+        """The model, its data and the lease go; the next configure takes the task's description again."""
         if self.model is not None:
             self.task.forget()
-        self.model, self.last_round = None, None
+        self.model, self.last_round, self.rounds = None, None, 0
+        self.lease = GraphLease(self.lease_timeout)
 
     def on_acquire(self, request, response):
         holder = self.lease.acquire(request.run_id, request.holder or f"run {request.run_id}")
@@ -217,7 +218,7 @@ def answer_predict(model: EffectLearner, space, max_rows: int, request, response
 def main(args=None):
     # Multi-threaded so that a managed configure can wait for the task's description (the fetch runs on another
     # thread); the services, the transitions and the diagnostics share the default group: one at a time.
-    end_process(run_node(LearnerNode, executor_factory=MultiThreadedExecutor, args=args))
+    end_process(run_node(LearnerNode, executor_factory=waiting_executor, args=args))
 
 
 if __name__ == "__main__":

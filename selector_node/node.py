@@ -15,7 +15,6 @@ import time
 import numpy as np
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.callback_groups import ReentrantCallbackGroup
-from rclpy.executors import MultiThreadedExecutor
 
 from musel_msgs.msg import LearningProgressSnapshot
 from musel_msgs.srv import Features, Predict, Select, TrainingErrors
@@ -23,7 +22,7 @@ from musel_ros import names
 from musel_ros.ros.calls import Unanswered, ask_async
 from musel_ros.ros.convert import to_message
 from musel_ros.ros.diagnostics import Diagnostics
-from musel_ros.ros.lifecycle import ManagedNode
+from musel_ros.ros.lifecycle import ManagedNode, waiting_executor
 from musel_ros.ros.node_support import (check_limit, declare_limit, declare_parameters_of, end_process, flat,
                                         read_settings, refuse_undeclared_parameters, run_node)
 from musel_ros.ros.task_client import TASK_TIMEOUT_S, TaskDescriptionClient
@@ -114,6 +113,8 @@ class SelectorNode(ManagedNode):
             hint = "" if exc.discovered else " (is learner_node running?)"
             raise LearnerUnavailable(f"{exc}{hint}") from None
         if not response.success:
+            if response.message.startswith(names.UNAVAILABLE):  # e.g. a managed learner not active: wait for it
+                raise LearnerUnavailable(f"{client.srv_name}: {response.message.removeprefix(names.UNAVAILABLE)}")
             raise LearnerRefused(f"{client.srv_name}: {response.message}")
         return response
 
@@ -181,7 +182,7 @@ class SelectorNode(ManagedNode):
 
 
 def main(args=None):
-    end_process(run_node(SelectorNode, executor_factory=MultiThreadedExecutor, args=args))
+    end_process(run_node(SelectorNode, executor_factory=waiting_executor, args=args))
 
 
 if __name__ == "__main__":

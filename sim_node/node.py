@@ -62,7 +62,7 @@ class SimNode(ManagedNode):
         if self.world is not None:
             self.get_logger().info(f"served {self.pushes_served} pushes")
             self.world.close()
-        self.world = self.task_server = None
+        self.world = self.task_server = self.config = None
 
     def destroy_node(self):
         self.release()

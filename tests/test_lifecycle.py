@@ -3,6 +3,7 @@ comes up in dependency order and says so on a latched topic; a node refuses requ
 the one in flight when deactivated; a bad parameter fails configure with its line and the node keeps running; a
 goal sent while the graph comes up waits instead of being rejected, and a shutdown ends every node in reverse."""
 import os
+import re
 import subprocess
 import sys
 import time
@@ -106,28 +107,36 @@ def test_deactivate_lets_the_request_in_flight_finish_then_refuses(ros_context):
     from sim_node.node import SimNode
 
     sim = SimNode(context=ros_context, parameter_overrides=MANAGED)
+    began, ended = [], []  # the batch's callback started; (when, the sim's state) as it returns
+    serve_batch = sim.on_push_batch
+    sim.on_push_batch = lambda request, response: (began.append(True), serve_batch(request, response),
+                                                   ended.append((time.monotonic(), sim.lifecycle_state)))
     g = Graph(ros_context, sim, executor=MultiThreadedExecutor(context=ros_context))
     try:
         assert not g.client_node.create_client(Push, names.PUSH_SERVICE).wait_for_service(timeout_sec=0.5)
         for transition in (Transition.TRANSITION_CONFIGURE, Transition.TRANSITION_ACTIVATE):
             assert g.call(ChangeState, "/musel/sim/change_state",
                           ChangeState.Request(transition=Transition(id=transition))).success
-        rows = 40  # about 15 ms each: the batch is in flight when the deactivate arrives
-        inputs = np.tile([0.1, 0.6, 0.0], rows)
+        rows = 40  # about 15 ms each: the batch is still in flight when the deactivate arrives
         batch = g.client_node.create_client(PushBatch, names.PUSH_BATCH_SERVICE)
         change = g.client_node.create_client(ChangeState, "/musel/sim/change_state")
         assert batch.wait_for_service(timeout_sec=10) and change.wait_for_service(timeout_sec=10)
-        pending = batch.call_async(PushBatch.Request(rows=rows, inputs=inputs.tolist()))
-        started = time.monotonic()
-        while time.monotonic() - started < 0.1:  # an executor thread takes the batch
-            g.executor.spin_once(timeout_sec=0.01)
+        pending = batch.call_async(PushBatch.Request(rows=rows, inputs=np.tile([0.1, 0.6, 0.0], rows).tolist()))
+        g.spin_until(lambda: began, TIMEOUT)  # an executor thread is pushing the batch
+        asked = time.monotonic()
         deactivated = change.call_async(ChangeState.Request(transition=Transition(
             id=Transition.TRANSITION_DEACTIVATE)))
         g.spin_until(lambda: pending.done() and deactivated.done(), TIMEOUT)
         assert pending.result().success and len(pending.result().settled) == rows  # finished, all of it
+        (batch_end, state_then), = ended
+        assert asked < batch_end and state_then == "active"  # asked to deactivate mid-batch, it finished first
         assert deactivated.result().success and sim.lifecycle_state == "inactive"
         after = g.call(Push, names.PUSH_SERVICE, PUSH)
         assert not after.success and "/musel/sim is inactive" in after.message
+        # A transition the state does not have is refused, and the node goes on.
+        wrong = g.call(ChangeState, "/musel/sim/change_state", ChangeState.Request(transition=Transition(
+            id=Transition.TRANSITION_CONFIGURE)))
+        assert not wrong.success and sim.lifecycle_state == "inactive"
     finally:
         g.close()
 
@@ -182,6 +191,10 @@ def test_a_goal_sent_while_the_graph_comes_up_waits_and_a_shutdown_ends_every_no
         for log in logs:
             log.close()
     text = (tmp_path / "experiment_node.log").read_text()
-    assert "goal accepted" in text and "goal rejected" not in text
-    order = [(tmp_path / f"{c[0]}.log").read_text() for c in commands[:-1]]
-    assert all("shut down: the node ends" in log for log in order)
+    assert "a goal waits for this node to be active" in text  # it came while the graph was coming up
+    assert text.index("a goal waits") < text.index("active: serving") < text.index("goal accepted")
+    assert "goal rejected" not in text
+    # Down in reverse: experiment, selector, learner, sim (the log stamps of their last lines).
+    ends = [float(re.search(r"\[(\d+\.\d+)\] \[musel\.\w+\]: shut down: the node ends",
+                            (tmp_path / f"{c[0]}.log").read_text()).group(1)) for c in commands[:-1]]
+    assert ends == sorted(ends, reverse=True)

@@ -17,16 +17,31 @@ a bad parameter then ends the node with its line (exit 2). The lifecycle manager
 """
 from __future__ import annotations
 
+import os
 import traceback
+import weakref
 
 from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.exceptions import ParameterException
+from rclpy.executors import MultiThreadedExecutor
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackReturn
+from rclpy.lifecycle.node import LifecycleNodeMixin
 
 from musel_ros import names
 from musel_ros.ros.node_support import serve
 
 ACTIVE, UNCONFIGURED, INACTIVE, FINALIZED = "active", "unconfigured", "inactive", "finalized"
+WAITING_THREADS = 2  # executor threads of a node whose configure waits for the task: the wait, and the fetch
+
+
+def waiting_executor() -> MultiThreadedExecutor:
+    """The executor of a node whose configure waits for the task's description: at least WAITING_THREADS threads
+    (rclpy's default is one per CPU, and on one CPU the wait would hold the only one)."""
+    return MultiThreadedExecutor(num_threads=max(WAITING_THREADS, os.cpu_count() or 1))
+
+
 SETUP_ERRORS = (ValueError, ParameterException, RuntimeError, OSError)  # a line for the user, not a traceback
 
 
@@ -41,6 +56,14 @@ class ManagedNode(LifecycleNode):
                         "does)", read_only=True)).value
         self.failure = ""  # the last failed transition, as one line
         self._served: list = []
+        self._autostarted = False
+        self.ended = False  # shut down, and the answer to the shutdown sent: the process may end
+        # get_state answers beside a long request (rclpy puts it in the default group, behind the request): it only
+        # reads, and a lifecycle manager must tell a busy node from a gone one.
+        state_service = self._service_get_state
+        self.default_callback_group.entities.discard(weakref.ref(state_service))
+        state_service.callback_group = ReentrantCallbackGroup()
+        state_service.callback_group.add_entity(state_service)
 
     # -- what a node does in its transitions ---------------------------------------------------------------------
     def configure(self) -> None:
@@ -54,10 +77,6 @@ class ManagedNode(LifecycleNode):
     def lifecycle_state(self) -> str:
         """The lifecycle state's label: unconfigured, inactive, active, finalized (or a transition's)."""
         return self._state_machine.current_state[1]
-
-    @property
-    def finalized(self) -> bool:
-        return self.lifecycle_state == FINALIZED
 
     def describe_state(self) -> str:
         """The state for /diagnostics, with the last failure while unconfigured."""
@@ -79,18 +98,34 @@ class ManagedNode(LifecycleNode):
         return service
 
     def bring_up(self) -> None:
-        """autostart: configure and activate now; ValueError with the failure's line when configure fails."""
+        """autostart (once, from unconfigured): configure and activate now; ValueError with the failure's line when
+        configure fails."""
+        if self._autostarted or self.lifecycle_state != UNCONFIGURED:
+            return
+        self._autostarted = True
         if self.trigger_configure() != TransitionCallbackReturn.SUCCESS:
-            raise ValueError(self.failure)
+            raise ValueError(self.failure or "configure failed")
         self.trigger_activate()
 
     def bring_up_soon(self) -> None:
         """bring_up from the node's default callback group, where its services run: no request can come between
         configure and activate (a callback of another group, e.g. a fetch's, calls this)."""
+        if self._autostarted:
+            return
+
         def once():
             self.destroy_timer(timer)
             self.bring_up()
         timer = self.create_timer(0.0, once, callback_group=self.default_callback_group)
+
+    def _LifecycleNodeMixin__change_state(self, transition_id: int) -> TransitionCallbackReturn:
+        """rclpy's change of state (the ChangeState service and trigger_*), answering FAILURE for a transition the
+        current state does not have: rclpy raises there, out of the service callback, and the node would end."""
+        try:
+            return LifecycleNodeMixin._LifecycleNodeMixin__change_state(self, transition_id)
+        except _rclpy.RCLError as exc:
+            self.get_logger().warning(f"transition {transition_id} refused in state {self.lifecycle_state}: {exc}")
+            return TransitionCallbackReturn.FAILURE
 
     # -- rclpy's transition callbacks ------------------------------------------------------------------------------
     def on_configure(self, state: LifecycleState) -> TransitionCallbackReturn:
@@ -99,8 +134,11 @@ class ManagedNode(LifecycleNode):
         except Exception as exc:  # noqa: BLE001: a failed transition is reported, the node keeps running
             if not isinstance(exc, SETUP_ERRORS):
                 self.get_logger().error(traceback.format_exc())
-            self._release_served()
             self.failure = f"configure failed: {exc}"
+            try:
+                self._release_served()
+            except Exception:  # noqa: BLE001: the configure's failure is what the user must see
+                self.get_logger().error(traceback.format_exc())
             if not self.autostart:  # autostart: bring_up raises it, and the node ends with it as its one line
                 self.get_logger().error(self.failure)
             return TransitionCallbackReturn.FAILURE
@@ -120,6 +158,12 @@ class ManagedNode(LifecycleNode):
         return self._released("cleaned up")
 
     def on_shutdown(self, state: LifecycleState) -> TransitionCallbackReturn:
+        # The process ends once the answer to this transition is out: a timer of the default group runs only after
+        # this callback (and the executor's response) is done.
+        def end():
+            self.destroy_timer(timer)
+            self.ended = True
+        timer = self.create_timer(0.0, end, callback_group=self.default_callback_group)
         return self._released("shut down: the node ends")
 
     def on_error(self, state: LifecycleState) -> TransitionCallbackReturn:

@@ -17,6 +17,7 @@ the experiment node last, so a goal it accepts finds the graph serving.
 """
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 
 from lifecycle_msgs.msg import Transition
@@ -28,7 +29,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile
 from musel_msgs.msg import GraphState
 from musel_msgs.srv import GetGraphState, ManageGraph
 from musel_ros import names
-from musel_ros.ros.calls import ASK_AGAIN_AFTER_S, Unanswered, ask_async
+from musel_ros.ros.calls import ASK_AGAIN_AFTER_S, NO_ANSWER, Unanswered, ask_async
 from musel_ros.ros.diagnostics import Diagnostics
 from musel_ros.ros.lifecycle import ACTIVE, FINALIZED, INACTIVE, UNCONFIGURED
 from musel_ros.ros.node_support import declare_settings, end_process, refuse_undeclared_parameters, run_node, serve
@@ -105,7 +106,8 @@ class LifecycleManager(Node):
         self.publisher = self.create_publisher(GraphState, names.GRAPH_STATE_TOPIC, STATE_QOS)
         self.state = GraphState(state=GraphState.UNCONFIGURED, nodes=nodes, node_states=[UNKNOWN] * len(nodes),
                                 message="waiting for a command")
-        self.busy, self.wanted = False, None  # a command in progress; the state the last command drove to
+        self.busy, self.wanted = False, None  # a command in progress; the state the last command drives to
+        self.commands, self._watching, self._lock = 0, False, threading.Lock()  # commands started; a watch reading
         self._publish()
         serve(self, ManageGraph, f"~/{names.MANAGE_GRAPH}", self.on_manage, callback_group=self.group)
         serve(self, GetGraphState, f"~/{names.GET_GRAPH_STATE}", self.on_get_state, callback_group=self.group)
@@ -132,12 +134,15 @@ class LifecycleManager(Node):
         response.state = self.state
 
     async def command(self, command: int) -> bool:
-        """Carry out one command (PLANS); False when it failed (the graph's state says why)."""
-        if self.busy:
-            raise RuntimeError(f"a command is in progress ({self.state.state}); try again when it ends")
-        self.busy = True
+        """Carry out one command (PLANS); False when it failed (the graph's state says why). The graph is meant
+        to be in the command's state from its start (the watch then neither undoes a pause nor retries a startup
+        that failed)."""
         order, target, steps = PLANS[command]
         name = COMMAND_NAMES[command]
+        with self._lock:  # callbacks of a multi-threaded executor may ask at one moment
+            if self.busy:
+                raise RuntimeError(f"a command is in progress ({self.state.state}); try again when it ends")
+            self.busy, self.wanted, self.commands = True, target, self.commands + 1
         try:
             self._set(GraphState.COMING_UP if target == ACTIVE else GraphState.GOING_DOWN, f"{name} in progress")
             for node in self.state.nodes[::order]:
@@ -146,7 +151,6 @@ class LifecycleManager(Node):
                     self._set(GraphState.FAILED, f"{name}: {failure}")
                     self.get_logger().error(self.state.message)
                     return False
-            self.wanted = target
             self._set(REACHED[target], f"{name} done: every node {target}")
             self.get_logger().info(self.state.message)
             return True
@@ -154,7 +158,11 @@ class LifecycleManager(Node):
             self.busy = False
 
     async def _drive(self, node: str, target: str, steps: dict) -> str:
-        """Drive one node to `target`; '' or what went wrong."""
+        """Drive one node to `target`; '' or what went wrong. Going down, a node that is gone (its get_state is
+        no longer discovered) is passed over: it is down already."""
+        if target != ACTIVE and not self.get[node].service_is_ready():
+            self._record(node, UNKNOWN)
+            return ""
         state = await self._state_of(node, self.settings.wait_timeout)
         while state != target:
             if state not in steps:
@@ -171,16 +179,19 @@ class LifecycleManager(Node):
             self._record(node, state)
         return ""
 
-    async def _state_of(self, node: str, patience: float) -> str:
-        """The node's lifecycle state label (UNKNOWN where it did not answer: discovered and answered within
-        `patience` seconds, asked again while unanswered), recorded in the graph's state."""
+    async def _state_of(self, node: str, patience: float, record: bool = True) -> str:
+        """The node's lifecycle state label, recorded in the graph's state: answered within `patience` seconds
+        (asked again while unanswered); UNKNOWN where it was not. A node that did not answer but is still on the
+        graph (discovered) is busy, e.g. a single-threaded sim in a long batch: its last known state stands."""
         try:
             answer = await ask_async(self, self.get[node], GetState.Request(), patience, self.group,
                                      again_after=min(patience, ASK_AGAIN_AFTER_S))
             state = answer.current_state.label
-        except Unanswered:
-            state = UNKNOWN
-        self._record(node, state)
+        except Unanswered as exc:
+            known = self.state.node_states[self.state.nodes.index(node)]
+            state = known if exc.why == NO_ANSWER and self.get[node].service_is_ready() else UNKNOWN
+        if record:
+            self._record(node, state)
         return state
 
     def _record(self, node: str, state: str) -> None:
@@ -193,12 +204,19 @@ class LifecycleManager(Node):
 
     async def _watch(self):
         """While the graph is meant to be active: degraded when a node does not answer or left active; a node
-        back as unconfigured (it restarted) is brought up again."""
-        if self.busy or self.wanted != ACTIVE:
+        back as unconfigured (it restarted) is brought up again. One watch at a time, and its readings count only
+        if no command started while it read them."""
+        if self.busy or self.wanted != ACTIVE or self._watching:
             return
-        states = [await self._state_of(node, STATE_TIMEOUT_S) for node in self.state.nodes]
-        if self.busy:
+        self._watching, started = True, self.commands
+        try:
+            states = [await self._state_of(node, STATE_TIMEOUT_S, record=False) for node in self.state.nodes]
+        finally:
+            self._watching = False
+        if self.busy or self.commands != started or self.wanted != ACTIVE:
             return
+        for node, state in zip(self.state.nodes, states):
+            self._record(node, state)
         if all(state == ACTIVE for state in states):
             if self.state.state != GraphState.ACTIVE:
                 self._set(GraphState.ACTIVE, "every node active again")

@@ -224,7 +224,7 @@ def run_node(make_node: Callable[[], Node], executor_factory=SingleThreadedExecu
         node = make_node()
         executor = executor_factory()
         executor.add_node(node)
-        spin_until_shutdown(executor, node.context, lambda: getattr(node, "finalized", False))
+        spin_until_shutdown(executor, node.context, lambda: getattr(node, "ended", False))
     except (ValueError, ParameterException) as exc:  # invalid parameter values or types
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -68,6 +68,9 @@ class TaskNode(ManagedNode):
         self.task_server = TaskServer(self, self.task, getattr(self.task, "test_grid", ()))
         self.get_logger().info(f"task {self.task.name} (config hash {self.task.config_hash()})")
 
+    def release(self):
+        self.task_server = None
+
 
 def run_task_node(task, args=None, node_name: str = names.SIM_NODE) -> int:
     """Serve `task` as the graph's task node (/musel/sim by default) until Ctrl-C: what a node of your own runs
