@@ -1,7 +1,8 @@
 """Managed nodes and their lifecycle manager (musel_ros.ros.lifecycle, musel_ros.ros.lifecycle_manager): the graph
 comes up in dependency order and says so on a latched topic; a node refuses requests unless active and finishes
 the one in flight when deactivated; a bad parameter fails configure with its line and the node keeps running; a
-goal sent while the graph comes up waits instead of being rejected, and a shutdown ends every node in reverse."""
+goal sent while the graph comes up waits instead of being rejected, a run paused midway goes on once resumed, and a
+shutdown ends every node in reverse."""
 import os
 import re
 import subprocess
@@ -150,7 +151,7 @@ rclpy.init()
 node = rclpy.create_node("early_client")
 action = ActionClient(node, RunExperiment, "/musel/run_experiment")
 action.wait_for_server()  # the goal goes out as soon as the action appears, the graph still coming up
-sent = action.send_goal_async(RunExperiment.Goal(run_id="early", n_iter=2, m_init=5, grid=[2, 3, 3], eval_every=1))
+sent = action.send_goal_async(RunExperiment.Goal(run_id="early", n_iter=120, grid=[2, 3, 3], eval_every=60))
 rclpy.spin_until_future_complete(node, sent)
 if not sent.result().accepted:
     print("rejected"); sys.exit(1)
@@ -160,7 +161,7 @@ print("completed" if result.result().result.completed else "failed: " + result.r
 """
 
 
-def test_a_goal_sent_while_the_graph_comes_up_waits_and_a_shutdown_ends_every_node(tmp_path):
+def test_a_goal_sent_while_the_graph_comes_up_waits_a_pause_holds_it_and_a_shutdown_ends_every_node(tmp_path):
     env = {**os.environ, "ROS_DOMAIN_ID": graph_domain()}
     managed = ["--ros-args", "-p", "autostart:=false"]
     commands = [["sim_node", *managed], ["learner_node", *managed], ["selector_node", *managed],
@@ -170,9 +171,21 @@ def test_a_goal_sent_while_the_graph_comes_up_waits_and_a_shutdown_ends_every_no
     processes = [subprocess.Popen([str(VENV_BIN / c[0]), *c[1:]], env=env, stdout=log, stderr=subprocess.STDOUT)
                  for c, log in zip(commands, logs)]
     try:
-        goal = subprocess.run([sys.executable, "-c", GOAL_AT_ONCE], env=env, capture_output=True, text=True,
-                              timeout=240)
-        assert goal.stdout.strip() == "completed", goal.stdout + goal.stderr
+        goal = subprocess.Popen([sys.executable, "-c", GOAL_AT_ONCE], env=env, stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True)
+        # Paused mid-run and resumed: the run waits for the graph (reconnect) and goes on to its end.
+        deadline = time.monotonic() + 240
+        while "goal accepted" not in (tmp_path / "experiment_node.log").read_text():
+            assert goal.poll() is None and time.monotonic() < deadline, "the goal was not accepted"
+            time.sleep(0.2)
+        time.sleep(2)
+        for command in ("pause", "resume"):
+            done = subprocess.run([str(VENV_BIN / "musel-graph"), command], env=env, capture_output=True,
+                                  text=True, timeout=60)
+            assert done.returncode == 0, done.stdout + done.stderr
+            time.sleep(2)
+        out, err = goal.communicate(timeout=240)
+        assert out.strip() == "completed", out + err
         state = subprocess.run([str(VENV_BIN / "musel-graph"), "state"], env=env, capture_output=True, text=True,
                                timeout=60)
         assert state.returncode == 0 and state.stdout.startswith("graph active"), state.stdout + state.stderr
@@ -194,6 +207,7 @@ def test_a_goal_sent_while_the_graph_comes_up_waits_and_a_shutdown_ends_every_no
     assert "a goal waits for this node to be active" in text  # it came while the graph was coming up
     assert text.index("a goal waits") < text.index("active: serving") < text.index("goal accepted")
     assert "goal rejected" not in text
+    assert "reconnected, state rebuilt from the log" in text  # the pause was mid-run, and the run went on
     # Down in reverse: experiment, selector, learner, sim (the log stamps of their last lines).
     ends = [float(re.search(r"\[(\d+\.\d+)\] \[musel\.\w+\]: shut down: the node ends",
                             (tmp_path / f"{c[0]}.log").read_text()).group(1)) for c in commands[:-1]]
