@@ -40,11 +40,10 @@ STATE_QOS = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)  # 
 STATE_TIMEOUT_S = 2.0  # [s] a get_state answer within this, or the node counts as not answering
 
 # command -> (the nodes' order, the state each node is driven to, the transition out of each state on the way)
+UP = (1, ACTIVE, {UNCONFIGURED: Transition.TRANSITION_CONFIGURE, INACTIVE: Transition.TRANSITION_ACTIVATE})
 PLANS = {
-    ManageGraph.Request.STARTUP: (1, ACTIVE, {UNCONFIGURED: Transition.TRANSITION_CONFIGURE,
-                                              INACTIVE: Transition.TRANSITION_ACTIVATE}),
-    ManageGraph.Request.RESUME: (1, ACTIVE, {UNCONFIGURED: Transition.TRANSITION_CONFIGURE,
-                                             INACTIVE: Transition.TRANSITION_ACTIVATE}),
+    ManageGraph.Request.STARTUP: UP,
+    ManageGraph.Request.RESUME: UP,  # (nav2's name after a pause; from unconfigured, it configures too)
     ManageGraph.Request.PAUSE: (-1, INACTIVE, {ACTIVE: Transition.TRANSITION_DEACTIVATE}),
     ManageGraph.Request.RESET: (-1, UNCONFIGURED, {ACTIVE: Transition.TRANSITION_DEACTIVATE,
                                                    INACTIVE: Transition.TRANSITION_CLEANUP}),
