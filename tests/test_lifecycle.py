@@ -135,9 +135,9 @@ def test_deactivate_lets_the_request_in_flight_finish_then_refuses(ros_context):
         after = g.call(Push, names.PUSH_SERVICE, PUSH)
         assert not after.success and "/musel/sim is inactive" in after.message
         # A transition the state does not have is refused, and the node goes on.
-        wrong = g.call(ChangeState, "/musel/sim/change_state", ChangeState.Request(transition=Transition(
-            id=Transition.TRANSITION_CONFIGURE)))
-        assert not wrong.success and sim.lifecycle_state == "inactive"
+        wrong = change.call_async(ChangeState.Request(transition=Transition(id=Transition.TRANSITION_CONFIGURE)))
+        g.spin_until(wrong.done, TIMEOUT)  # (the client that sent the deactivate: no second discovery)
+        assert not wrong.result().success and sim.lifecycle_state == "inactive"
     finally:
         g.close()
 
