@@ -95,6 +95,9 @@ def build_parser() -> OneLineParser:
                         help="run every run listed in SPEC (YAML, runs: [{run_id: ID, run: {OPTION: VALUE}}]) in "
                              "this process as one lockstep group, their models trained as one batched computation "
                              "(in-process; other run options are ignored; docs/STUDIES.md)")
+    parser.add_argument("--world-processes", action=argparse.BooleanOptionalAction, default=True,
+                        help="--group: each push world in a process of its own, so that pushes overlap the "
+                             "group's other work on a second core (the same effects, bitwise)")
     return parser
 
 
@@ -213,7 +216,7 @@ def run_lockstep_group(args, spec, codec) -> int:
     records = [{**run_record(config, config.task_ref(), grid, "in-process"), "torch_threads": args.torch_threads}
                for config in configs]
     options = [RunOptions(runs_dir=args.runs_dir, run_id=run_id, progress=False) for run_id, _ in spec]
-    statuses = run_group(configs, grid, records, codec, options, out=say)
+    statuses = run_group(configs, grid, records, codec, options, out=say, world_processes=args.world_processes)
     if EXIT_INTERRUPTED in statuses:
         return EXIT_INTERRUPTED
     return EXIT_FAILED if any(statuses) else 0

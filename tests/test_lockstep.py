@@ -54,15 +54,19 @@ def alone(tmp_path_factory):
     return runs
 
 
-def test_a_group_gives_bitwise_the_runs_each_gives_alone(alone, tmp_path):
-    result = musel_run("--group", str(write_spec(tmp_path / "spec.yaml", MEMBERS)), "--runs-dir", str(tmp_path))
+@pytest.mark.parametrize("world_processes", [True, False])
+def test_a_group_gives_bitwise_the_runs_each_gives_alone(alone, tmp_path, world_processes):
+    """Its push worlds in processes of their own (the default, musel_ros.world.process) or in the group's."""
+    result = musel_run("--group", str(write_spec(tmp_path / "spec.yaml", MEMBERS)), "--runs-dir", str(tmp_path),
+                       *([] if world_processes else ["--no-world-processes"]))
     assert result.returncode == 0, result.stderr
     for name, _ in MEMBERS:
         experiences, evaluations = recorded(tmp_path / name)
         assert len(experiences) == N_ITER + 1 and len(evaluations) == 3
         assert (experiences, evaluations) == recorded(alone / name), name
         config = RunFolder(tmp_path / name).config()
-        assert config["lockstep_group"] == {"size": 3, "runs": [n for n, _ in MEMBERS]}
+        assert config["lockstep_group"] == {"size": 3, "runs": [n for n, _ in MEMBERS],
+                                            "world_processes": world_processes}
         assert RunFolder(tmp_path / name).summary()["completed"]
         # The model each member keeps is its own row of the group's, and predicts as the run's alone does.
         query = np.random.default_rng(7).uniform([-1.0, 0.5, -0.1], [1.0, 0.7, 0.1], size=(20, 3))

@@ -92,9 +92,10 @@ class Rendezvous:
 class MemberBackend(InProcessBackend):
     """An InProcessBackend whose model computations go through its group's rendezvous."""
 
-    def __init__(self, group: LockstepGroup, member: int, config: RunConfig):
+    def __init__(self, group: LockstepGroup, member: int, config: RunConfig, world_process: bool):
         self._group, self._member = group, member
-        super().__init__(open_task(config.task_ref(), own=True), config.model_config(), config.progress_config())
+        super().__init__(open_task(config.task_ref(), own=True, world_process=world_process), config.model_config(),
+                         config.progress_config())
 
     def _train_round(self):
         return self._group.rendezvous.call(self._member, "train", None, self._group.train)
@@ -107,9 +108,13 @@ class MemberBackend(InProcessBackend):
 
 
 class LockstepGroup:
-    """The member backends of R runs and the batched computations their rendezvous performs."""
+    """The member backends of R runs and the batched computations their rendezvous performs.
 
-    def __init__(self, configs: Sequence[RunConfig], out: Callable[[str], None] = print):
+    world_processes: each push world in a process of its own (musel_ros.world.process), so that on two cores the
+    members' pushes overlap the others' work; the same effects, bitwise (a task of your own runs in this process)."""
+
+    def __init__(self, configs: Sequence[RunConfig], out: Callable[[str], None] = print,
+                 world_processes: bool = True):
         keys = {c.lockstep_key() for c in configs}
         if len(keys) != 1:
             raise ValueError("runs of one lockstep group must share task, arm_mode, n_iter, m_init, k, eval_every, "
@@ -121,7 +126,7 @@ class LockstepGroup:
         self._model_group = None
         self._rounds, self._started = 0, time.monotonic()
         for member, config in enumerate(configs):
-            self.backends.append(MemberBackend(self, member, config))
+            self.backends.append(MemberBackend(self, member, config, world_processes))
 
     def close(self) -> None:
         for backend in self.backends:
@@ -165,18 +170,21 @@ class LockstepGroup:
 
 
 def run_group(configs: Sequence[RunConfig], grid: TestGrid | None, records: Sequence[dict], codec,
-              options: Sequence[RunOptions], out: Callable[[str], None] = print) -> list[int]:
+              options: Sequence[RunOptions], out: Callable[[str], None] = print,
+              world_processes: bool = True) -> list[int]:
     """Execute the runs as one lockstep group; their exit statuses (musel_ros.run.execute), in order.
 
-    records: each run's configuration record (what config.yaml holds); the group is added to it. Ctrl-C stops
+    records: each run's configuration record (what config.yaml holds); the group is added to it; world_processes:
+    LockstepGroup's. Ctrl-C stops
     every run as it stops a run alone (each log stays complete and resumable alone)."""
     names = [o.run_id for o in options]
-    group = LockstepGroup(configs, out)
+    group = LockstepGroup(configs, out, world_processes)
     statuses = [EXIT_FAILED] * len(configs)
 
     def member(index: int) -> None:
         try:
-            record = {**records[index], "lockstep_group": {"size": len(configs), "runs": names}}
+            record = {**records[index], "lockstep_group": {"size": len(configs), "runs": names,
+                                                           "world_processes": world_processes}}
             statuses[index] = execute(group.backends[index], configs[index], grid, record, codec,
                                       dataclasses.replace(options[index], progress=False))
         except BaseException:  # noqa: BLE001: the run fails alone; its traceback goes to the log

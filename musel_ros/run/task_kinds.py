@@ -8,10 +8,16 @@ from musel_ros.run.task_refs import PushTaskRef, own_task
 from musel_ros.task.test_grid import GridSource, TaskGrid
 
 
-def open_task(task_ref, own: bool = False) -> Task:
+def open_task(task_ref, own: bool = False, world_process: bool = False) -> Task:
     """The task a run executes: a push world (always its own), or the loaded task of your own; own: an instance for
-    this run alone (musel_ros.run.task_refs.own_task: the runs of a lockstep group share a process)."""
+    this run alone (musel_ros.run.task_refs.own_task: the runs of a lockstep group share a process); world_process:
+    a push world in a process of its own (musel_ros.world.process: the same effects, its pushes beside this process's
+    work; a task of your own executes in this process either way)."""
     if isinstance(task_ref, PushTaskRef):
+        if world_process:
+            from musel_ros.world.process import WorldProcess
+
+            return WorldProcess(task_ref.world)
         from musel_ros.world.push import PushWorld
 
         return PushWorld(task_ref.world)

@@ -43,6 +43,10 @@ seconds, share of the wall, ms per run-iteration and CPU seconds; structure_s: t
 side by side; nobody active); active_threads_s: the wall by how many threads were active; per thread its active,
 waiting and CPU seconds in each state.
 
+World processes (the group's default, musel_ros.world.process): a member's "push" is then the time it waits for
+its world's process to push, and that CPU is the world processes' (cpu.world_processes_s, beside the group
+process's own); --no-world-processes keeps the worlds in the group's process, as before.
+
 Overhead: a wrapped call costs a few microseconds (measured at the start: "profiler" in the JSON), some 30 calls
 per run-iteration: well under 1 % of a run-iteration. The events are saved after the run (that time is reported
 apart).
@@ -218,6 +222,7 @@ class Timeline:
         import numpy as np
 
         usage = resource.getrusage(resource.RUSAGE_SELF)
+        worlds = resource.getrusage(resource.RUSAGE_CHILDREN)  # the world processes, ended by the group's close
         for field in ("times", "cpu", "labels"):
             np.save(folder / f"{field}.npy", np.concatenate([np.asarray(getattr(t, field)) for t in self.tracks]))
         np.save(folder / "track.npy", np.concatenate([np.full(len(t.times), i, dtype=np.uint16)
@@ -228,6 +233,7 @@ class Timeline:
             pstats.Stats(*[t.profile for t in self.tracks]).dump_stats(cprofile)
         meta = {"labels": self.labels, "tracks": [t.name for t in self.tracks], "call_s": call_s,
                 "calibration_events": 2 * CALIBRATION_CALLS + 2, "process_cpu_s": usage.ru_utime + usage.ru_stime,
+                "world_processes_cpu_s": worlds.ru_utime + worlds.ru_stime,
                 "saved": time.perf_counter()}
         (folder / "meta.json").write_text(json.dumps(meta))
 
@@ -374,6 +380,8 @@ def main(argv=None) -> int:
     parser.add_argument("--strategy", default="musel")
     parser.add_argument("--out", type=Path, help="default: results/profile_group_<R>x<N>.json")
     parser.add_argument("--cprofile", type=Path, help="also cProfile every thread into this file (slows it down)")
+    parser.add_argument("--world-processes", action=argparse.BooleanOptionalAction, default=True,
+                        help="the group's push worlds in processes of their own (musel-run --group's default)")
     args = parser.parse_args(argv)
     import numpy as np
 
@@ -397,7 +405,8 @@ def main(argv=None) -> int:
         study_command = group_command(spec, runs_dir)
         assert study_command[1:3] == ["-m", "musel_ros.orchestrator"], study_command
         command = [sys.executable, str(Path(__file__).resolve()), CHILD, str(events_dir),
-                   *(["--cprofile", str(args.cprofile.resolve())] if args.cprofile else []), "--", *study_command[3:]]
+                   *(["--cprofile", str(args.cprofile.resolve())] if args.cprofile else []), "--", *study_command[3:],
+                   *([] if args.world_processes else ["--no-world-processes"])]
         print(f"profiling a lockstep group of {args.runs} x {args.n_iter} iterations ({args.strategy}, one_sphere)",
               flush=True)
         rc, spawned, exited = run_group_process(command, tmp / "group-0.log", args.n_iter)
@@ -440,6 +449,7 @@ def main(argv=None) -> int:
         "group": {"task": "one_sphere", "strategy": args.strategy, "runs": args.runs, "seeds": [c.seed for c in group],
                   "n_iter": args.n_iter, "eval_every": group[0].eval_every, "m_init": group[0].m_init,
                   "k": group[0].k, "arm_mode": group[0].arm_mode, "environment": RUN_ENV,
+                  "world_processes": args.world_processes,
                   "process": shlex.join(study_command), "runs_completed": completed, "log_tail": log_tail},
         "wall_s": wall, "run_iterations": run_iterations, "ms_per_run_iteration": 1e3 * wall / run_iterations,
         "accounted": 1 - unaccounted / wall,
@@ -450,7 +460,8 @@ def main(argv=None) -> int:
         "structure_s": dict(sorted(structure.items(), key=lambda item: -item[1])),
         "active_threads_s": {str(n): s for n, s in sorted(concurrency.items())},
         "cpu": {"process_s": meta["process_cpu_s"], "threads_s": sum(cpu.values()),
-                "per_wall_second": meta["process_cpu_s"] / wall},
+                "world_processes_s": meta["world_processes_cpu_s"],
+                "per_wall_second": (meta["process_cpu_s"] + meta["world_processes_cpu_s"]) / wall},
         "profiler": {"events": n_events, "wrapped_call_us": 1e6 * meta["call_s"],
                      "estimated_overhead_s": n_events / 2 * meta["call_s"], "saving_s": outside[SAVING],
                      "cprofile": str(args.cprofile) if args.cprofile else None},
