@@ -98,6 +98,9 @@ def build_parser() -> OneLineParser:
     parser.add_argument("--world-processes", action=argparse.BooleanOptionalAction, default=True,
                         help="--group: each push world in a process of its own, so that pushes overlap the "
                              "group's other work on a second core (the same effects, bitwise)")
+    parser.add_argument("--timing", type=Path, metavar="CSV",
+                        help="--group: a row every 100 rounds of its wall and CPU seconds (what `musel-study "
+                             "calibrate` prices a study's groups from)")
     return parser
 
 
@@ -216,7 +219,8 @@ def run_lockstep_group(args, spec, codec) -> int:
     records = [{**run_record(config, config.task_ref(), grid, "in-process"), "torch_threads": args.torch_threads}
                for config in configs]
     options = [RunOptions(runs_dir=args.runs_dir, run_id=run_id, progress=False) for run_id, _ in spec]
-    statuses = run_group(configs, grid, records, codec, options, out=say, world_processes=args.world_processes)
+    statuses = run_group(configs, grid, records, codec, options, out=say, world_processes=args.world_processes,
+                         timing=args.timing)
     if EXIT_INTERRUPTED in statuses:
         return EXIT_INTERRUPTED
     return EXIT_FAILED if any(statuses) else 0

@@ -13,6 +13,7 @@ from conftest import VENV_BIN
 from runutil import musel_run, musel_run_here
 from musel_ros.run import load_run
 from musel_ros.run.folder import RunFolder
+from musel_ros.run.group_timing import read_timing
 from musel_ros.run.lockstep import Rendezvous
 
 N_ITER = 60
@@ -58,8 +59,15 @@ def alone(tmp_path_factory):
 def test_a_group_gives_bitwise_the_runs_each_gives_alone(alone, tmp_path, world_processes):
     """Its push worlds in processes of their own (the default, musel_ros.world.process) or in the group's."""
     result = musel_run("--group", str(write_spec(tmp_path / "spec.yaml", MEMBERS)), "--runs-dir", str(tmp_path),
-                       *([] if world_processes else ["--no-world-processes"]))
+                       "--timing", str(tmp_path / "timing.csv"), *([] if world_processes else ["--no-world-processes"]))
     assert result.returncode == 0, result.stderr
+    # Its timing rows (musel_ros.run.group_timing): at round 0 (after the m_init pushes) and at the end.
+    first, last = read_timing(tmp_path / "timing.csv")
+    assert (first["rounds"], first["samples"], first["members"]) == (0, 1, 3)
+    assert (last["rounds"], last["samples"], last["members"]) == (N_ITER, N_ITER + 1, 0)
+    assert 0 < last["batched_cpu_s"] < last["cpu_s"] and last["wall_s"] > first["wall_s"]
+    # The pushes' CPU is the world processes' (3 runs x 61 pushes of ~20 ms), or none of it outside the group's.
+    assert (last["worlds_cpu_s"] > 3 * 61 * 0.005) if world_processes else last["worlds_cpu_s"] == 0
     for name, _ in MEMBERS:
         experiences, evaluations = recorded(tmp_path / name)
         assert len(experiences) == N_ITER + 1 and len(evaluations) == 3

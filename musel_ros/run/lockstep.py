@@ -16,16 +16,17 @@ import sys
 import threading
 import time
 import traceback
+from pathlib import Path
 from typing import Callable, Sequence
 
 from musel_ros.model import families
 from musel_ros.run.config import RunConfig
 from musel_ros.run.execute import EXIT_FAILED, RunOptions, execute
+from musel_ros.run.group_timing import PROGRESS_EVERY, TimingWriter
 from musel_ros.run.in_process import InProcessBackend
 from musel_ros.run.task_kinds import open_task
 from musel_ros.task.test_grid import TestGrid
 
-PROGRESS_EVERY = 100          # rounds between two progress lines of a group
 
 
 class Rendezvous:
@@ -111,10 +112,12 @@ class LockstepGroup:
     """The member backends of R runs and the batched computations their rendezvous performs.
 
     world_processes: each push world in a process of its own (musel_ros.world.process), so that on two cores the
-    members' pushes overlap the others' work; the same effects, bitwise (a task of your own runs in this process)."""
+    members' pushes overlap the others' work; the same effects, bitwise (a task of your own runs in this process).
+    timing: a CSV file of the group's timing rows (musel_ros.run.group_timing), every PROGRESS_EVERY rounds and
+    at its end."""
 
     def __init__(self, configs: Sequence[RunConfig], out: Callable[[str], None] = print,
-                 world_processes: bool = True):
+                 world_processes: bool = True, timing: Path | None = None):
         keys = {c.lockstep_key() for c in configs}
         if len(keys) != 1:
             raise ValueError("runs of one lockstep group must share task, arm_mode, n_iter, m_init, k, eval_every, "
@@ -124,13 +127,31 @@ class LockstepGroup:
         self.backends: list[MemberBackend] = []
         self._out = out
         self._model_group = None
-        self._rounds, self._started = 0, time.monotonic()
         for member, config in enumerate(configs):
             self.backends.append(MemberBackend(self, member, config, world_processes))
+        self._rounds, self._batched_cpu_s = 0, 0.0
+        self._started, self._started_cpu = time.monotonic(), time.process_time()
+        self._timing = TimingWriter(timing) if timing is not None else None
 
     def close(self) -> None:
+        if self._timing is not None:  # the last row: every run ended (their last evaluations, logs and plots)
+            self._write_timing(max(b.model.n_samples for b in self.backends), 0)
+            self._timing.close()
         for backend in self.backends:
             backend.close()
+
+    def _batched(self, compute: Callable[[], dict]) -> dict:
+        """A batched computation, its CPU counted apart (it runs while every other member waits)."""
+        started = time.thread_time()
+        try:
+            return compute()
+        finally:
+            self._batched_cpu_s += time.thread_time() - started
+
+    def _write_timing(self, samples: int, members: int) -> None:
+        worlds_cpu_s = sum(getattr(backend.world, "cpu_s", 0.0) for backend in self.backends)
+        self._timing.write(self._rounds, samples, members, time.monotonic() - self._started,
+                           time.process_time() - self._started_cpu, self._batched_cpu_s, worlds_cpu_s)
 
     def _group_of(self, members: Sequence[int]):
         """The group of these members' current models (musel_ros.model.families.group: SVDKL models batched),
@@ -144,7 +165,11 @@ class LockstepGroup:
     def train(self, posted: dict) -> dict:
         """One training round of every member; members whose models hold different numbers of samples (a task
         whose executions failed in some runs: musel_ros.run.failures) train as one group per size."""
-        members = list(posted)
+        if self._timing is not None and self._rounds % PROGRESS_EVERY == 0:
+            self._write_timing(max(self.backends[m].model.n_samples for m in posted), len(posted))
+        return self._batched(lambda: self._train(list(posted)))
+
+    def _train(self, members: list[int]) -> dict:
         by_size: dict[int, list[int]] = {}
         for member in members:
             by_size.setdefault(self.backends[member].model.n_samples, []).append(member)
@@ -162,23 +187,24 @@ class LockstepGroup:
 
     def training_errors(self, posted: dict) -> dict:
         members = list(posted)
-        return dict(zip(members, self._group_of(members).training_errors(range(len(members)))))
+        return self._batched(lambda: dict(zip(members, self._group_of(members).training_errors(range(len(members))))))
 
     def predict(self, posted: dict) -> dict:
         members = list(posted)
-        return dict(zip(members, self._group_of(members).predict(range(len(members)), list(posted.values()))))
+        return self._batched(lambda: dict(zip(members, self._group_of(members).predict(range(len(members)),
+                                                                                       list(posted.values())))))
 
 
 def run_group(configs: Sequence[RunConfig], grid: TestGrid | None, records: Sequence[dict], codec,
               options: Sequence[RunOptions], out: Callable[[str], None] = print,
-              world_processes: bool = True) -> list[int]:
+              world_processes: bool = True, timing: Path | None = None) -> list[int]:
     """Execute the runs as one lockstep group; their exit statuses (musel_ros.run.execute), in order.
 
-    records: each run's configuration record (what config.yaml holds); the group is added to it; world_processes:
-    LockstepGroup's. Ctrl-C stops
+    records: each run's configuration record (what config.yaml holds); the group is added to it; world_processes,
+    timing: LockstepGroup's. Ctrl-C stops
     every run as it stops a run alone (each log stays complete and resumable alone)."""
     names = [o.run_id for o in options]
-    group = LockstepGroup(configs, out, world_processes)
+    group = LockstepGroup(configs, out, world_processes, timing)
     statuses = [EXIT_FAILED] * len(configs)
 
     def member(index: int) -> None:

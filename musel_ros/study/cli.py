@@ -6,6 +6,7 @@ docs/STUDIES.md.
   musel-study figures --study-dir DIR         -> DIR/figures/*.png with a CSV of the numbers beside each
   musel-study export --study-dir DIR --to R   -> R/runs/<run>/: each completed run's record, to commit (no logs)
   musel-study all --preset quick [...]        run + aggregate + figures
+  musel-study calibrate [--n-iter 3000]       measure the cost model of the time estimate (real groups, ~15 min)
 
 `run` is resumable: completed runs are skipped, unfinished ones are removed and run again. Bad input ends with one
 line on stderr and status 2; failed runs give status 1; Ctrl-C stops the running runs cleanly (status 130).
@@ -66,6 +67,11 @@ def build_parser() -> OneLineParser:
     sub.add_argument("--study-dir", type=Path, required=True, help="study folder")
     sub.add_argument("--to", type=Path, required=True,
                      help="records folder (laid out as a study: copy its runs/ back into a study folder to go on)")
+    sub = commands.add_parser("calibrate", help="measure the cost model of the time estimate on real lockstep "
+                                                "groups (about 15 min) and write it")
+    sub.add_argument("--n-iter", type=int, default=3000, help="iterations of the calibration groups")
+    sub.add_argument("--workers", type=int, default=2, help="groups at a time, as a study's --workers")
+    sub.add_argument("--out", type=Path, help="where to write it (default: the estimate's own cost_model.json)")
     for sub in (commands.choices["figures"], commands.choices["all"]):
         sub.add_argument("--band", type=float, default=BOUNDARY_BAND_M,
                          help="boundary band of the boundary counts: distance to the region's edge [m]")
@@ -100,6 +106,12 @@ def main(argv=None) -> int:
             return 0
         if args.command == "export":
             export_records(args.study_dir, args.to, out=say)
+            return 0
+        if args.command == "calibrate":
+            from musel_ros.study.calibrate import calibrate
+            from musel_ros.study.estimate import COST_MODEL_FILE
+
+            calibrate(args.n_iter, args.workers, args.out or COST_MODEL_FILE, out=say)
             return 0
         if args.command == "figures":
             make_figures(args.study_dir, out=say, band=args.band)

@@ -1,23 +1,38 @@
-"""Wall-time estimate of a study from the measured cost model of lockstep groups (cost_model.json beside this module,
-written by `scripts/bench/bench_study.py --write-cost-model` on this 2-core machine).
+"""Wall time of a study, from a cost model measured on real lockstep groups (cost_model.json beside this module,
+written by `musel-study calibrate`, musel_ros.study.calibrate).
 
-The cost model, all in seconds: per push (by task); per group iteration the training round and the selection of a
-group of R runs at n samples (tables over n and R, interpolated linearly, held constant beyond the last n); per
-evaluation of a group the test-grid prediction per test point; per group the start (process, imports, models);
-the slow-down of `workers` groups side by side against one alone (contention); and, for the peers, their own
-selection's cost beyond musel's at n = 3000 (peer_select_s, from scripts/bench/bench_selection.py), linear in n (their
-distances and LCMD's TP mode visit every training sample once).
+What a group costs. Every PROGRESS_EVERY rounds a group writes its wall and CPU seconds (its timing rows:
+musel_ros.run.group_timing); the calibration turns them into, per model family (one it did not measure is priced
+as SVDKL), group size R and training-set size n, the CPU seconds of one round of the group's process (`group_cpu_s`:
+every member's train, select, LP, logging and evaluation, the paper's evaluation cadence included) and the part of
+it in the batched computations (`batched_cpu_s`: the training round, the training errors, the predictions, during
+which the other members wait), and per push task the CPU seconds of one execution in its world process
+(`execute_cpu_s`). Between measured R the costs are interpolated, beyond them
+extrapolated, linearly in R (a batched computation costs a part per group and a part per member); between measured
+n linearly, held beyond the last. The peers' own selection adds `peer_select_s` per run at n = 3000, linear in n
+(scripts/bench/bench_selection.py); a task of your own executes in the group's process at the cost the study
+measured by executing it (`execute_s`).
+
+From costs to wall time. A group alone on the machine's cores overlaps its pushes (world processes: musel_ros.world
+.process) with its members' own work, but not with its batched computations:
+    round wall = batched + max(own, (own + pushes) / cores),   own = group CPU - batched (+ a task of your own)
+A study runs its groups in plan order on `workers` processes; while the groups that run together would use more
+cores than the machine has, each goes slower by the same factor (a fluid model of the shared cores). The result is
+scaled by `efficiency`, the calibration's measured wall over this model's (what the model leaves out: scheduling,
+caches, the memory bus).
 """
 from __future__ import annotations
 
 import json
 import math
+from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
-from typing import Sequence
+from typing import Mapping, Sequence
 
 import numpy as np
 
+from musel_ros.model.config import SVDKL
 from musel_ros.run.config import RunConfig
 
 COST_MODEL_FILE = Path(__file__).with_name("cost_model.json")
@@ -28,50 +43,89 @@ def cost_model() -> dict:
     return json.loads(COST_MODEL_FILE.read_text())
 
 
-def table_cost(table: dict, group_size: int, n: np.ndarray) -> np.ndarray:
-    """A cost table {R: {n: seconds}} at group size R (interpolated between the measured R) and sample counts n."""
+def table_cost(table: Mapping, group_size: int, n: np.ndarray) -> np.ndarray:
+    """A cost table {R: {n: seconds}} at group size R (linear in R through the two nearest measured sizes) and
+    sample counts n (linear, held beyond the last measured n); clipped at zero."""
     sizes = sorted(int(r) for r in table)
-    per_size = []
-    for r in sizes:
-        points = sorted((int(k), v) for k, v in table[str(r)].items())
-        per_size.append(np.interp(n, [p for p, _ in points], [v for _, v in points]))
-    if group_size <= sizes[0]:
-        return per_size[0]
-    if group_size >= sizes[-1]:  # beyond the table: the largest group's cost, scaled by the group size
-        return per_size[-1] * group_size / sizes[-1]
-    upper = next(i for i, r in enumerate(sizes) if r >= group_size)
-    lower = upper - 1
-    weight = (group_size - sizes[lower]) / (sizes[upper] - sizes[lower])
-    return per_size[lower] * (1 - weight) + per_size[upper] * weight
+    curves = {r: np.interp(n, *zip(*sorted((int(k), v) for k, v in table[str(r)].items()))) for r in sizes}
+    if len(sizes) == 1:
+        return curves[sizes[0]] * group_size / sizes[0]
+    upper = next((i for i, r in enumerate(sizes) if r >= group_size), len(sizes) - 1)
+    lower, upper = (upper - 1, upper) if upper > 0 else (0, 1)
+    r0, r1 = sizes[lower], sizes[upper]
+    weight = (group_size - r0) / (r1 - r0)
+    return np.maximum(curves[r0] * (1 - weight) + curves[r1] * weight, 0.0)
 
 
-def estimate_group_s(configs: Sequence[RunConfig], model: dict | None = None) -> float:
-    """Wall time of one lockstep group alone on one core (its runs share n_iter, m_init, k and eval_every)."""
+@dataclass(frozen=True)
+class GroupCost:
+    """One group's wall time alone on the machine and the CPU seconds it spends (both in seconds)."""
+
+    alone_s: float
+    cpu_s: float
+
+
+def group_cost(configs: Sequence[RunConfig], model: dict | None = None,
+               execute_s: Mapping[str, float] | None = None) -> GroupCost:
+    """What a lockstep group (runs sharing n_iter, m_init, k) costs; execute_s: seconds per execution of a task of
+    your own, by task name (measured by the study; a push task's are in the model)."""
     model = model or cost_model()
     first, size = configs[0], len(configs)
     n = np.arange(first.m_init, first.m_init + first.n_iter * first.k, first.k, dtype=float)
-    per_iteration = (table_cost(model["train_s"], size, n) + table_cost(model["select_s"], size, n)
-                     + size * first.k * model["push_s"].get(first.task, max(model["push_s"].values())))
-    n_evaluations = sum(first.evaluates_at(i) for i in range(1, first.n_iter + 1))
-    points = model["test_points"].get(first.task, max(model["test_points"].values())) if not first.grid else \
-        math.prod(first.grid)
-    evaluation = n_evaluations * size * points * model["eval_s_per_point"]
+    family = model_family(first, model)
+    group_cpu = table_cost(model["group_cpu_s"][family], size, n)
+    batched = np.minimum(table_cost(model["batched_cpu_s"][family], size, n), group_cpu)
     peers = model.get("peer_select_s", {})
-    reference_n = model.get("peer_select_n", 3000)
-    peer_selection = sum(peers.get(c.strategy, 0.0) for c in configs) * float((n / reference_n).sum())
-    return model["start_s"] + float(per_iteration.sum()) + evaluation + peer_selection
+    own = group_cpu - batched + sum(peers.get(c.strategy, 0.0) for c in configs) * n / model["peer_select_n"]
+    executions = size * first.k
+    if first.task in model["execute_cpu_s"]:  # a push task: its pushes in world processes, beside the group's work
+        pushes = np.full_like(n, executions * model["execute_cpu_s"][first.task])
+        rounds = batched + np.maximum(own, (own + pushes) / model["cores"])
+    else:  # a task of your own executes in the group's process
+        pushes = np.full_like(n, executions * (execute_s or {}).get(first.task, 0.0))
+        rounds = batched + own + pushes
+    start = model["start_s"]
+    return GroupCost(start + float(rounds.sum()), start + float((batched + own + pushes).sum()))
 
 
-def estimate_study_s(groups: Sequence[Sequence[RunConfig]], workers: int, grid_pushes: int = 0,
-                     model: dict | None = None) -> float:
-    """Wall time of the groups on `workers` processes (longest first onto the least busy worker) plus grid pushes."""
+def model_family(config: RunConfig, model: dict) -> str:
+    """The model family whose costs price this run: its own, or (one the calibration did not measure) SVDKL's."""
+    family = config.model_config().for_task(config.task).model
+    return family if family in model["group_cpu_s"] else SVDKL
+
+
+def estimate_study_s(groups: Sequence[Sequence[RunConfig]], workers: int, grid_pushes: Mapping[str, int] | None = None,
+                     model: dict | None = None, execute_s: Mapping[str, float] | None = None) -> float:
+    """Wall time of the groups, in this order, on `workers` processes (each takes the next group when its last one
+    ends), after the test grids still to simulate (pushes by task, on `workers` processes)."""
     model = model or cost_model()
-    contention = model["contention"] if workers > 1 else 1.0
-    busy = [0.0] * max(1, workers)
-    for cost in sorted((estimate_group_s(g, model) for g in groups), reverse=True):
-        busy[busy.index(min(busy))] += cost * contention
-    grid_s = grid_pushes * max(model["push_s"].values()) * contention / max(1, workers)
-    return max(busy) + grid_s
+    cores = model["cores"]
+    grid_cpu = sum(count * model["execute_cpu_s"].get(task, max(model["execute_cpu_s"].values()))
+                   for task, count in (grid_pushes or {}).items())
+    grid_s = grid_cpu / min(max(1, workers), cores)
+    costs = [group_cost(g, model, execute_s) for g in groups]
+    return model["efficiency"] * (grid_s + shared_cores_s(costs, max(1, workers), cores))
+
+
+def shared_cores_s(costs: Sequence[GroupCost], workers: int, cores: float) -> float:
+    """The wall time of the groups run in order on `workers` processes, where the groups that run together share
+    `cores`: each progresses at its alone pace, slowed by cores / (the cores they would use together) when that
+    is below one."""
+    waiting = list(costs)
+    running: list[list] = []  # [fraction left, cost]
+    clock = 0.0
+    while waiting or running:
+        while waiting and len(running) < workers:
+            running.append([1.0, waiting.pop(0)])
+        demand = sum(c.cpu_s / c.alone_s for _, c in running if c.alone_s > 0)
+        slowdown = max(1.0, demand / cores)
+        finish = [left * c.alone_s * slowdown for left, c in running]
+        step = min(finish)
+        clock += step
+        for item, needed in zip(running, finish):
+            item[0] = 0.0 if needed <= step else item[0] * (1 - step / needed)
+        running = [item for item in running if item[0] > 0.0]
+    return clock
 
 
 def format_duration(seconds: float) -> str:

@@ -28,8 +28,14 @@ PROGRESS_LINE = re.compile(r"lockstep group of \d+: iteration (\d+)/(\d+)")
 
 
 def group_command(spec: Path, runs_dir: Path, python: str = sys.executable) -> list[str]:
-    """`musel-run --group SPEC` into runs_dir."""
-    return [python, "-m", "musel_ros.orchestrator", "--group", str(spec), "--runs-dir", str(runs_dir), "--no-progress"]
+    """`musel-run --group SPEC` into runs_dir, its timing rows beside the spec (timing_path)."""
+    return [python, "-m", "musel_ros.orchestrator", "--group", str(spec), "--runs-dir", str(runs_dir), "--no-progress",
+            "--timing", str(timing_path(spec))]
+
+
+def timing_path(spec: Path) -> Path:
+    """Where the group of this spec writes its timing rows (musel_ros.run.lockstep.TIMING_COLUMNS)."""
+    return Path(spec).with_suffix(".timing.csv")
 
 
 def group_spec(configs: Sequence[RunConfig]) -> str:

@@ -6,20 +6,25 @@ Resumable: a run whose folder holds summary.yaml with ``completed: true`` (and t
 any other folder of a planned run is removed by the runner and the run starts again."""
 from __future__ import annotations
 
+import time
 from pathlib import Path
 from typing import Iterable
 
+import numpy as np
 import yaml
 
 from musel_ros.task import test_grid as test_grids
 from musel_ros.run.config import RunConfig
 from musel_ros.run.failures import UNSETTLED_LEARN
 from musel_ros.run.folder import COMPLETED, RunFolder
-from musel_ros.run.task_kinds import grid_source
+from musel_ros.run.task_kinds import grid_source, open_task
+from musel_ros.run.task_refs import is_spec
 from musel_ros.settings import to_dict
 from musel_ros.study import StudyError
 from musel_ros.study.presets import Preset, run_id
 from musel_ros.study.tables import RUNS_DIR
+
+EXECUTION_PROBES = 5  # executions that price a task of your own (own_execution_s)
 
 
 def run_record(config: RunConfig) -> dict:
@@ -57,6 +62,27 @@ def check_finished(run_dir: Path, config: RunConfig) -> None:
         raise StudyError(f"{run_dir} was run with {', '.join(diff)}; use another --study-dir or remove it")
 
 
+def own_execution_s(configs: Iterable[RunConfig], probes: int = EXECUTION_PROBES) -> dict[str, float]:
+    """Seconds per execution of each task of your own among these runs (a study's estimate prices it so; a push
+    task's cost is in the cost model), timed on an instance of its own: `probes` random inputs one at a time, after
+    one to warm up. A study's tasks of your own are simulations executed in-process (a robot runs on the graph)."""
+    seconds: dict[str, float] = {}
+    for config in configs:
+        if config.task in seconds or not is_spec(config.task):
+            continue
+        task = open_task(config.task_ref(), own=True)
+        try:
+            inputs = task.task_space.sample(probes + 1, np.random.default_rng(0))
+            task.execute(inputs[:1])
+            started = time.perf_counter()
+            for row in inputs[1:]:
+                task.execute(row[None])
+            seconds[config.task] = (time.perf_counter() - started) / probes
+        finally:
+            task.close()
+    return seconds
+
+
 def prepare_grids(configs: Iterable[RunConfig], workers: int, progress: bool = True) -> int:
     """Simulate (or load) the test grid of every configuration once; returns the pushes that were simulated."""
     pushes, seen = 0, set()
@@ -73,14 +99,17 @@ def prepare_grids(configs: Iterable[RunConfig], workers: int, progress: bool = T
     return pushes
 
 
-def grid_pushes_needed(configs: Iterable[RunConfig]) -> int:
-    """Pushes still to simulate for the test grids of these runs (0 when all are cached)."""
+def grid_pushes_needed(configs: Iterable[RunConfig]) -> dict[str, int]:
+    """Executions still to do for the test grids of these runs, by task (none where all are cached)."""
     needed = {}
     for config in configs:
         path, points = test_grids.planned(grid_source(config.task_ref()), config.grid or None)
         if not path.exists():
-            needed[path] = points
-    return sum(needed.values())
+            needed[path] = (config.task, points)
+    by_task: dict[str, int] = {}
+    for task, points in needed.values():
+        by_task[task] = by_task.get(task, 0) + points
+    return by_task
 
 
 def plan_study(study_dir: Path, preset: Preset) -> tuple[list[RunConfig], list[RunConfig], list[RunConfig]]:

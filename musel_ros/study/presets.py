@@ -77,7 +77,7 @@ def preset_paper() -> Preset:
     all eight strategies, two spheres with random, md and musel (Figs. 3-5, Table 1).
 
     110 runs. `musel-study run --preset paper --dry-run` prints the estimate from the measured cost model
-    (musel_ros/study/cost_model.json): about 1.1 h in lockstep groups of 10 with 2 workers on this 2-core machine.
+    (musel_ros/study/cost_model.json, `musel-study calibrate`); docs/STUDIES.md gives the measured wall time.
     """
     plan = {"one_sphere": {s: 10 for s in PAPER_STRATEGIES}, "two_sphere": {s: 10 for s in PAPER_TWO_SPHERE_STRATEGIES}}
     return Preset("paper", plan, n_iter=3000, eval_every=100, description=_first_line(preset_paper))
@@ -95,14 +95,8 @@ def preset_quick() -> Preset:
     one_sphere: random, md, musel x 5 seeds; sigma, lp, musel-no-sigma, musel-no-lp, musel-no-md x 3 seeds.
     two_sphere: random, md, musel x 5 seeds. 45 runs.
 
-    Budget, with 2 workers (cost model above). Measured with OMP_NUM_THREADS=1: a 100-iteration one_sphere run
-    took 4.7 s of loop (push 34 ms, training 2-3 ms, selection 4 ms an iteration) + 3.7 s start, alone on one core;
-    a round's training time grows with the samples (25.6 ms at 1000, 45 ms from 2000 on, measured per round); a
-    1000-iteration run took 53 s alone (model: 56 s); two runs side by side each took 1.37x as long as one alone.
-    So ~77 s per one_sphere run and ~80 s per two_sphere run side by side: 45 runs / 2 workers = ~29 min, plus
-    ~3 min for the two_sphere paper grid (6900 pushes) when it is not cached (and ~3.5 min more for the one_sphere
-    grid, 9000 pushes): ~33 min, ~36 min with no grid cached. `musel-study run --preset quick --dry-run` prints the
-    estimate for what is left to run.
+    `musel-study run --preset quick --dry-run` prints the estimate for what is left to run (test grids not yet
+    cached included).
     """
     core = ("random", "md", "musel")
     others = ("sigma", "lp", "musel-no-sigma", "musel-no-lp", "musel-no-md")

@@ -22,7 +22,7 @@ from musel_ros.study import StudyError
 from musel_ros.study.estimate import estimate_study_s, format_duration
 from musel_ros.study.groups import RUN_ENV, form_groups
 from musel_ros.study.local_pool import LocalGroups
-from musel_ros.study.plan import grid_pushes_needed, plan_study, prepare_grids
+from musel_ros.study.plan import grid_pushes_needed, own_execution_s, plan_study, prepare_grids
 from musel_ros.study.presets import DEFAULT_GROUP_SIZE, Preset, run_id
 from musel_ros.study.progress import PROGRESS_INTERVAL_S, Progress
 from musel_ros.study.tables import RUNS_DIR, read_study_file, write_study_file
@@ -38,6 +38,7 @@ class StudyResult:
     failed: list[str] = dataclasses.field(default_factory=list)
     interrupted: bool = False
     elapsed_s: float = 0.0
+    estimated_s: float = 0.0  # what the estimate said before it ran (musel_ros.study.estimate)
 
 
 def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[str], None] = print,
@@ -54,7 +55,8 @@ def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[
     configs, done, todo = plan_study(study_dir, preset)
     result = StudyResult([run_id(c) for c in configs], skipped=[run_id(c) for c in done])
     groups = form_groups(todo, group_size, workers)
-    estimate = estimate_study_s(groups, workers, grid_pushes_needed(todo))
+    estimate = result.estimated_s = estimate_study_s(groups, workers, grid_pushes_needed(todo),
+                                                     execute_s=own_execution_s(todo))
     where = f"on Ray ({ray_address})" if ray_address else f"with {workers} workers"
     out(f"study {study_dir} (preset {preset.name}): {len(configs)} runs, {len(done)} completed before, "
         f"{len(todo)} to run in {len(groups)} lockstep groups of up to {group_size} {where}, "
@@ -63,7 +65,8 @@ def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[
         return result
     began = time.monotonic()
     runs_dir, logs_dir = _start_folders(study_dir, preset, todo, result.planned,
-                                        {"workers": workers, "group_size": group_size, "ray": ray_address})
+                                        {"workers": workers, "group_size": group_size, "ray": ray_address},
+                                        estimate)
     try:
         prepare_grids(todo, workers, progress)
     except KeyboardInterrupt:
@@ -86,13 +89,14 @@ def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[
 
 
 def _start_folders(study_dir: Path, preset: Preset, todo: Sequence[RunConfig], planned: list[str],
-                   how: dict) -> tuple[Path, Path]:
+                   how: dict, estimated_s: float) -> tuple[Path, Path]:
     """(runs/, logs/) of the study, made; study.yaml written (its earlier parts kept); the unfinished folders of
     runs to do removed."""
     runs_dir, logs_dir = (study_dir / RUNS_DIR).resolve(), (study_dir / LOGS_DIR).resolve()
     runs_dir.mkdir(parents=True, exist_ok=True)
     logs_dir.mkdir(parents=True, exist_ok=True)
-    part = {"started": time.strftime("%Y-%m-%dT%H:%M:%S%z"), **how, "to_run": len(todo)}
+    part = {"started": time.strftime("%Y-%m-%dT%H:%M:%S%z"), **how, "to_run": len(todo),
+            "estimated_s": round(estimated_s, 1)}
     write_study_file(study_dir, {"preset": preset.to_dict(), **how, "runs": planned,
                               "parts": [*read_study_file(study_dir).get("parts", []), part]})
     for config in todo:  # an unfinished folder: musel-run would otherwise pick a new name beside it

@@ -176,3 +176,28 @@ class WorldConfig:
     def config_hash(self) -> str:
         """Short content hash: equal configurations give equal effects, so they share cached grids."""
         return settings_hash(self, salt=f"sim-v{SIM_VERSION}", exclude=() if self.has_box else BOX_ONLY)
+
+
+class ConfiguredTask:
+    """What a push world shows as a musel_ros.task.Task, wherever it steps (this process: musel_ros.world.push,
+    a process of its own: musel_ros.world.process): the name, space and hash of its WorldConfig; close() on exit."""
+
+    def __init__(self, config: WorldConfig):
+        self.config = config
+        self.task_space = config.task_space()
+
+    @property
+    def name(self) -> str:
+        return self.config.task
+
+    def config_hash(self) -> str:
+        return self.config.config_hash()
+
+    def close(self) -> None:
+        raise NotImplementedError
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()

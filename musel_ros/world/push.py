@@ -24,7 +24,7 @@ import numpy as np
 import pybullet
 
 from musel_ros.records import ExecutionRecord
-from musel_ros.world.config import WorldConfig
+from musel_ros.world.config import ConfiguredTask, WorldConfig
 from musel_ros.world.scene import ARM_HOME, Scene
 
 TOOL_DOWN = (0.0, math.pi, 0.0)          # roll, pitch, yaw of the flange with the pusher pointing down
@@ -41,7 +41,7 @@ class PushOutcome:
     sim_time: float             # simulated time from the strike's start to rest (or the cap)
 
 
-class PushWorld:
+class PushWorld(ConfiguredTask):
     """The push task (a musel_ros.task.Task): validates inputs against the task space and executes pushes
     deterministically.
 
@@ -51,19 +51,11 @@ class PushWorld:
     """
 
     def __init__(self, config: WorldConfig = WorldConfig(), gui: bool = False):
-        self.config = config
-        self.task_space = config.task_space()
+        super().__init__(config)
         self.scene = Scene(config, with_arm=True, gui=gui)
         # The fast mode settles the spheres in a second, arm-less world: stepping the 7-link arm dominates otherwise.
         self.settle_scene = Scene(config, with_arm=False) if config.arm_mode == "fast" else None
         self._tool_down = pybullet.getQuaternionFromEuler(TOOL_DOWN)
-
-    @property
-    def name(self) -> str:
-        return self.config.task
-
-    def config_hash(self) -> str:
-        return self.config.config_hash()
 
     def execute(self, raw: np.ndarray) -> ExecutionRecord:
         """Push every row (all validated first); the second sphere's displacement comes as extras."""
@@ -75,12 +67,6 @@ class PushWorld:
         self.scene.close()
         if self.settle_scene is not None:
             self.settle_scene.close()
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
 
     # --- kinematics -------------------------------------------------------------------------------------------
     def _tip_target(self, xy, height=0.0) -> list[float]:

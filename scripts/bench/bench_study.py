@@ -1,15 +1,16 @@
 #!/usr/bin/env python3
 """Benchmark of the study engine: the cost per run-iteration of runs alone (R = 1) against lockstep groups of
 R = 2, 5, 10, split into train / select / push / eval, at training-set sizes n over a 3000-iteration run, side by
-side in one process; then the contention of two groups side by side, and the paper protocol's estimate.
+side in one process; then the contention of two groups side by side.
 
-    .venv/bin/python scripts/bench/bench_study.py [--write-cost-model] [--out results/bench_study.json]
+    .venv/bin/python scripts/bench/bench_study.py [--out results/bench_study.json]
 
 Each (R, n) point builds a LockstepGroup (its members' real backends: worlds, selectors, models), pre-fills each
 member with n samples (synthetic effects: the cost does not depend on their values) and times the group's real
 computations as a run's iteration performs them (the rendezvous itself, a lock and a wake-up per call, is left
-out; the contention run below includes it). Pushes are real full-arm pushes and do not depend on R or n. The
-cost model (--write-cost-model) is what `musel-study run --dry-run` estimates with (musel_ros/study/cost_model.json).
+out; the contention run below includes it). Pushes are real full-arm pushes and do not depend on R or n. These
+are the phases timed apart; what a study's estimate prices a group at is measured on real groups (`musel-study
+calibrate`, musel_ros.study.calibrate).
 """
 from __future__ import annotations
 
@@ -29,9 +30,7 @@ from musel_ros import numerics
 from musel_ros.run.backend import SELECT_STREAM, stream_seed
 from musel_ros.run.config import RunConfig
 from musel_ros.run.lockstep import LockstepGroup
-from musel_ros.study import estimate
-from musel_ros.study.presets import get_preset
-from musel_ros.study.groups import RUN_ENV, form_groups, group_command, group_spec
+from musel_ros.study.groups import RUN_ENV, group_command, group_spec
 from musel_ros.world.synthetic import smooth_effect
 from musel_ros.world import test_grid
 
@@ -46,7 +45,8 @@ PAPER_PROTOCOL = {"one_sphere": ["random", "md", "musel", "sigma", "lp", "musel-
 
 
 def prefilled(size: int, n: int, task: str = "one_sphere") -> LockstepGroup:
-    group = LockstepGroup([RunConfig(task=task, seed=seed) for seed in range(size)], out=lambda line: None)
+    group = LockstepGroup([RunConfig(task=task, seed=seed) for seed in range(size)], out=lambda line: None,
+                          world_processes=False)
     for member, backend in enumerate(group.backends):
         raw = backend.task_space.sample(n, np.random.default_rng(1000 * member + n))
         backend.add(raw, smooth_effect(raw))
@@ -101,7 +101,7 @@ def push_costs() -> dict:
     """Median seconds of one full-arm push per task (a member's world, PUSHES random inputs)."""
     out = {}
     for task in PAPER_PROTOCOL:
-        group = LockstepGroup([RunConfig(task=task)], out=lambda line: None)
+        group = LockstepGroup([RunConfig(task=task)], out=lambda line: None, world_processes=False)
         backend = group.backends[0]
         raw = backend.task_space.sample(PUSHES, np.random.default_rng(3))
         out[task] = timed(lambda i: backend.execute(raw[i:i + 1]), PUSHES)
@@ -113,7 +113,7 @@ def push_physical_limit() -> dict:
     """Simulation steps per push and the mean cost of one stepSimulation within the push (timed around the bare
     call): their product is what a push costs with nothing but physics (the rest: IK, motor commands, the rest
     test, Python)."""
-    group = LockstepGroup([RunConfig()], out=lambda line: None)
+    group = LockstepGroup([RunConfig()], out=lambda line: None, world_processes=False)
     world = group.backends[0].world
     step, spent = world.scene.step, []
 
@@ -164,25 +164,9 @@ def contention() -> dict:
             "two_side_by_side_s": both, "contention": both / alone}
 
 
-def cost_model_from(costs, pushes, start_s, side_by_side, grids) -> dict:
-    return {"measured": time.strftime("%Y-%m-%d"), "by": "scripts/bench/bench_study.py --write-cost-model",
-            "push_s": pushes, "start_s": start_s, "contention": side_by_side["contention"],
-            "eval_s_per_point": float(np.median([c[n]["eval_per_point"] for c in costs.values() for n in c])),
-            "test_points": {task: len(g.inputs) for task, g in grids.items()},
-            "train_s": {str(r): {str(n): c["train"] for n, c in by_n.items()} for r, by_n in costs.items()},
-            "select_s": {str(r): {str(n): c["select"] for n, c in by_n.items()} for r, by_n in costs.items()}}
-
-
-def paper_protocol_runs() -> list[RunConfig]:
-    paper = get_preset("paper")
-    return [c for c in paper.runs() if c.strategy in PAPER_PROTOCOL[c.task]]
-
-
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=REPO / "results" / "bench_study.json")
-    parser.add_argument("--write-cost-model", action="store_true",
-                        help=f"also write the cost model the study's estimate uses ({estimate.COST_MODEL_FILE})")
     args = parser.parse_args()
     torch.set_num_threads(1)
     grids = {task: test_grid.load_or_create(RunConfig(task=task).world_config(), None, workers=2)
@@ -199,25 +183,17 @@ def main() -> int:
     side_by_side = contention()
     print(f"contention: one group of {CONTENTION_GROUP} alone {side_by_side['alone_s']:.1f} s, two side by side "
           f"{side_by_side['two_side_by_side_s']:.1f} s: x{side_by_side['contention']:.2f}", flush=True)
-    model = cost_model_from(costs, pushes, start_s, side_by_side, grids)
-
     per_run_iteration = {}
     n_all = np.arange(1, 3001, dtype=float)
+    eval_per_point = float(np.median([c[n]["eval_per_point"] for c in costs.values() for n in c]))
     for size in GROUP_SIZES:
-        train = estimate.table_cost(model["train_s"], size, n_all).mean() / size
-        select = estimate.table_cost(model["select_s"], size, n_all).mean() / size
+        train, select = (np.interp(n_all, SIZES, [costs[size][n][phase] for n in SIZES]).mean() / size
+                         for phase in ("train", "select"))
         per_run_iteration[size] = {"train_ms": 1e3 * train, "select_ms": 1e3 * select,
                                    "push_ms": 1e3 * pushes["one_sphere"],
-                                   "eval_ms": 1e3 * model["eval_s_per_point"] * len(grids["one_sphere"].inputs) / 100,
-                                   }
+                                   "eval_ms": 1e3 * eval_per_point * len(grids["one_sphere"].inputs) / 100}
         per_run_iteration[size]["total_ms"] = sum(per_run_iteration[size].values())
     solo_train = per_run_iteration[1]["train_ms"]
-    runs = paper_protocol_runs()
-    estimates = {}
-    for size in GROUP_SIZES:
-        groups = form_groups(runs, size, workers=2)
-        estimates[size] = estimate.estimate_study_s(groups, 2, model=model)
-    full = get_preset("paper").runs()
     report = {
         "machine": f"{os.cpu_count()} cores", "torch_threads": 1, "numerics": numerics.record(),
         "sizes_n": list(SIZES), "group_sizes": list(GROUP_SIZES), "repeats": REPEATS,
@@ -226,10 +202,7 @@ def main() -> int:
                                               for r in GROUP_SIZES},
         "phase_costs_per_group_call_s": {str(r): {str(n): c for n, c in by_n.items()} for r, by_n in costs.items()},
         "push_median_s": pushes, "push_physical_limit": limit, "contention": side_by_side,
-        "paper_protocol": {"runs": len(runs), "workers": 2,
-                           "estimate_h_by_group_size": {str(r): s / 3600 for r, s in estimates.items()}},
-        "paper_preset_160_runs_estimate_h_groups_of_10": estimate.estimate_study_s(
-            form_groups(full, 10, workers=2), 2, model=model) / 3600,
+        "start_s": start_s,
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(report, indent=2) + "\n")
@@ -237,12 +210,8 @@ def main() -> int:
         p = per_run_iteration[size]
         print(f"R={size:2d}: per run-iteration train {p['train_ms']:.1f} select {p['select_ms']:.1f} push "
               f"{p['push_ms']:.1f} eval {p['eval_ms']:.2f} = {p['total_ms']:.1f} ms; training x"
-              f"{p['train_ms'] / solo_train:.2f} of solo; paper protocol ({len(runs)} runs, 2 workers) "
-              f"{estimates[size] / 3600:.2f} h")
+              f"{p['train_ms'] / solo_train:.2f} of solo")
     print(f"wrote {args.out}")
-    if args.write_cost_model:
-        estimate.COST_MODEL_FILE.write_text(json.dumps(model, indent=2) + "\n")
-        print(f"wrote {estimate.COST_MODEL_FILE}")
     return 0
 
 

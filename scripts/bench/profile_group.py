@@ -378,7 +378,8 @@ def main(argv=None) -> int:
     parser.add_argument("--runs", type=int, default=10, help="runs in the group (seeds 0..R-1)")
     parser.add_argument("--n-iter", type=int, default=500, help="iterations of each run")
     parser.add_argument("--strategy", default="musel")
-    parser.add_argument("--out", type=Path, help="default: results/profile_group_<R>x<N>.json")
+    parser.add_argument("--out", type=Path, help="default: results/profile_group_<R>x<N>.json (with "
+                                                  "--no-world-processes: ..._in_group_process.json)")
     parser.add_argument("--cprofile", type=Path, help="also cProfile every thread into this file (slows it down)")
     parser.add_argument("--world-processes", action=argparse.BooleanOptionalAction, default=True,
                         help="the group's push worlds in processes of their own (musel-run --group's default)")
@@ -391,12 +392,13 @@ def main(argv=None) -> int:
     from musel_ros.study.plan import prepare_grids
     from musel_ros.study.presets import customize, get_preset, run_id
 
-    out = args.out or REPO / "results" / f"profile_group_{args.runs}x{args.n_iter}.json"
+    out = args.out or REPO / "results" / (f"profile_group_{args.runs}x{args.n_iter}"
+                                          f"{'' if args.world_processes else '_in_group_process'}.json")
     paper = customize(get_preset("paper"), tasks=["one_sphere"], strategies=[args.strategy], seeds=args.runs,
                       n_iter=args.n_iter)
     [group] = form_groups(paper.runs(), args.runs, workers=1)
     prepare_grids(group, workers=2)  # as a study does before its groups (a no-op when cached)
-    load_start = os.getloadavg()[0]
+    load_start, code = os.getloadavg()[0], code_record()  # the code as it starts (edits later do not count)
     with tempfile.TemporaryDirectory(prefix="profile_group-") as tmp:
         tmp = Path(tmp)
         spec, runs_dir, events_dir = tmp / "group-0.yaml", tmp / "runs", tmp / "events"
@@ -442,7 +444,7 @@ def main(argv=None) -> int:
         "what": "one lockstep group of a study (musel-run --group, the study's environment), its wall time shared "
                 "by phase: every instant equally among the threads not waiting (scripts/bench/profile_group.py)",
         "command": shlex.join(sys.orig_argv),
-        "code": code_record(),
+        "code": code,
         "machine": {"cpus": os.cpu_count(), "processor": processor_name(), "platform": platform.platform(),
                     "python": platform.python_version(), "load_1min_start": load_start,
                     "load_1min_end": os.getloadavg()[0]},

@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""Does the study estimate hold? Each study of STUDIES is estimated as `musel-study run --dry-run` estimates it,
+then run with `musel-study run` (a fresh study folder, the paper grids cached beforehand), and its measured wall
+time is set beside the estimate (issue 39, item 2).
+
+    .venv/bin/python scripts/bench/check_estimate.py [--only NAME ...] [--out results/estimate_check.json]
+
+Run it alone on the machine, after `musel-study calibrate` (the estimate prices what the cost model measured on
+this machine; another load makes every study slower). Each study takes a few minutes to a quarter of an hour here;
+the JSON gets each study's entry as it finishes (earlier entries of other studies kept).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import shlex
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+MUSEL_STUDY = str(Path(sys.executable).with_name("musel-study"))
+# name -> (what it stands for, musel-study run arguments)
+STUDIES = {
+    "paper-3000": ("the paper preset's settings at full length (3000 iterations), fewer runs: groups of 3 on both "
+                   "spheres", ["--preset", "paper", "--strategies", "musel", "random", "--seeds", "3"]),
+    "field-one-sphere-1000": ("a field leg: the peers (gsy, igs, lcmd, bait) beside random, md, musel",
+                              ["--preset", "field-one-sphere", "--seeds", "2", "--n-iter", "1000"]),
+    "throw-300": ("a study of a task of your own (examples/throw.py, the auto model family): "
+                  "results/study_throw's command", ["--preset", "quick", "--tasks", "examples/throw.py:TASK",
+                                                    "--strategies", "random", "md", "musel", "gsy", "igs",
+                                                    "--seeds", "5", "--n-iter", "300", "--eval-every", "50",
+                                                    "--workers", "1"]),
+}
+
+
+def estimated_s(arguments: list[str], study_dir: Path) -> float:
+    """The estimate `--dry-run` prints (musel_ros.study.runner.run_study's)."""
+    from musel_ros.study.cli import build_parser
+    from musel_ros.study.presets import customize, get_preset
+    from musel_ros.study.runner import run_study
+
+    args = build_parser().parse_args(["run", *arguments])
+    preset = customize(get_preset(args.preset), tasks=args.tasks, strategies=args.strategies, seeds=args.seeds,
+                       n_iter=args.n_iter, eval_every=args.eval_every, grid=args.grid)
+    return run_study(study_dir, preset, workers=args.workers, out=lambda line: None, dry_run=True,
+                     group_size=args.group_size).estimated_s
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--only", nargs="+", choices=sorted(STUDIES), help="these studies only")
+    parser.add_argument("--out", type=Path, default=REPO / "results" / "estimate_check.json")
+    args = parser.parse_args(argv)
+    from musel_ros.provenance import code_record
+    from musel_ros.study.estimate import cost_model, format_duration
+
+    report = json.loads(args.out.read_text()) if args.out.exists() else {}
+    report.update({"what": "the study estimate (musel-study run --dry-run) against the measured wall time of the same "
+                           "study run alone on this machine (scripts/bench/check_estimate.py)",
+                   "machine": {"cpus": os.cpu_count(), "platform": platform.platform()},
+                   "cost_model": {"measured": cost_model()["measured"], "code": cost_model()["code"]}})
+    studies = report.setdefault("studies", {})
+    for name in args.only or list(STUDIES):
+        what, arguments = STUDIES[name]
+        with tempfile.TemporaryDirectory(prefix=f"check-estimate-{name}-") as tmp:
+            study_dir = Path(tmp) / "study"
+            estimate = estimated_s(arguments, study_dir)
+            command = [MUSEL_STUDY, "run", *arguments, "--study-dir", str(study_dir), "--no-progress"]
+            print(f"{name}: estimated {format_duration(estimate)}; running {shlex.join(command[1:])}", flush=True)
+            load = os.getloadavg()[0]
+            started = time.monotonic()
+            result = subprocess.run(command, cwd=REPO, capture_output=True, text=True)
+            measured = time.monotonic() - started
+        if result.returncode != 0:
+            print(result.stdout[-2000:] + result.stderr[-2000:], file=sys.stderr)
+            return 1
+        studies[name] = {"what": what, "command": shlex.join(["musel-study", "run", *arguments]),
+                         "code": code_record(), "estimated_s": round(estimate, 1), "measured_s": round(measured, 1),
+                         "estimate_over_measured": round(estimate / measured, 3), "load_1min_start": load,
+                         "last_lines": result.stdout.strip().splitlines()[-2:]}
+        print(f"{name}: estimated {format_duration(estimate)}, measured {format_duration(measured)} "
+              f"(x{estimate / measured:.3f})", flush=True)
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(json.dumps(report, indent=1) + "\n")
+    print(f"wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,75 @@
+"""The study's time estimate (musel_ros.study.estimate) and its calibration's arithmetic (musel_ros.study.calibrate),
+against hand-worked values."""
+import pytest
+
+from musel_ros.run.config import RunConfig
+from musel_ros.study.calibrate import windows
+from musel_ros.study.estimate import GroupCost, estimate_study_s, group_cost, shared_cores_s, table_cost
+
+TABLE = {"5": {"100": 1.0, "300": 3.0}, "10": {"100": 2.0, "300": 5.0}}
+
+
+@pytest.mark.parametrize("size, n, expected", [
+    (5, 200, 2.0),      # between the measured n
+    (10, 300, 5.0),     # a measured point
+    (5, 1000, 3.0),     # held beyond the last n
+    (7.5, 100, 1.5),    # between the measured R
+    (20, 100, 4.0),     # beyond them, linear in R: 2 + 10 x (2 - 1) / 5
+    (1, 100, 0.2),      # below them: 1 - 4 x 0.2
+])
+def test_a_cost_table_is_linear_in_n_and_in_the_group_size(size, n, expected):
+    assert float(table_cost(TABLE, size, n)) == pytest.approx(expected)
+
+
+def test_groups_that_would_use_more_cores_than_the_machine_has_share_them():
+    a, b = GroupCost(alone_s=100.0, cpu_s=160.0), GroupCost(alone_s=50.0, cpu_s=80.0)
+    # Side by side they would use 3.2 cores of 2: both go 1.6x slower; b ends at 80 s with a half done, which
+    # then goes on alone at its own pace (50 s more).
+    assert shared_cores_s([a, b], workers=2, cores=2) == pytest.approx(130.0)
+    assert shared_cores_s([a, b], workers=1, cores=2) == pytest.approx(150.0)
+    light = GroupCost(alone_s=100.0, cpu_s=90.0)  # under a core each: side by side at their own pace
+    assert shared_cores_s([light, light], workers=2, cores=2) == pytest.approx(100.0)
+
+
+def model(**changes):
+    base = {"cores": 2, "start_s": 3.0, "efficiency": 1.0,
+            "group_cpu_s": {"svdkl": {"10": {"1": 1.0, "5000": 1.0}}, "auto": {"10": {"1": 2.0, "5000": 2.0}}},
+            "batched_cpu_s": {"svdkl": {"10": {"1": 0.4, "5000": 0.4}}, "auto": {"10": {"1": 1.0, "5000": 1.0}}},
+            "execute_cpu_s": {"one_sphere": 0.1}, "peer_select_s": {"lcmd": 0.3}, "peer_select_n": 3000}
+    return {**base, **changes}
+
+
+def test_a_push_groups_pushes_overlap_its_members_own_work_but_not_its_batched_computations():
+    runs = [RunConfig(task="one_sphere", seed=s, n_iter=100) for s in range(10)]
+    cost = group_cost(runs, model())
+    # a round: batched 0.4 s, own 0.6 s, 10 pushes of 0.1 s: 0.4 + max(0.6, (0.6 + 1.0) / 2) = 1.2 s
+    assert cost == GroupCost(alone_s=pytest.approx(3.0 + 100 * 1.2), cpu_s=pytest.approx(3.0 + 100 * 2.0))
+    # LCMD's own selection: 0.3 s at n = 3000, linear in n (n = 1..100 here: 0.3 x 5050 / 3000 in all)
+    with_lcmd = group_cost([RunConfig(task="one_sphere", strategy="lcmd", n_iter=100)] + runs[1:], model())
+    assert with_lcmd.cpu_s - cost.cpu_s == pytest.approx(0.3 * 5050 / 3000)
+
+
+def test_a_task_of_your_own_executes_in_the_groups_process_at_its_measured_cost():
+    runs = [RunConfig(task="examples/throw.py:TASK", seed=s, n_iter=100) for s in range(10)]
+    cost = group_cost(runs, model(), execute_s={"examples/throw.py:TASK": 0.05})
+    # auto's round: batched 1.0 + own 1.0 + 10 executions of 0.05 s, one after another
+    assert cost == GroupCost(alone_s=pytest.approx(3.0 + 100 * 2.5), cpu_s=pytest.approx(3.0 + 100 * 2.5))
+
+
+def test_the_study_estimate_adds_the_test_grids_and_scales_by_the_efficiency():
+    group = [RunConfig(task="one_sphere", seed=s, n_iter=100) for s in range(10)]
+    alone = estimate_study_s([group], workers=2, model=model())
+    assert alone == pytest.approx(3.0 + 120.0)
+    with_grid = estimate_study_s([group], workers=2, grid_pushes={"one_sphere": 1000}, model=model(efficiency=1.1))
+    assert with_grid == pytest.approx(1.1 * (1000 * 0.1 / 2 + alone))
+
+
+def test_calibration_windows_price_a_round_and_a_push_from_two_timing_rows():
+    rows = [{"rounds": 0, "samples": 1, "members": 10, "wall_s": 0.0, "cpu_s": 1.0, "batched_cpu_s": 0.5,
+             "worlds_cpu_s": 2.0},
+            {"rounds": 100, "samples": 101, "members": 10, "wall_s": 40.0, "cpu_s": 51.0, "batched_cpu_s": 20.5,
+             "worlds_cpu_s": 32.0}]
+    [window] = windows(rows, executions_per_round=10, own_execute_s=0.0)
+    assert window == pytest.approx({"n": 51, "group_cpu_s": 0.5, "batched_cpu_s": 0.2, "execute_cpu_s": 0.03})
+    [own] = windows(rows, executions_per_round=10, own_execute_s=0.01)  # a task of your own's executions apart
+    assert own["group_cpu_s"] == pytest.approx(0.4)
