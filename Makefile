@@ -7,7 +7,7 @@ RUN_ARGS ?= --task one_sphere --strategy musel --seed 0 --n-iter 300 --eval-ever
 # Extra pytest options, e.g. PYTEST_ARGS="--record-suite=results/suite_runs.json" (tests/cpu_accounting.py).
 PYTEST_ARGS ?=
 
-.PHONY: setup test run run-in-process bench scene clean
+.PHONY: setup test run run-in-process bench calibrate scene clean
 
 setup:
 	@bash scripts/bootstrap.sh
@@ -28,6 +28,10 @@ bench: setup
 	$(PY) scripts/bench/bench_services.py
 	bash scripts/start_nodes.sh --domain-id auto -- $(PY) scripts/bench/bench_loop.py
 	$(PY) scripts/bench/bench_study.py
+
+# The cost model of the study estimate, measured on real lockstep groups (~20 min; after a change of code or machine).
+calibrate: setup
+	$(VENV)/bin/musel-study calibrate
 
 scene: setup
 	$(PY) scripts/tools/render_scene.py --task one_sphere --out results/scene_one_sphere.png

@@ -16,6 +16,7 @@ from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import RunFolder
 from musel_ros.settings import from_dict
 from musel_ros.selection.strategies import PAPER_STRATEGIES
+from musel_ros.run.group_timing import read_timing
 from musel_ros.study import StudyError, aggregate, analysis, estimate, figures, groups, plan, presets, progress, tables
 from musel_ros.world.config import WorldConfig
 from studyutil import RUN_IDS, TINY, cli, metrics, read_csv, run_tiny_study
@@ -51,6 +52,12 @@ def test_every_planned_run_completes_with_the_study_settings(tiny_study):
     assert (part["to_run"], part["ran"], part["failed"], part["interrupted"]) == (4, 4, 0, False)
     wall = datetime.strptime(part["finished"], STAMP) - datetime.strptime(part["started"], STAMP)
     assert part["elapsed_s"] > 0 and abs(wall.total_seconds() - part["elapsed_s"]) <= 2.0
+    assert part["estimated_s"] > 0  # what the estimate said of it, beside what it took
+    # Each group's timing rows (musel_ros.run.group_timing): at its first round and at its end.
+    for timing in sorted((study_dir / "logs").glob("group-*.timing.csv")):
+        first, last = read_timing(timing)
+        assert (first["rounds"], first["members"], last["rounds"], last["members"]) == (0, 2, 6, 0)
+    assert len(list((study_dir / "logs").glob("group-*.timing.csv"))) == 2
 
 
 def test_aggregate_equals_the_numbers_computed_from_metrics_csv(tiny_study):
@@ -276,9 +283,9 @@ def test_presets_and_overrides():
             assert quick.plan[task][strategy] >= 5
     assert set(quick.plan["one_sphere"]) == set(PAPER_STRATEGIES)
     runs = quick.runs()
-    grid_pushes = 9000 + 6900
+    grid_pushes = {"one_sphere": 9000, "two_sphere": 6900}
     assert estimate.estimate_study_s(groups.form_groups(runs, 10, 2), 2, grid_pushes) < 3600
-    # Groups cost less per run than runs alone (the cost model measured by scripts/bench/bench_study.py).
+    # Groups cost less per run than runs alone (the cost model measured by musel-study calibrate).
     assert estimate.estimate_study_s(groups.form_groups(paper.runs(), 10, 2), 2) < \
         estimate.estimate_study_s(groups.form_groups(paper.runs(), 1, 2), 2)
     small = presets.customize(quick, tasks=["two_sphere"], strategies=["md"], seeds=3, n_iter=10, grid=(2, 3, 3))
@@ -320,7 +327,7 @@ def test_the_field_presets_run_the_issues_legs_and_price_the_peers_selection():
     assert all(c.k == 10 and c.n_iter * c.k == 3000 for c in legs["field-batch"].runs())
     # LCMD's selection (0.35 s at n = 3000 on this machine) makes its runs the dearest of a leg.
     by_strategy = {c.strategy: c for c in legs["field-one-sphere"].runs() if c.seed == 0}
-    lcmd, musel = (estimate.estimate_group_s([by_strategy[s]]) for s in ("lcmd", "musel"))
+    lcmd, musel = (estimate.group_cost([by_strategy[s]]).alone_s for s in ("lcmd", "musel"))
     assert lcmd > musel + 300
 
 

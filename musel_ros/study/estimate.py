@@ -97,11 +97,13 @@ def model_family(config: RunConfig, model: dict) -> str:
 def estimate_study_s(groups: Sequence[Sequence[RunConfig]], workers: int, grid_pushes: Mapping[str, int] | None = None,
                      model: dict | None = None, execute_s: Mapping[str, float] | None = None) -> float:
     """Wall time of the groups, in this order, on `workers` processes (each takes the next group when its last one
-    ends), after the test grids still to simulate (pushes by task, on `workers` processes)."""
+    ends), after the test grids still to simulate (executions by task, on `workers` processes; a task the model
+    and execute_s do not price at the dearest push)."""
     model = model or cost_model()
     cores = model["cores"]
-    grid_cpu = sum(count * model["execute_cpu_s"].get(task, max(model["execute_cpu_s"].values()))
-                   for task, count in (grid_pushes or {}).items())
+    per_execution = {**{task: max(model["execute_cpu_s"].values()) for task in grid_pushes or {}},
+                     **(execute_s or {}), **model["execute_cpu_s"]}
+    grid_cpu = sum(count * per_execution[task] for task, count in (grid_pushes or {}).items())
     grid_s = grid_cpu / min(max(1, workers), cores)
     costs = [group_cost(g, model, execute_s) for g in groups]
     return model["efficiency"] * (grid_s + shared_cores_s(costs, max(1, workers), cores))
