@@ -3,7 +3,7 @@
 then run with `musel-study run` (a fresh study folder, the paper grids cached beforehand), and its measured wall
 time is set beside the estimate (issue 39, item 2).
 
-    .venv/bin/python scripts/bench/check_estimate.py [--only NAME ...] [--out results/estimate_check.json]
+    .venv/bin/python scripts/bench/check_estimate.py [--only NAME ...] [--out results/estimate_check.json] [--plot]
 
 Run it alone on the machine, after `musel-study calibrate` (the estimate prices what the cost model measured on
 this machine; another load makes every study slower). Each study takes a few minutes to a quarter of an hour here;
@@ -21,6 +21,8 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+
+import numpy as np
 
 REPO = Path(__file__).resolve().parents[2]
 MUSEL_STUDY = str(Path(sys.executable).with_name("musel-study"))
@@ -51,11 +53,40 @@ def estimated_s(arguments: list[str], study_dir: Path) -> float:
                      group_size=args.group_size).estimated_s
 
 
+def plot(report: dict, path: Path) -> None:
+    """Estimated against measured wall time per study (bars), drawn on a bare Figure (no pyplot)."""
+    from matplotlib.figure import Figure
+
+    names = list(report["studies"])
+    estimated = [report["studies"][n]["estimated_s"] / 60 for n in names]
+    measured = [report["studies"][n]["measured_s"] / 60 for n in names]
+    fig = Figure(figsize=(6.5, 3.6))
+    ax = fig.subplots()
+    x = np.arange(len(names))
+    ax.bar(x - 0.2, estimated, 0.4, label="estimated (--dry-run)")
+    ax.bar(x + 0.2, measured, 0.4, label="measured")
+    for i, (e, m) in enumerate(zip(estimated, measured)):
+        ax.text(i, max(e, m) * 1.02, f"x{e / m:.2f}", ha="center", fontsize=8)
+    ax.set_ylim(0, 1.15 * max(estimated + measured))
+    ax.set_xticks(x, names, fontsize=8)
+    ax.set_ylabel("wall time [min]")
+    ax.set_title("the study estimate against the measured wall time (this machine)", fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--only", nargs="+", choices=sorted(STUDIES), help="these studies only")
-    parser.add_argument("--out", type=Path, default=REPO / "results" / "estimate_check.json")
+    parser.add_argument("--out", type=Path, default=REPO / "results" / "estimate_check.json",
+                        help="the JSON; its figure beside it (.png)")
+    parser.add_argument("--plot", action="store_true", help="only draw the figure of the JSON there is")
     args = parser.parse_args(argv)
+    if args.plot:
+        plot(json.loads(args.out.read_text()), args.out.with_suffix(".png"))
+        print(f"wrote {args.out.with_suffix('.png')}")
+        return 0
     from musel_ros.provenance import code_record
     from musel_ros.study.estimate import cost_model, format_duration
 
@@ -87,7 +118,8 @@ def main(argv=None) -> int:
               f"(x{estimate / measured:.3f})", flush=True)
         args.out.parent.mkdir(parents=True, exist_ok=True)
         args.out.write_text(json.dumps(report, indent=1) + "\n")
-    print(f"wrote {args.out}")
+    plot(report, args.out.with_suffix(".png"))
+    print(f"wrote {args.out} and {args.out.with_suffix('.png')}")
     return 0
 
 
