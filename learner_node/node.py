@@ -1,9 +1,10 @@
 """learner_node: owns the effect model and its training set (paper Sec. 3.2-3.3): the paper's SVDKL, an exact GP or
 the family chosen from the data (parameter `model`, musel_ros.model.families).
 
-Services add experiences, train rounds, predict with sigma, give the deep kernel's features (for LCMD and BAIT),
-report training-set errors (for learning progress), reset with a new seed, save/load checkpoints, and export the
-model as a checkpoint's bytes (a run keeps it in its folder); every round is published on ~/training_status. The
+Services add experiences, train rounds, predict with sigma, give the deep kernel's features (for the kernel-batch
+peers) and the joint posterior covariance at given inputs (for IVR and EPIG), report training-set errors (for
+learning progress), reset with a new seed, save/load checkpoints, and export the model as a checkpoint's bytes (a
+run keeps it in its folder); every round is published on ~/training_status. The
 model lives in musel_ros.model; the input space comes from the sim node, so inputs are encoded exactly as the sim
 defines them. The learner also holds the graph's lease (musel_ros.lease, ~/acquire_graph and ~/release_graph):
 while a run holds it, every state-changing call (add, train, reset, checkpoints, and the training errors of a
@@ -19,8 +20,8 @@ import torch
 from rcl_interfaces.msg import ParameterDescriptor
 
 from musel_msgs.msg import TrainingStatus
-from musel_msgs.srv import (AddExperiences, Checkpoint, ExportModel, Features, Lease, Predict, Reset, Train,
-                            TrainingErrors)
+from musel_msgs.srv import (AddExperiences, Checkpoint, ExportModel, Features, JointCovariance, Lease, Predict,
+                            Reset, Train, TrainingErrors)
 from musel_ros import names
 from musel_ros.lease import DEFAULT_TIMEOUT_S, GraphLease
 from musel_ros.model import checkpoints, families
@@ -36,6 +37,7 @@ from musel_ros.task.test_grid import default_cache_dir
 
 STATUS_QUEUE = 10
 MAX_ROWS = 100_000
+MAX_COVARIANCE_ROWS = 2000
 MAX_ROUNDS = 100
 
 
@@ -58,6 +60,9 @@ class LearnerNode(ManagedNode):
         self.checkpoint_dir = self.declare_parameter("checkpoint_dir", checkpoint_dir, ParameterDescriptor(
             description="folder of save/load_checkpoint: a request names a file inside it", read_only=True)).value
         self.max_rows = declare_limit(self, "max_rows", MAX_ROWS, "most rows one add or predict call may carry")
+        self.max_covariance_rows = declare_limit(self, "max_covariance_rows", MAX_COVARIANCE_ROWS,
+                                                 "most rows one joint_covariance call may carry (its answer holds "
+                                                 "rows^2 values per effect)")
         self.max_rounds = declare_limit(self, "max_rounds", MAX_ROUNDS,
                                         "most training rounds one Train call may ask for")
         lease_timeout = self.declare_parameter("lease_timeout", (overrides or {}).get(
@@ -87,6 +92,7 @@ class LearnerNode(ManagedNode):
             (Train, names.TRAIN, self.on_train),
             (Predict, names.PREDICT, self.on_predict),
             (Features, names.FEATURES, self.on_features),
+            (JointCovariance, names.JOINT_COVARIANCE, self.on_joint_covariance),
             (TrainingErrors, names.TRAINING_ERRORS, self.on_training_errors),
             (Reset, names.RESET, self.on_reset),
             (Checkpoint, names.SAVE_CHECKPOINT, self.on_save),
@@ -166,6 +172,11 @@ class LearnerNode(ManagedNode):
         check_limit(request.rows, self.max_rows, "rows", "max_rows")
         features = self.model.features(rows(request.inputs, request.rows, self.space.input_dim, "inputs"))
         response.dim, response.features = features.shape[1], flat(features)
+
+    def on_joint_covariance(self, request, response):
+        check_limit(request.rows, self.max_covariance_rows, "rows", "max_covariance_rows")
+        joint = self.model.joint_covariance(rows(request.inputs, request.rows, self.space.input_dim, "inputs"))
+        response.outputs, response.covariance, response.noise = len(joint.noise), flat(joint.latent), flat(joint.noise)
 
     def on_training_errors(self, request, response):
         if request.run_id:  # a selection (it changes the selector's LP state); empty: a read-only query

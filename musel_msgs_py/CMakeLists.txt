@@ -23,6 +23,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "srv/Train.srv"
   "srv/Predict.srv"
   "srv/Features.srv"
+  "srv/JointCovariance.srv"
   "srv/TrainingErrors.srv"
   "srv/Reset.srv"
   "srv/Checkpoint.srv"

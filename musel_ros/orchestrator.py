@@ -195,7 +195,7 @@ def run_in_process(args, config, grid, record, codec, options) -> int:
     # than free cores slow a round down by 100x (measured with two runs on two cores).
     torch.set_num_threads(args.torch_threads)
     record["torch_threads"] = args.torch_threads
-    backend = InProcessBackend(open_task(config.task_ref()), config.model_config(), config.progress_config())
+    backend = InProcessBackend(open_task(config.task_ref()), config.model_config(), config.selector_config())
     try:
         return execute(backend, config, grid, record, codec, options)
     finally:

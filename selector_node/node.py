@@ -17,7 +17,7 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.callback_groups import ReentrantCallbackGroup
 
 from musel_msgs.msg import LearningProgressSnapshot
-from musel_msgs.srv import Features, Predict, Select, TrainingErrors
+from musel_msgs.srv import Features, JointCovariance, Predict, Select, TrainingErrors
 from musel_ros import names
 from musel_ros.ros.calls import Unanswered, ask_async
 from musel_ros.ros.convert import to_message
@@ -26,8 +26,8 @@ from musel_ros.ros.lifecycle import ManagedNode, waiting_executor
 from musel_ros.ros.node_support import (check_limit, declare_limit, declare_parameters_of, end_process, flat,
                                         read_settings, refuse_undeclared_parameters, run_node)
 from musel_ros.ros.task_client import TASK_TIMEOUT_S, TaskDescriptionClient
-from musel_ros.selection.config import LearningProgressConfig
-from musel_ros.selection.selector import Selector, learning_progress_record, needs_features
+from musel_ros.selection.config import SelectorConfig
+from musel_ros.selection.selector import Selector, learning_progress_record, needs_covariance, needs_features
 from musel_ros.selection.strategies import check_request
 
 SNAPSHOT_QUEUE = 10
@@ -52,7 +52,7 @@ class SelectorNode(ManagedNode):
 
     def __init__(self, overrides: dict | None = None, **node_kwargs):
         super().__init__(names.SELECTOR_NODE, **node_kwargs)
-        declare_parameters_of(self, LearningProgressConfig, overrides)
+        declare_parameters_of(self, SelectorConfig, overrides)
 
         def parameter(name, default, description):
             value = (overrides or {}).get(name, default)
@@ -69,25 +69,29 @@ class SelectorNode(ManagedNode):
         errors_service = parameter("errors_service", names.TRAINING_ERRORS_SERVICE,
                                    "TrainingErrors service of the learner")
         features_service = parameter("features_service", names.FEATURES_SERVICE,
-                                     "Features service of the learner (for LCMD and BAIT)")
+                                     "Features service of the learner (for the kernel-batch peers)")
+        covariance_service = parameter("covariance_service", names.JOINT_COVARIANCE_SERVICE,
+                                       "JointCovariance service of the learner (for ivr and epig)")
         self.max_candidates = declare_limit(self, "max_candidates", MAX_CANDIDATES,
                                             "most candidates one select may ask for")
         self.selector: Selector | None = None
         self.diagnostics = Diagnostics(self, state=self.describe_state)
         refuse_undeclared_parameters(self)
         # autostart: a bad value ends the node now, not once the task is there
-        self.config = read_settings(self, LearningProgressConfig) if self.autostart else None
+        self.config = read_settings(self, SelectorConfig) if self.autostart else None
         self.clients_group = ReentrantCallbackGroup()
         self.predict_client = self.create_client(Predict, predict_service, callback_group=self.clients_group)
         self.errors_client = self.create_client(TrainingErrors, errors_service, callback_group=self.clients_group)
         self.features_client = self.create_client(Features, features_service, callback_group=self.clients_group)
+        self.covariance_client = self.create_client(JointCovariance, covariance_service,
+                                                    callback_group=self.clients_group)
         self.task = TaskDescriptionClient(self, task_service, lambda *_: self.autostart and self.bring_up_soon())
         self.snapshot_publisher = self.create_publisher(LearningProgressSnapshot, f"~/{names.LEARNING_PROGRESS}",
                                                         SNAPSHOT_QUEUE)
 
     def configure(self):
         """The select service appears only now, so a client that sees it can rely on the input space."""
-        self.config = read_settings(self, LearningProgressConfig)
+        self.config = read_settings(self, SelectorConfig)
         space, description = self.task.wait(self.task_timeout)
         try:
             self.selector = Selector(space, self.config)
@@ -155,7 +159,11 @@ class SelectorNode(ManagedNode):
         if needs_features(request.strategy):
             features = await self._features(candidates, pending.train_raw)
             lap("features")
-        selection, lp = selector.finish(pending, sigma, np.asarray(predicted.mean), features)
+        covariance = None
+        if needs_covariance(request.strategy):
+            covariance = await self._joint_covariance(pending.joint_inputs())
+            lap("joint_covariance")
+        selection, lp = selector.finish(pending, sigma, np.asarray(predicted.mean), features, covariance)
         lap("lp_md_and_ranking")
         response.selected = flat(candidates[selection.picks])
         response.sigma, response.min_distance = flat(selection.pick_sigma), flat(selection.pick_min_distance)
@@ -176,6 +184,13 @@ class SelectorNode(ManagedNode):
         answer = await self._call(self.features_client, Features.Request(rows=len(both), inputs=flat(both)))
         features = np.reshape(answer.features, (len(both), answer.dim))
         return features[:len(candidates)], features[len(candidates):]
+
+    async def _joint_covariance(self, inputs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The learner's joint covariance (E x M x M latent, E noise variances) at the M rows of inputs."""
+        answer = await self._call(self.covariance_client, JointCovariance.Request(rows=len(inputs),
+                                                                                 inputs=flat(inputs)))
+        latent = np.reshape(answer.covariance, (answer.outputs, len(inputs), len(inputs)))
+        return latent, np.asarray(answer.noise)
 
     def _publish_snapshot(self):
         self.snapshot_publisher.publish(to_message(learning_progress_record(self.selector))[1])

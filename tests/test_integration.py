@@ -142,9 +142,17 @@ def test_in_process_path_gives_the_same_experiences(graph_run, small_grid, tmp_p
                           equal_nan=True)
 
 
-@pytest.mark.parametrize("strategy", PEER_STRATEGIES)
+# One peer per way the selector gets what it selects with (the selection math is tested in-process, tests/
+# test_greedy_sampling.py, test_kernel_batch.py, test_prediction_oriented.py): the training effects and the
+# predictions (igs), the features (lcmd), the features with a seeded draw (kmeanspp), the joint covariance (ivr).
+GRAPH_PEERS = ("igs", "lcmd", "kmeanspp", "ivr")
+
+
+@pytest.mark.parametrize("strategy", GRAPH_PEERS)
 def test_a_peer_strategy_selects_on_the_graph_as_in_process(strategy, small_grid, tmp_path):
-    """GSy and iGS take the training effects and the predictions, LCMD and BAIT the features (Features service)."""
+    """GSy and iGS take the training effects and the predictions, the kernel-batch peers the features (Features
+    service), IVR and EPIG the joint covariance (JointCovariance service)."""
+    assert strategy in PEER_STRATEGIES
     config = dataclasses.replace(CONFIG, strategy=strategy)
     with graph_loop(config, small_grid, tmp_path / "graph", domain_id=int(graph_domain())) as run:
         on_graph, count = table(run["dir"] / "experiences.mcap"), run["count"]
@@ -231,7 +239,7 @@ def test_a_run_setting_reaches_the_in_process_selector_and_is_recorded(tmp_path)
     for name, extra in (("default", []), ("metres", ["--settings", "md_space=metres"])):
         assert musel_run_here(*common, "--runs-dir", tmp_path, "--run-id", name, *extra).returncode == 0
     record = yaml.safe_load((tmp_path / "metres" / "config.yaml").read_text())
-    assert record["run"]["settings"] == ["md_space=metres"] and record["learning_progress"]["md_space"] == "metres"
+    assert record["run"]["settings"] == ["md_space=metres"] and record["selector"]["md_space"] == "metres"
     default, metres = (np.array([[r["alpha"], r["pos_x"], r["pos_y"]] for r in RunFolder(tmp_path / n).experiences()])
                        for n in ("default", "metres"))
     assert np.array_equal(default[0], metres[0]) and not np.array_equal(default, metres)

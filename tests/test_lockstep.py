@@ -19,7 +19,7 @@ from musel_ros.run.lockstep import Rendezvous
 N_ITER = 60
 COMMON = {"n_iter": N_ITER, "eval_every": 20, "grid": [2, 3, 3]}
 MEMBERS = [("musel-s0", {"strategy": "musel", "seed": 0}),
-           ("md-s1", {"strategy": "md", "seed": 1}),
+           ("ivr-s1", {"strategy": "ivr", "seed": 1}),  # its model answers a joint covariance from a thread
            ("random-s2", {"strategy": "random", "seed": 2, "settings": ["sigma_source=latent"]})]
 TIMES = {"train_time", "select_time", "push_time"}
 

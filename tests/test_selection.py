@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from musel_ros.selection.config import LearningProgressConfig
+from musel_ros.selection.config import SelectorConfig
 from musel_ros.selection.distance import min_distance
 from musel_ros.selection.learning_progress import LearningProgress, history_slope
 from musel_ros.selection.utility import select_top_k, utility
@@ -203,7 +203,7 @@ def test_bad_selection_requests_are_refused(request_args, words):
                                            (dict(lp_bins=()), "lp_bins"), (dict(lp_floor=0.0), "lp_floor")])
 def test_bad_lp_settings_are_refused(kwargs, words):
     with pytest.raises(ValueError, match=words):
-        LearningProgressConfig(**kwargs)
+        SelectorConfig(**kwargs)
 
 
 def test_lp_bins_are_one_count_for_every_dimension_or_one_per_dimension():
@@ -212,9 +212,9 @@ def test_lp_bins_are_one_count_for_every_dimension_or_one_per_dimension():
 
     space = WorldConfig().task_space()
     assert Selector(space).progress.n_regions == 7 ** 3  # the paper's 7 x 7 x 7 from the default of one count
-    assert tuple(Selector(space, LearningProgressConfig(lp_bins=(3, 4, 5))).progress.bins) == (3, 4, 5)
+    assert tuple(Selector(space, SelectorConfig(lp_bins=(3, 4, 5))).progress.bins) == (3, 4, 5)
     with pytest.raises(ValueError, match="3 input dimensions"):
-        Selector(space, LearningProgressConfig(lp_bins=(7, 7)))
+        Selector(space, SelectorConfig(lp_bins=(7, 7)))
 
 
 def test_selector_updates_lp_once_per_new_round_and_starts_over_after_a_reset():
@@ -268,7 +268,7 @@ def test_the_selector_measures_a_pick_by_the_prediction_it_was_picked_with():
     from musel_ros.world.config import WorldConfig
 
     space = WorldConfig().task_space()
-    selector = Selector(space, LearningProgressConfig(lp_history="acquisition", lp_bins=(1,)))
+    selector = Selector(space, SelectorConfig(lp_history="acquisition", lp_bins=(1,)))
     train = space.sample(5, np.random.default_rng(1))
     pending = selector.begin("sigma", 50, 2, 7, 1, train, np.full(5, 0.2), np.zeros((5, 2)))
     sigma, mean = np.zeros(50), np.zeros((50, 2))

@@ -105,7 +105,7 @@ def alone_records():
     """CONFIG in-process: one world, as one sim."""
     grid = test_grids.load_or_create(CONFIG.world_config(), CONFIG.grid, workers=1, progress=False)
     records = Sink()
-    alone = InProcessBackend(open_task(CONFIG.task_ref()), CONFIG.model_config(), CONFIG.progress_config(),
+    alone = InProcessBackend(open_task(CONFIG.task_ref()), CONFIG.model_config(), CONFIG.selector_config(),
                              sink=records)
     try:
         run_loop(alone, CONFIG, Measures.of(CONFIG, alone.task_space, grid), records, progress=False)

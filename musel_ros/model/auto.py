@@ -25,7 +25,7 @@ import torch
 
 from musel_ros.model import checkpoints
 from musel_ros.model.config import AUTO, EXACT_GP, FAMILY_SETTINGS, SVDKL, ModelConfig
-from musel_ros.model.family import Prediction, RoundResult, experience_rows
+from musel_ros.model.family import JointCovariance, Prediction, RoundResult, experience_rows
 from musel_ros.model.scales import EffectScales
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.task import TaskSpace
@@ -157,6 +157,9 @@ class AutoModel:
 
     def features(self, raw) -> np.ndarray:
         return self.active.features(raw)
+
+    def joint_covariance(self, raw) -> JointCovariance:
+        return self.active.joint_covariance(raw)
 
     def training_errors(self) -> np.ndarray:
         return self.active.training_errors()

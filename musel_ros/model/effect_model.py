@@ -6,12 +6,13 @@ import math
 import os
 import threading
 
+import gpytorch
 import numpy as np
 import torch
 
 from musel_ros.model import checkpoints
 from musel_ros.model.config import SVDKL, ModelConfig
-from musel_ros.model.family import (Prediction, RoundResult, TrainingData, TrainingSetViews,  # noqa: F401 (API)
+from musel_ros.model.family import (JointCovariance, Prediction, RoundResult, TrainingData, TrainingSetViews,  # noqa: F401 (API)
                                     prediction_in_units)
 from musel_ros.model.gp import DTYPE, EffectGP, build_feature_extractor, build_likelihood, set_task_noises
 from musel_ros.model.group import ModelGroup
@@ -147,6 +148,23 @@ class EffectModel(TrainingSetViews):
         BAIT work in it (musel_ros.selection.kernel_batch)."""
         with torch.inference_mode():
             return self._features(self.encoded(raw)).numpy().astype(float)
+
+    def joint_covariance(self, raw) -> JointCovariance:
+        """The variational posterior's covariance of f at N raw input rows (per effect, its whitened SVGP:
+        k(x, x') - a(x)^T a(x') + a(x)^T S a(x'), a = L^-1 k(Z, x)), through gpytorch's own VariationalStrategy,
+        and the noise variances (effect units)."""
+        if self.n_samples == 0:
+            raise RuntimeError("the model has no training data yet: add() experiences before predicting")
+        strategy = self._gp.variational_strategy.base_variational_strategy
+        self._gp.eval()  # as GpytorchObjective.predictive: eval mode for the posterior, train mode again after
+        try:
+            with torch.no_grad(), gpytorch.settings.variational_cholesky_jitter(
+                    float_value=self.config.cholesky_jitter, double_value=self.config.cholesky_jitter):
+                latent = strategy(self._features(self.encoded(raw))).covariance_matrix
+        finally:
+            self._gp.train()
+        noise = self._likelihood.task_noises.detach()
+        return JointCovariance(latent.numpy().astype(float), noise.numpy().astype(float)).in_units(self.scales.scale)
 
     def training_errors(self) -> np.ndarray:
         """e(x') = ||y_hat(x') - y(x')|| [m] for every training sample, insertion order (the LP errors, Sec. 3.3)."""

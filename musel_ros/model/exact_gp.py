@@ -24,7 +24,8 @@ import torch
 
 from musel_ros.model import checkpoints
 from musel_ros.model.config import EXACT_GP, JITTER_GROWTH, ModelConfig
-from musel_ros.model.family import Prediction, RoundResult, TrainingData, TrainingSetViews, prediction_in_units
+from musel_ros.model.family import (JointCovariance, Prediction, RoundResult, TrainingData, TrainingSetViews,
+                                    prediction_in_units)
 from musel_ros.model.scales import EffectScales
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.model.stationary import (covariance, fourier_basis, fourier_features, log_diagonal_sum, positive,
@@ -309,6 +310,18 @@ class ExactGPModel(TrainingSetViews):
     def predict(self, raw) -> Prediction:
         mean, variance, noise = self._predict_scaled(self.encoded(raw))
         return prediction_in_units(mean, variance, noise, self.scales.scale, self.config.sigma_source)
+
+    def joint_covariance(self, raw) -> JointCovariance:
+        """The posterior covariance of f at N raw input rows, K** - K*X (K + noise I)^-1 KX* per effect, and the
+        noise variances (effect units)."""
+        x = self.encoded(raw)
+        posterior = self._current()
+        lengthscale, outputscale, noise = self.hyperparameters()
+        with torch.no_grad():
+            solved = torch.linalg.solve_triangular(
+                posterior.factor, covariance(self.config.kernel, posterior.x, x, lengthscale, outputscale), upper=False)
+            latent = covariance(self.config.kernel, x, None, lengthscale, outputscale) - solved.mT @ solved
+        return JointCovariance(latent.numpy(), noise.numpy()).in_units(self.scales.scale)
 
     def training_errors(self) -> np.ndarray:
         """e(x') = ||y_hat(x') - y(x')|| for every training sample. On the conditioning set the posterior mean is

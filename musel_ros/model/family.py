@@ -32,6 +32,21 @@ class Prediction:
 
 
 @dataclass(frozen=True)
+class JointCovariance:
+    """The joint posterior of f at M inputs, per effect output, in the effects' units (squared): latent, E x M x M,
+    the covariance of f (no noise); noise, E, each output's observation-noise variance. What IVR and EPIG select
+    with (musel_ros.selection.prediction_oriented)."""
+
+    latent: np.ndarray
+    noise: np.ndarray
+
+    def in_units(self, scale: np.ndarray) -> JointCovariance:
+        """This covariance, given in scaled units, in the effects' units (each output times its scale squared)."""
+        scale = np.asarray(scale, dtype=float)
+        return JointCovariance(self.latent * (scale ** 2)[:, None, None], self.noise * scale ** 2)
+
+
+@dataclass(frozen=True)
 class RoundResult:
     """One training round. loss: mean negative objective per sample (the ELBO, or the marginal likelihood; effects
     in their units); samples_trained: how many samples the round used; wall_time [s]: the round's share of its
@@ -63,6 +78,7 @@ class EffectLearner(Protocol):
     def train_round(self) -> RoundResult: ...
     def predict(self, raw) -> Prediction: ...
     def features(self, raw) -> np.ndarray: ...
+    def joint_covariance(self, raw) -> JointCovariance: ...
     def training_errors(self) -> np.ndarray: ...
     def save(self, path) -> None: ...
 

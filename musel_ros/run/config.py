@@ -13,7 +13,7 @@ from typing import Any
 
 from musel_ros.model.config import ModelConfig
 from musel_ros.run.failures import MIN_ATTEMPTS, UNSETTLED_CHOICES, UNSETTLED_FAIL, UNSETTLED_LEARN
-from musel_ros.selection.config import LearningProgressConfig
+from musel_ros.selection.config import SelectorConfig
 from musel_ros.run.stopping import AUTO_RULE, CHOICES, NO_RULE, StopRule
 from musel_ros.settings import setting
 from musel_ros.selection.strategies import STRATEGIES, check_request
@@ -37,9 +37,9 @@ def parse_value(field: dataclasses.Field, text: str) -> Any:
 
 
 def split_overrides(settings: tuple[str, ...]) -> tuple[dict, dict]:
-    """NAME=VALUE strings -> (ModelConfig overrides, LearningProgressConfig overrides), typed; ValueError names a
+    """NAME=VALUE strings -> (ModelConfig overrides, SelectorConfig overrides), typed; ValueError names a
     setting that is unknown, not overridable or badly written."""
-    owners = [(ModelConfig, {}), (LearningProgressConfig, {})]
+    owners = [(ModelConfig, {}), (SelectorConfig, {})]
     for item in settings:
         name, equals, text = item.partition("=")
         if not equals or not name:
@@ -143,9 +143,9 @@ class RunConfig:
         self.stopping()  # a known rule
         object.__setattr__(self, "settings", tuple(sorted(self.settings)))
         self.model_config()  # the overrides make valid settings
-        progress = self.progress_config()
+        selector = self.selector_config()
         if space is not None:
-            progress.bins_for(space.input_dim)  # lp_bins fit the task's inputs
+            selector.bins_for(space.input_dim)  # lp_bins fit the task's inputs
 
     @classmethod
     def from_values(cls, values: dict[str, Any]) -> RunConfig:
@@ -176,8 +176,8 @@ class RunConfig:
         return dataclasses.replace(ModelConfig(seed=self.seed), **split_overrides(self.settings)[0]).for_task(
             self.task)
 
-    def progress_config(self) -> LearningProgressConfig:
-        return dataclasses.replace(LearningProgressConfig(), **split_overrides(self.settings)[1])
+    def selector_config(self) -> SelectorConfig:
+        return dataclasses.replace(SelectorConfig(), **split_overrides(self.settings)[1])
 
     def overrides(self) -> dict[str, Any]:
         """Every overridden setting with its typed value."""

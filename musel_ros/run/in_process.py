@@ -11,8 +11,8 @@ from musel_ros.model.family import Prediction, RoundResult
 from musel_ros.model.scales import resolve as resolve_scales
 from musel_ros.records import SelectionRecord, TrainingRecord
 from musel_ros.run.backend import Sink
-from musel_ros.selection.config import LearningProgressConfig
-from musel_ros.selection.selector import Selector, learning_progress_record, needs_features
+from musel_ros.selection.config import SelectorConfig
+from musel_ros.selection.selector import Selector, learning_progress_record, needs_covariance, needs_features
 from musel_ros.settings import to_dict
 from musel_ros.task import Task
 
@@ -26,13 +26,13 @@ class InProcessBackend:
     errors -> begin (LP update, candidates) -> prediction (sigma, mean) -> finish."""
 
     def __init__(self, task: Task, model: ModelConfig = ModelConfig(),
-                 progress: LearningProgressConfig = LearningProgressConfig(), sink: Sink | None = None):
+                 selector: SelectorConfig = SelectorConfig(), sink: Sink | None = None):
         """task: what executes inputs (a push world, or a task of your own; musel_ros.run.task_refs opens it); closed by
         close()."""
         self.world = task
         self.task_space = task.task_space
         self.world_hash = task.config_hash()
-        self.model_config, self.progress_config = model, progress
+        self.model_config, self.selector_config = model, selector
         self.sink = sink or (lambda record: None)
         self.effect_spread = None
         self.reset(model.seed)
@@ -41,10 +41,10 @@ class InProcessBackend:
         self.world.close()
 
     def configuration(self) -> dict:
-        return {"model": to_dict(self.model_config), "learning_progress": to_dict(self.progress_config)}
+        return {"model": to_dict(self.model_config), "selector": to_dict(self.selector_config)}
 
     def settings(self) -> dict:
-        return {**to_dict(self.model_config), **to_dict(self.progress_config)}
+        return {**to_dict(self.model_config), **to_dict(self.selector_config)}
 
     def attach(self, writer) -> None:
         self.sink = writer
@@ -65,7 +65,7 @@ class InProcessBackend:
         config = dataclasses.replace(self.model_config, seed=seed)
         self.model = families.build(self.task_space, config, resolve_scales(self.task_space, config, self.effect_spread),
                                     task_name=self.world.name)
-        self.selector = Selector(self.task_space, self.progress_config)
+        self.selector = Selector(self.task_space, self.selector_config)
         self.rounds = 0
 
     def execute(self, raw):
@@ -86,10 +86,13 @@ class InProcessBackend:
         if pending.lp_updated:
             self.sink(learning_progress_record(self.selector))
         prediction = self._predict(pending.candidates)
-        features = None
+        features = covariance = None
         if needs_features(strategy):
             features = (self.model.features(pending.candidates), self.model.features(pending.train_raw))
-        selection, _ = self.selector.finish(pending, prediction.sigma, prediction.mean, features)
+        if needs_covariance(strategy):
+            joint = self.model.joint_covariance(pending.joint_inputs())
+            covariance = (joint.latent, joint.noise)
+        selection, _ = self.selector.finish(pending, prediction.sigma, prediction.mean, features, covariance)
         return SelectionRecord(pending.candidates[selection.picks], selection.pick_sigma,
                                selection.pick_min_distance, selection.pick_learning_progress, selection.pick_utility,
                                pending.candidates[:shown], selection.candidate_utility[:shown],

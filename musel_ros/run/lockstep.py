@@ -96,7 +96,7 @@ class MemberBackend(InProcessBackend):
     def __init__(self, group: LockstepGroup, member: int, config: RunConfig, world_process: bool):
         self._group, self._member = group, member
         super().__init__(open_task(config.task_ref(), own=True, world_process=world_process), config.model_config(),
-                         config.progress_config())
+                         config.selector_config())
 
     def _train_round(self):
         return self._group.rendezvous.call(self._member, "train", None, self._group.train)

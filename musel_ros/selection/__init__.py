@@ -12,7 +12,8 @@ and LP the region-wise learning progress (Eqs. 6-7).
   utility            a strategy's score, the greedy top-k and the record of a selection
   selector           the two-phase Selector both backends drive (LP, candidates; then the picks)
   greedy_sampling    peers GSy and iGS (Wu, Lin & Huang 2019)
-  kernel_batch       peers LCMD and BAIT through bmdal_reg (loaded only when asked for: torch)
+  kernel_batch       peers LCMD, BAIT, MaxDet and k-means++ through bmdal_reg (loaded only when asked for: torch)
+  prediction_oriented  peers IVR and EPIG from the learner's joint posterior over candidates and reference inputs
 
 Shapes: C candidates, N training inputs, R = prod(bins) regions; raw inputs are rows of the task's input dimensions
 and encoded inputs rows of the model's inputs (push tasks: (alpha, x, y) and (sin a, cos a, x, y on the unit box)),

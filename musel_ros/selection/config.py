@@ -1,4 +1,5 @@
-"""The selector's settings: the learning-progress and MD readings of the paper, as named parameters (no numpy math,
+"""The selector's settings: the learning-progress and MD readings of the paper and the peers' reference inputs, as
+named parameters (no numpy math,
 no scipy: the run configuration and the CLI read them)."""
 from __future__ import annotations
 
@@ -12,8 +13,8 @@ MD_SPACES = ("unit_box", "metres")
 
 
 @dataclass(frozen=True)
-class LearningProgressConfig:
-    """Learning-progress settings; defaults from the paper (Sec. 4.1) where it gives them.
+class SelectorConfig:
+    """The selector's settings; defaults from the paper (Sec. 4.1) where it gives them.
 
     The paper (Sec. 3.4): "Last p average RMSE errors for each region r_i are kept (E^t(r_i)), and are used to make
     a linear fit against t=1,2,..,p so that E^t(r_i) ~ m_i t + c_i ... LP is mapped to [1e-4, 1], so that it reflects
@@ -37,6 +38,8 @@ class LearningProgressConfig:
                         metres: linear inputs in their own units (metres for the push tasks), as the paper writes x.
     LP regions split the raw input box into lp_bins equal cells per input dimension: the paper's 7 x 7 x 7 over
     (alpha, pos_x, pos_y) is the default of one value, 7, for every dimension of any task.
+    Beyond the paper, IVR and EPIG (musel_ros.selection.prediction_oriented) measure what a candidate tells about
+    the predictions at reference_inputs inputs drawn from the task's input distribution for every selection.
     """
 
     lp_bins: tuple[int, ...] = setting((7,), "LP regions per input dimension: one count for every dimension, or "
@@ -51,6 +54,8 @@ class LearningProgressConfig:
     lp_min_history: int = setting(2, "history points before a region's LP is fitted (LP = 1 before)")
     md_space: str = setting("unit_box", f"space MD (Eq. 5) is measured in: {' | '.join(MD_SPACES)} (unit_box: sin and "
                                         "cos of angles, linear inputs scaled to [0, 1]; metres: in their units)")
+    reference_inputs: int = setting(100, "inputs drawn from the task's input distribution at which ivr and epig "
+                                         "measure the predictions a candidate informs")
 
     def bins_for(self, input_dim: int) -> tuple[int, ...]:
         """The LP regions per dimension of a task with input_dim inputs; ValueError when lp_bins does not fit."""
@@ -75,5 +80,7 @@ class LearningProgressConfig:
             raise ValueError(f"lp_history must be one of {', '.join(LP_HISTORIES)}, got {self.lp_history!r}")
         if self.md_space not in MD_SPACES:
             raise ValueError(f"md_space must be one of {', '.join(MD_SPACES)}, got {self.md_space!r}")
+        if self.reference_inputs < 1:
+            raise ValueError(f"reference_inputs must be at least 1, got {self.reference_inputs}")
         if not 2 <= self.lp_min_history <= self.lp_window:
             raise ValueError(f"lp_min_history must be in [2, lp_window={self.lp_window}], got {self.lp_min_history}")

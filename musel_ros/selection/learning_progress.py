@@ -35,7 +35,7 @@ def history_slope(history: np.ndarray, lengths: np.ndarray) -> np.ndarray:
 
 
 class LearningProgress:
-    """Region-wise learning progress (Sec. 3.4, Eqs. 6-7); the readings are LearningProgressConfig's.
+    """Region-wise learning progress (Sec. 3.4, Eqs. 6-7); the readings are SelectorConfig's.
 
     The raw input box is split into equal regions (bins per axis). After each training round, update() receives
     the model's error on every executed input, in insertion order; each region that holds inputs (every_round) or
@@ -49,7 +49,7 @@ class LearningProgress:
         lower, upper: corners of the raw input box, shape (D,).
         bins: regions per input dimension, shape (D,).  window: p, history points kept per region.
         floor: LP for a non-decreasing error, and the lower clamp.
-        normalization, history, min_history: see LearningProgressConfig.
+        normalization, history, min_history: see SelectorConfig.
     """
 
     def __init__(self, lower, upper, bins, window: int = 10, floor: float = 1e-4,

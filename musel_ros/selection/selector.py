@@ -7,22 +7,23 @@ from dataclasses import dataclass
 import numpy as np
 
 from musel_ros.records import LearningProgressRecord
-from musel_ros.selection.config import LearningProgressConfig
+from musel_ros.selection.config import SelectorConfig
 from musel_ros.selection.greedy_sampling import select_by_greedy_sampling
 from musel_ros.selection.learning_progress import LearningProgress
-from musel_ros.selection.strategies import GREEDY_SAMPLING, KERNEL_BATCH, check_request
+from musel_ros.selection.prediction_oriented import select_by_prediction
+from musel_ros.selection.strategies import GREEDY_SAMPLING, KERNEL_BATCH, PREDICTION_ORIENTED, check_request
 from musel_ros.selection.utility import Selection, peer_selection, select_top_k
 
 
 def select_by_kernel_batch(strategy: str, k: int, candidates_encoded: np.ndarray, train_encoded: np.ndarray,
                            sigma: np.ndarray, lp: np.ndarray, candidate_features: np.ndarray,
-                           train_features: np.ndarray) -> Selection:
-    """LCMD or BAIT (musel_ros.selection.kernel_batch) with the record of select_top_k. The library gives picks, not scores:
+                           train_features: np.ndarray, rng: np.random.Generator) -> Selection:
+    """A kernel-batch peer (musel_ros.selection.kernel_batch) with the record of select_top_k. The library gives picks, not scores:
     a pick's utility is its rank in the batch counted down (k for the first, 1 for the last), and a candidate's
     utility before the picks is NaN (it has none)."""
     from musel_ros.selection.kernel_batch import kernel_batch
 
-    picks = kernel_batch(strategy, k, candidate_features, train_features)
+    picks = kernel_batch(strategy, k, candidate_features, train_features, rng)
     return peer_selection(picks, np.arange(k, 0, -1, dtype=float), np.full(len(candidates_encoded), np.nan),
                           candidates_encoded, train_encoded, sigma, lp)
 
@@ -31,17 +32,24 @@ def select_by_kernel_batch(strategy: str, k: int, candidates_encoded: np.ndarray
 class PendingSelection:
     """A selection between its two phases: the candidates drawn, waiting for their sigma.
 
-    candidates: C x D raw.  train_raw: N x D, the data MD is measured to; train_effects: N x E, its effects (what
-    GSy and iGS measure predictions against).  rng: the request's Generator, already advanced by the candidate draw
-    (the ranking breaks ties with it).  lp_updated: this begin made an LP update (publish or log a snapshot)."""
+    candidates: C x D raw.  reference: R x D raw, the inputs IVR and EPIG measure the predictions at (0 rows for the
+    other strategies).  train_raw: N x D, the data MD is measured to; train_effects: N x E, its effects (what GSy
+    and iGS measure predictions against).  rng: the request's Generator, already advanced by the candidate and
+    reference draws (the ranking breaks ties with it).  lp_updated: this begin made an LP update (publish or log a
+    snapshot)."""
 
     strategy: str
     k: int
     candidates: np.ndarray
+    reference: np.ndarray
     train_raw: np.ndarray
     train_effects: np.ndarray
     rng: np.random.Generator
     lp_updated: bool
+
+    def joint_inputs(self) -> np.ndarray:
+        """The rows the learner's joint covariance is asked at: the candidates, then the reference inputs."""
+        return np.concatenate([self.candidates, self.reference])
 
 
 class Selector:
@@ -52,10 +60,11 @@ class Selector:
         pending = begin(strategy, m_cand, k, seed, round, train_raw, errors, train_effects)  # LP, candidates
         sigma, mean = <the learner's prediction at pending.candidates>
         features    = <the learner's features at pending.candidates and train_raw>, if needs_features(strategy)
-        finish(pending, sigma, mean, features) -> (Selection, the candidates' LP)
+        covariance  = <the learner's joint covariance at pending.joint_inputs()>, if needs_covariance(strategy)
+        finish(pending, sigma, mean, features, covariance) -> (Selection, the candidates' LP)
     """
 
-    def __init__(self, task_space, config: LearningProgressConfig = LearningProgressConfig()):
+    def __init__(self, task_space, config: SelectorConfig = SelectorConfig()):
         self.task_space, self.config = task_space, config
         self.round = 0
         self.progress = self._new_progress()
@@ -97,19 +106,23 @@ class Selector:
     def begin(self, strategy: str, m_cand: int, k: int, seed: int, round_: int, train_raw: np.ndarray,
               errors: np.ndarray, train_effects: np.ndarray) -> PendingSelection:
         """Phase one: check the request, update LP with the learner's errors after `round_` (N, one per row of
-        train_raw; train_effects: N x E), draw m_cand candidates with the request's seed. Raises ValueError for a
-        bad request."""
+        train_raw; train_effects: N x E), draw m_cand candidates with the request's seed (and, for IVR and EPIG,
+        reference_inputs reference inputs after them). Raises ValueError for a bad request."""
         check_request(strategy, m_cand, k, seed)
         effects = np.asarray(train_effects, dtype=float).reshape(len(train_raw), self.task_space.effect_dim)
         updated = self.observe(round_, train_raw, errors, effects)
         rng = np.random.default_rng(seed)
-        return PendingSelection(strategy, k, self.task_space.sample(m_cand, rng), train_raw, effects, rng, updated)
+        candidates = self.task_space.sample(m_cand, rng)
+        reference = self.task_space.sample(self.config.reference_inputs if needs_covariance(strategy) else 0, rng)
+        return PendingSelection(strategy, k, candidates, reference, train_raw, effects, rng, updated)
 
     def finish(self, pending: PendingSelection, sigma: np.ndarray, mean: np.ndarray,
-               features: tuple[np.ndarray, np.ndarray] | None = None) -> tuple[Selection, np.ndarray]:
-        """Phase two: the selection with the candidates' sigma (C,) and predicted effects (mean, C x E) and, for
-        LCMD and BAIT, the learner's features (of the candidates, C x F, and of train_raw, N x F); and the
-        candidates' LP (C,)."""
+               features: tuple[np.ndarray, np.ndarray] | None = None,
+               covariance: tuple[np.ndarray, np.ndarray] | None = None) -> tuple[Selection, np.ndarray]:
+        """Phase two: the selection with the candidates' sigma (C,) and predicted effects (mean, C x E); for the
+        kernel-batch peers the learner's features (of the candidates, C x F, and of train_raw, N x F); for IVR and
+        EPIG its joint covariance at pending.joint_inputs() (latent, E x M x M, and the noise variances, E, effect
+        units: EffectLearner.joint_covariance); and the candidates' LP (C,)."""
         lp = self.progress(pending.candidates)
         mean = np.asarray(mean, dtype=float).reshape(len(pending.candidates), self.task_space.effect_dim)
         unit_box = self.config.md_space == "unit_box"
@@ -120,7 +133,14 @@ class Selector:
         elif pending.strategy in KERNEL_BATCH:
             if features is None:
                 raise ValueError(f"{pending.strategy} selects in the learner's feature space: finish needs features")
-            selection = select_by_kernel_batch(pending.strategy, pending.k, candidates, train, sigma, lp, *features)
+            selection = select_by_kernel_batch(pending.strategy, pending.k, candidates, train, sigma, lp, *features,
+                                               pending.rng)
+        elif pending.strategy in PREDICTION_ORIENTED:
+            if covariance is None:
+                raise ValueError(f"{pending.strategy} selects from the learner's joint posterior: finish needs "
+                                 "its covariance")
+            selection = select_by_prediction(pending.strategy, pending.k, candidates, train, sigma, lp, *covariance,
+                                             pending.rng)
         else:
             selection = select_top_k(pending.strategy, pending.k, candidates, train, sigma, lp, pending.rng)
         self.predicted = {pending.candidates[pick].tobytes(): mean[pick] for pick in selection.picks}
@@ -130,6 +150,11 @@ class Selector:
 def needs_features(strategy: str) -> bool:
     """Whether a strategy's selection needs the learner's features (Selector.finish's `features`)."""
     return strategy in KERNEL_BATCH
+
+
+def needs_covariance(strategy: str) -> bool:
+    """Whether a strategy's selection needs the learner's joint covariance (Selector.finish's `covariance`)."""
+    return strategy in PREDICTION_ORIENTED
 
 
 def learning_progress_record(selector: Selector) -> LearningProgressRecord:

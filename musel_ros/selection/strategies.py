@@ -10,8 +10,11 @@ The peers are the field's selectors for regression (docs/FIELD.md), not products
 
     gsy: greedy sampling in the output space   igs: improved greedy sampling, input x output distances
          (Wu, Lin & Huang 2019; musel_ros.selection.greedy_sampling)
-    lcmd: largest cluster maximum distance   bait: BAIT, both on the learner's deep-kernel features
+    lcmd: largest cluster maximum distance   bait: BAIT   maxdet: greedy determinant maximisation
+    kmeanspp: k-means++ seeding, all on the learner's deep-kernel features
          (Holzmüller, Zaverkin, Kästner & Steinwart 2023, through bmdal_reg; musel_ros.selection.kernel_batch)
+    ivr: integrated posterior variance reduction   epig: expected predictive information gain, both from the
+         learner's joint posterior over candidates and reference inputs (musel_ros.selection.prediction_oriented)
 
 Names only (no numpy): the run configuration and the CLIs validate strategies without loading the selection math
 (musel_ros.selection).
@@ -31,8 +34,9 @@ STRATEGY_FACTORS: dict[str, tuple[str, ...]] = {
 }
 PAPER_STRATEGIES = tuple(STRATEGY_FACTORS)
 GREEDY_SAMPLING: dict[str, str] = {"gsy": "y", "igs": "xy"}  # the distances each one multiplies
-KERNEL_BATCH = ("lcmd", "bait")  # in the learner's feature space, through bmdal_reg
-PEER_STRATEGIES = (*GREEDY_SAMPLING, *KERNEL_BATCH)
+KERNEL_BATCH = ("lcmd", "bait", "maxdet", "kmeanspp")  # in the learner's feature space, through bmdal_reg
+PREDICTION_ORIENTED = ("ivr", "epig")  # from the learner's joint posterior over candidates and reference inputs
+PEER_STRATEGIES = (*GREEDY_SAMPLING, *KERNEL_BATCH, *PREDICTION_ORIENTED)
 STRATEGIES = PAPER_STRATEGIES + PEER_STRATEGIES
 
 
