@@ -319,8 +319,10 @@ def test_bad_input_is_one_line_and_nonzero(tmp_path):
 def test_the_field_presets_run_the_issues_legs_and_price_the_peers_selection():
     legs = {name: presets.get_preset(name) for name in
             ("field-one-sphere", "field-two-sphere", "field-lp", "field-box", "field-batch")}
-    assert [len(p.runs()) for p in legs.values()] == [70, 70, 20, 50, 50]
-    assert set(legs["field-one-sphere"].plan["one_sphere"]) == {"random", "md", "musel", "gsy", "igs", "lcmd", "bait"}
+    assert [len(p.runs()) for p in legs.values()] == [130, 130, 20, 50, 50]
+    assert legs["field-one-sphere"].plan["one_sphere"] == {
+        "random": 10, "md": 10, "musel": 20, "gsy": 10, "igs": 20, "lcmd": 10, "bait": 10, "maxdet": 10,
+        "kmeanspp": 10, "ivr": 10, "epig": 10}  # MUSEL vs iGS on 20 seeds
     assert all(c.n_iter == 3000 and c.eval_every == 100 and c.k == 1 for c in legs["field-two-sphere"].runs())
     assert {(c.task, c.settings) for c in legs["field-lp"].runs()} == \
         {(t, ("lp_history=acquisition",)) for t in ("one_sphere", "two_sphere")}

@@ -74,8 +74,7 @@ def fit(groups: Sequence[Sequence[RunConfig]], timings: Sequence[list[dict]], wa
         own_s: dict, previous: dict) -> dict:
     """The cost model from the calibration groups' timing rows and process walls (efficiency not yet set)."""
     model = {"cores": os.cpu_count(), "group_cpu_s": {}, "batched_cpu_s": {}, "execute_cpu_s": {},
-             "peer_select_s": previous.get("peer_select_s", {}), "peer_select_n": previous.get("peer_select_n", 3000),
-             "peer_select_by": previous.get("peer_select_by", "")}
+             **{key: previous[key] for key in estimate.PEER_SELECT_KEYS if key in previous}}
     starts = []
     for configs, rows, wall in zip(groups, timings, walls):
         first = configs[0]

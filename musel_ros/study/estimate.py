@@ -9,9 +9,11 @@ it in the batched computations (`batched_cpu_s`: the training round, the trainin
 which the other members wait), and per push task the CPU seconds of one execution in its world process
 (`execute_cpu_s`). Between measured R the costs are interpolated, beyond them
 extrapolated, linearly in R (a batched computation costs a part per group and a part per member); between measured
-n linearly, held beyond the last. The peers' own selection adds `peer_select_s` per run at n = 3000, linear in n
-(scripts/bench/bench_selection.py); a task of your own executes in the group's process at the cost the study
-measured by executing it (`execute_s`).
+n linearly, held beyond the last. The peers' own selection adds `peer_select_s` per run at n = 3000, linear in n,
+and `peer_select_fixed_s` per run whatever n (IVR and EPIG: the learner's joint covariance over the candidates and
+reference inputs does not grow with the training set), both measured by scripts/bench/bench_selection.py
+--cost-model; a task of your own executes in the group's process at the cost the study measured by executing it
+(`execute_s`).
 
 From costs to wall time. A group alone on the machine's cores overlaps its pushes (world processes: musel_ros.world
 .process) with its members' own work, but not with its batched computations:
@@ -56,6 +58,8 @@ def table_cost(table: Mapping, group_size: int, n: np.ndarray) -> np.ndarray:
     weight = (group_size - r0) / (r1 - r0)
     return np.maximum(curves[r0] * (1 - weight) + curves[r1] * weight, 0.0)
 
+# What scripts/bench/bench_selection.py --cost-model writes into the model (the calibration carries them over).
+PEER_SELECT_KEYS = ("peer_select_s", "peer_select_fixed_s", "peer_select_n", "peer_select_by")
 
 @dataclass(frozen=True)
 class GroupCost:
@@ -75,8 +79,9 @@ def group_cost(configs: Sequence[RunConfig], model: dict | None = None,
     family = model_family(first, model)
     group_cpu = table_cost(model["group_cpu_s"][family], size, n)
     batched = np.minimum(table_cost(model["batched_cpu_s"][family], size, n), group_cpu)
-    peers = model.get("peer_select_s", {})
-    own = group_cpu - batched + sum(peers.get(c.strategy, 0.0) for c in configs) * n / model["peer_select_n"]
+    peers, fixed = model.get("peer_select_s", {}), model.get("peer_select_fixed_s", {})
+    own = group_cpu - batched + sum(peers.get(c.strategy, 0.0) for c in configs) * n / model["peer_select_n"] \
+        + sum(fixed.get(c.strategy, 0.0) for c in configs)
     executions = size * first.k
     if first.task in model["execute_cpu_s"]:  # a push task: its pushes in world processes, beside the group's work
         pushes = np.full_like(n, executions * model["execute_cpu_s"][first.task])

@@ -114,21 +114,29 @@ def preset_box() -> Preset:
                   description=_first_line(preset_box))
 
 
-FIELD_STRATEGIES = ("random", "md", "musel", "gsy", "igs", "lcmd", "bait")  # docs/FIELD.md
+FIELD_STRATEGIES = ("random", "md", "musel", "gsy", "igs", "lcmd", "bait", "maxdet", "kmeanspp", "ivr",
+                    "epig")  # docs/FIELD.md
+FIELD_SEEDS = 10
+CLOSE_CALL_SEEDS = {"musel": 20, "igs": 20}  # MUSEL vs iGS was unresolved on 10 seeds (docs/FIELD.md)
 FIELD_LP_LABEL = "musel@lp_history=acquisition"                              # LP on new samples (IAC)
 
 
+def _field_plan() -> dict[str, int]:
+    return {s: CLOSE_CALL_SEEDS.get(s, FIELD_SEEDS) for s in FIELD_STRATEGIES}
+
+
 def preset_field_one_sphere() -> Preset:
-    """MUSEL against the field on one sphere: random, md, musel, gsy, igs, lcmd, bait x 10 seeds, the paper's
-    protocol (3000 iterations, eval every 100, paper grid): 70 runs (docs/FIELD.md)."""
-    return Preset("field-one-sphere", {"one_sphere": {s: 10 for s in FIELD_STRATEGIES}}, n_iter=3000,
-                  eval_every=100, description=_first_line(preset_field_one_sphere))
+    """MUSEL against the field on one sphere: random, md, musel, gsy, igs, lcmd, bait, maxdet, kmeanspp, ivr, epig
+    x 10 seeds, musel and igs x 20, the paper's protocol (3000 iterations, eval every 100, paper grid): 130 runs
+    (docs/FIELD.md says which parts ran when)."""
+    return Preset("field-one-sphere", {"one_sphere": _field_plan()}, n_iter=3000, eval_every=100,
+                  description=_first_line(preset_field_one_sphere))
 
 
 def preset_field_two_sphere() -> Preset:
-    """MUSEL against the field on two spheres: the strategies and protocol of field-one-sphere, 70 runs."""
-    return Preset("field-two-sphere", {"two_sphere": {s: 10 for s in FIELD_STRATEGIES}}, n_iter=3000,
-                  eval_every=100, description=_first_line(preset_field_two_sphere))
+    """MUSEL against the field on two spheres: the strategies, seeds and protocol of field-one-sphere, 130 runs."""
+    return Preset("field-two-sphere", {"two_sphere": _field_plan()}, n_iter=3000, eval_every=100,
+                  description=_first_line(preset_field_two_sphere))
 
 
 def preset_field_lp() -> Preset:

@@ -3,14 +3,22 @@
 C candidates (500, the paper's m_cand), k = 1 and k = 10, on one core; prints a table and writes JSON.
 
 What is timed is Selector.finish (the ranking, MD and LP at the candidates), given the learner's answers: sigma
-and the predicted effects for every strategy, and for LCMD and BAIT the deep-kernel features of the candidates and
-of the training set. Those features cost the learner a forward pass of its MLP over C + n rows, timed apart
-("features_ms"), since on the graph the learner does it in its Features service. The model is trained for a few
+and the predicted effects for every strategy, for the kernel-batch peers the deep-kernel features of the
+candidates and of the training set, and for IVR and EPIG the joint covariance over the candidates and the R
+reference inputs (SelectorConfig.reference_inputs). The learner's shares are timed apart ("features_ms": a forward
+pass of its MLP over C + n rows, its Features service on the graph; "joint_covariance_ms": its JointCovariance
+service over C + R rows), since on the graph the learner computes them. The model is trained for a few
 rounds on a smooth synthetic effect so that its predictions and features are not those of random weights.
 The 1-minute load average is recorded, because other processes on the machine slow the timings; compare the
 strategies' ratios to musel's within one run.
 
+With --cost-model the peers' prices in the study estimate's cost model (musel_ros/study/cost_model.json,
+musel_ros.study.estimate) are set from this run: each peer's median at k = 1 plus the learner's share, minus
+musel's, as `peer_select_s` (growing linearly with n) or, for IVR and EPIG, `peer_select_fixed_s` (whatever n: the
+covariance is over C + R rows).
+
 Usage: .venv/bin/python scripts/bench/bench_selection.py [--repeats 30] [--out results/bench_selection.json]
+       [--cost-model]
 """
 from __future__ import annotations
 
@@ -27,8 +35,9 @@ import torch
 
 from musel_ros.model.config import ModelConfig
 from musel_ros.model.effect_model import EffectModel
-from musel_ros.selection.selector import Selector, needs_features
-from musel_ros.selection.strategies import STRATEGIES
+from musel_ros.selection.selector import Selector, needs_covariance, needs_features
+from musel_ros.selection.strategies import PEER_STRATEGIES, STRATEGIES
+from musel_ros.study import estimate
 from musel_ros.world.synthetic import TASK, smooth_effect
 
 SEED = 0
@@ -47,6 +56,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=30)
     parser.add_argument("--out", type=Path, default=Path("results/bench_selection.json"))
+    parser.add_argument("--cost-model", action="store_true",
+                        help="set the peers' selection costs in musel_ros/study/cost_model.json from this run")
     args = parser.parse_args()
     torch.set_num_threads(1)
     load_before = os.getloadavg()[0]
@@ -70,27 +81,44 @@ def main() -> None:
         model.features(np.concatenate([candidates, train]))
         feature_seconds.append(time.perf_counter() - started)
 
+    reference = selector.begin("ivr", N_CANDIDATES, 1, 0, 1, train, errors, effects).reference
+    joint_rows = np.concatenate([candidates, reference])
+    covariance_seconds = []
+    for _ in range(args.repeats):
+        started = time.perf_counter()
+        joint = model.joint_covariance(joint_rows)
+        covariance_seconds.append(time.perf_counter() - started)
+    covariance = (joint.latent, joint.noise)
+
     results = {}
     for k in BATCHES:
         for strategy in STRATEGIES:
             seconds = []
             for repeat in range(args.repeats):
                 pending = selector.begin(strategy, N_CANDIDATES, k, repeat, 1, train, errors, effects)
-                pending = dataclasses.replace(pending, candidates=candidates)  # the ones predicted above
+                # the candidates (and reference inputs) the learner answered for above
+                pending = dataclasses.replace(pending, candidates=candidates, reference=reference[:len(
+                    pending.reference)])
                 started = time.perf_counter()
                 selector.finish(pending, prediction.sigma, prediction.mean,
-                                features if needs_features(strategy) else None)
+                                features if needs_features(strategy) else None,
+                                covariance if needs_covariance(strategy) else None)
                 seconds.append(time.perf_counter() - started)
             results.setdefault(f"k={k}", {})[strategy] = median_and_p90_ms(seconds)
-        reference = results[f"k={k}"]["musel"]["median_ms"]
+        musel_ms = results[f"k={k}"]["musel"]["median_ms"]
         for strategy, timing in results[f"k={k}"].items():
-            timing["ratio_to_musel"] = timing["median_ms"] / reference
+            timing["ratio_to_musel"] = timing["median_ms"] / musel_ms
 
     report = {
+        "date": time.strftime("%Y-%m-%d"),
         "what": "Selector.finish at n training samples and C candidates, one thread; features_ms: the learner's "
-                "MLP over C + n rows (LCMD and BAIT need it, a Features call on the graph)",
-        "n_train": N_TRAIN, "n_candidates": N_CANDIDATES, "repeats": args.repeats, "target_median_ms": TARGET_MS,
+                "MLP over C + n rows (the kernel-batch peers need it, a Features call on the graph); "
+                "joint_covariance_ms: the learner's joint covariance over C + R rows (ivr and epig, a "
+                "JointCovariance call on the graph)",
+        "n_train": N_TRAIN, "n_candidates": N_CANDIDATES, "reference_inputs": len(reference),
+        "repeats": args.repeats, "target_median_ms": TARGET_MS,
         "selection": results, "features_ms": median_and_p90_ms(feature_seconds),
+        "joint_covariance_ms": median_and_p90_ms(covariance_seconds),
         "machine": {"platform": platform.platform(), "processor": platform.processor(), "cpus": os.cpu_count(),
                     "load_1min_start": load_before, "load_1min_end": os.getloadavg()[0]},
     }
@@ -102,8 +130,35 @@ def main() -> None:
             mark = "" if t["median_ms"] <= TARGET_MS else f"  over the {TARGET_MS:g} ms target"
             print(f"  {batch:5} {strategy:15} {t['median_ms']:7.2f} {t['p90_ms']:7.2f}  x{t['ratio_to_musel']:.2f}{mark}")
     f = report["features_ms"]
-    print(f"  features of C + n rows (the learner's share for lcmd and bait): {f['median_ms']:.2f} / {f['p90_ms']:.2f}")
+    print(f"  features of C + n rows (the learner's share for the kernel-batch peers): {f['median_ms']:.2f} / "
+          f"{f['p90_ms']:.2f}")
+    c = report["joint_covariance_ms"]
+    print(f"  joint covariance of C + R rows (the learner's share for ivr and epig): {c['median_ms']:.2f} / "
+          f"{c['p90_ms']:.2f}")
     print(f"wrote {args.out}")
+    if args.cost_model:
+        write_peer_costs(report, args.out)
+
+
+def write_peer_costs(report: dict, source: Path) -> None:
+    """The peers' selection costs (seconds per selection beyond musel's, the learner's share included) into the
+    study estimate's cost model."""
+    timings, musel = report["selection"]["k=1"], report["selection"]["k=1"]["musel"]["median_ms"]
+    linear, fixed = {}, {}
+    for strategy in PEER_STRATEGIES:
+        if needs_covariance(strategy):
+            fixed[strategy] = (timings[strategy]["median_ms"] + report["joint_covariance_ms"]["median_ms"] - musel) / 1e3
+        else:
+            share = report["features_ms"]["median_ms"] if needs_features(strategy) else 0.0
+            linear[strategy] = (timings[strategy]["median_ms"] + share - musel) / 1e3
+    model = json.loads(estimate.COST_MODEL_FILE.read_text())
+    model.update(peer_select_s={s: round(v, 5) for s, v in linear.items()},
+                 peer_select_fixed_s={s: round(v, 5) for s, v in fixed.items()}, peer_select_n=report["n_train"],
+                 peer_select_by=f"scripts/bench/bench_selection.py --cost-model ({source}, {report['date']}): median "
+                                f"finish() at n={report['n_train']}, C={report['n_candidates']}, k=1, plus the "
+                                "learner's features or joint covariance, minus musel's")
+    estimate.COST_MODEL_FILE.write_text(json.dumps(model, indent=1) + "\n")
+    print(f"wrote the peers' selection costs into {estimate.COST_MODEL_FILE}")
 
 
 if __name__ == "__main__":

@@ -31,7 +31,8 @@ STUDIES = {
     "paper-3000": ("the paper preset's settings at full length (3000 iterations), fewer runs: groups of 3 on both "
                    "spheres", ["--preset", "paper", "--strategies", "musel", "random", "--seeds", "3"]),
     "field-one-sphere-1000": ("a field leg: the peers (gsy, igs, lcmd, bait) beside random, md, musel",
-                              ["--preset", "field-one-sphere", "--seeds", "2", "--n-iter", "1000"]),
+                              ["--preset", "field-one-sphere", "--strategies", "random", "md", "musel", "gsy",
+                               "igs", "lcmd", "bait", "--seeds", "2", "--n-iter", "1000"]),
     "throw-300": ("a study of a task of your own (examples/throw.py, the auto model family): "
                   "results/study_throw's command", ["--preset", "quick", "--tasks", "examples/throw.py:TASK",
                                                     "--strategies", "random", "md", "musel", "gsy", "igs",
