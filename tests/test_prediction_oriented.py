@@ -1,7 +1,7 @@
 """IVR and EPIG (musel_ros.selection.prediction_oriented) against independent paths: BoTorch's
 qNegIntegratedPosteriorVariance on the same GP and reference points, the Monte Carlo estimator of the EPIG paper,
-the exact GP refitted with the pick among its data (for a batch's conditioning), and gpytorch's covariance against
-the SVDKL's own predictive variance."""
+the exact GP refitted with the picks among its data (for a batch's conditioning), and every family's joint
+covariance against its own predictive variance."""
 from __future__ import annotations
 
 import gpytorch
@@ -12,8 +12,8 @@ from botorch.acquisition.active_learning import qNegIntegratedPosteriorVariance
 from botorch.models import SingleTaskGP
 from scipy.stats import norm
 
+from musel_ros.model import families
 from musel_ros.model.config import ModelConfig
-from musel_ros.model.effect_model import EffectModel
 from musel_ros.model.exact_gp import ExactGPModel
 from musel_ros.run.in_process import InProcessBackend
 from musel_ros.selection.prediction_oriented import (Conditioning, blocks, epig_scores, ivr_scores,
@@ -145,12 +145,13 @@ def test_a_batch_is_the_first_pick_then_the_best_under_the_conditioned_posterior
     assert scores[1] < scores[0]  # what the first pick told about the reference inputs is no longer news
 
 
-def test_svdkl_joint_covariance_has_the_predictive_variance_on_its_diagonal():
-    """gpytorch's VariationalStrategy (the covariance) against the model's own hand-written predictive (its
-    variance), on a trained SVDKL: var f + noise = std^2 per effect, and the matrix is symmetric and PSD."""
-    world = WorldConfig()
-    space = world.task_space()
-    model = EffectModel(space, ModelConfig())
+@pytest.mark.parametrize("family", ["svdkl", "exact_gp", "auto"])
+def test_every_familys_joint_covariance_has_its_predictive_variance_on_the_diagonal(family):
+    """The joint covariance (the SVDKL's through gpytorch's VariationalStrategy, the exact GP's in closed form,
+    auto's from the model it serves) against each family's own predict: var f + noise = std^2 per effect; the
+    matrix is symmetric and positive semi-definite."""
+    space = WorldConfig().task_space()
+    model = families.build(space, ModelConfig(model=family))
     raw = space.sample(40, np.random.default_rng(2))
     model.add(raw, np.column_stack([0.1 * np.cos(raw[:, 0]), 0.05 * raw[:, 2]]))
     model.train_round()
