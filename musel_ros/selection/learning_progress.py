@@ -64,6 +64,7 @@ class LearningProgress:
         self.lengths = np.zeros(self.n_regions, dtype=int)
         self.updates = 0
         self.seen = 0  # inputs received by earlier updates (the training set only grows)
+        self._values: np.ndarray | None = None  # region_values() since the last change of the histories
 
     def regions(self, raw: np.ndarray) -> np.ndarray:
         """N x D raw inputs -> N flat region indices (C order over the dimensions); edges fall into the last bin."""
@@ -85,8 +86,7 @@ class LearningProgress:
         else:
             appending = np.flatnonzero(counts)
         self.seen = len(region)
-        for r in appending:
-            self._append(r, sums[r] / counts[r])
+        self._append_rows(appending, sums[appending] / counts[appending])
         self.updates += 1
 
     def append_new(self, raw: np.ndarray, errors: np.ndarray):
@@ -96,23 +96,32 @@ class LearningProgress:
         region = self.regions(raw)
         if len(region) != len(errors):
             raise ValueError(f"{len(region)} inputs but {len(errors)} errors")
-        for r, error in zip(region, errors):
+        for r, error in zip(region, errors):  # one at a time: a region may receive several in order
             if np.isfinite(error):
-                self._append(r, error)
+                self._append_rows(np.array([r]), np.array([error]))
         self.seen += len(region)
         self.updates += 1
 
-    def _append(self, r: int, value: float):
-        """Append one point to region r's history, dropping its oldest beyond the window."""
-        if self.lengths[r] == self.window:
-            self.history[r, :-1] = self.history[r, 1:]
-            self.history[r, -1] = value
-        else:
-            self.history[r, self.lengths[r]] = value
-            self.lengths[r] += 1
+    def _append_rows(self, rows: np.ndarray, values: np.ndarray):
+        """Append values[i] to the history of region rows[i] (distinct regions), dropping the oldest point of a
+        full history."""
+        full = self.lengths[rows] == self.window
+        shifted = rows[full]
+        self.history[shifted, :-1] = self.history[shifted, 1:]
+        self.history[shifted, -1] = values[full]
+        growing = rows[~full]
+        self.history[growing, self.lengths[growing]] = values[~full]
+        self.lengths[growing] += 1
+        self._values = None
 
     def region_values(self) -> np.ndarray:
-        """LP of every region, shape (R,)."""
+        """LP of every region, shape (R,) (computed once per change of the histories; read-only)."""
+        if self._values is None:
+            self._values = self._compute_values()
+            self._values.flags.writeable = False
+        return self._values
+
+    def _compute_values(self) -> np.ndarray:
         slope = history_slope(self.history, self.lengths)
         if self.normalization == "window_mean":  # slope of E / mean(E) against tau = t / p
             mean = history_mean(self.history, self.lengths)
