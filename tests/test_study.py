@@ -319,7 +319,7 @@ def test_bad_input_is_one_line_and_nonzero(tmp_path):
 def test_the_field_presets_run_the_issues_legs_and_price_the_peers_selection():
     legs = {name: presets.get_preset(name) for name in
             ("field-one-sphere", "field-two-sphere", "field-lp", "field-box", "field-batch")}
-    assert [len(p.runs()) for p in legs.values()] == [130, 130, 20, 50, 50]
+    assert [len(p.runs()) for p in legs.values()] == [130, 130, 20, 90, 50]
     assert legs["field-one-sphere"].plan["one_sphere"] == {
         "random": 10, "md": 10, "musel": 20, "gsy": 10, "igs": 20, "lcmd": 10, "bait": 10, "maxdet": 10,
         "kmeanspp": 10, "ivr": 10, "epig": 10}  # MUSEL vs iGS on 20 seeds

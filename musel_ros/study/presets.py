@@ -146,10 +146,13 @@ def preset_field_lp() -> Preset:
                   description=_first_line(preset_field_lp))
 
 
+BOX_FIELD_STRATEGIES = ("random", "md", "musel", "igs", "lcmd", "maxdet", "kmeanspp", "ivr", "epig")
+
+
 def preset_field_box() -> Preset:
-    """The field on the box (4 inputs, 3 effects): random, md, musel, igs, lcmd x 10 seeds, 1000 iterations, eval
-    every 50 (the box preset's budget): 50 runs."""
-    return Preset("field-box", {"box": {s: 10 for s in ("random", "md", "musel", "igs", "lcmd")}}, n_iter=1000,
+    """The field on the box (4 inputs, 3 effects): random, md, musel, igs, lcmd, maxdet, kmeanspp, ivr, epig x 10
+    seeds, 1000 iterations, eval every 50 (the box preset's budget): 90 runs."""
+    return Preset("field-box", {"box": {s: FIELD_SEEDS for s in BOX_FIELD_STRATEGIES}}, n_iter=1000,
                   eval_every=50, description=_first_line(preset_field_box))
 
 
