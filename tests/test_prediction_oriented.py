@@ -14,6 +14,7 @@ from scipy.stats import norm
 
 from musel_ros.model import families
 from musel_ros.model.config import ModelConfig
+from musel_ros.model.effect_model import EffectModel
 from musel_ros.model.exact_gp import ExactGPModel
 from musel_ros.run.in_process import InProcessBackend
 from musel_ros.selection.prediction_oriented import (Conditioning, blocks, epig_scores, ivr_scores,
@@ -147,9 +148,9 @@ def test_a_batch_is_the_first_pick_then_the_best_under_the_conditioned_posterior
 
 @pytest.mark.parametrize("family", ["svdkl", "exact_gp", "auto"])
 def test_every_familys_joint_covariance_has_its_predictive_variance_on_the_diagonal(family):
-    """The joint covariance (the SVDKL's through gpytorch's VariationalStrategy, the exact GP's in closed form,
-    auto's from the model it serves) against each family's own predict: var f + noise = std^2 per effect; the
-    matrix is symmetric and positive semi-definite."""
+    """The joint covariance (the SVDKL's whitened SVGP, the exact GP's closed form, auto's from the model it
+    serves) against each family's own predict: var f + noise = std^2 per effect; the matrix is symmetric and
+    positive semi-definite."""
     space = WorldConfig().task_space()
     model = families.build(space, ModelConfig(model=family))
     raw = space.sample(40, np.random.default_rng(2))
@@ -161,6 +162,26 @@ def test_every_familys_joint_covariance_has_its_predictive_variance_on_the_diago
     np.testing.assert_allclose(variance, model.predict(rows).std ** 2, rtol=2e-5)
     np.testing.assert_allclose(joint.latent, joint.latent.transpose(0, 2, 1), rtol=0, atol=1e-6 * joint.latent.max())
     assert np.linalg.eigvalsh(joint.latent).min() > -1e-6 * joint.latent.max()
+
+
+def test_svdkl_joint_covariance_by_hand_is_gpytorchs():
+    """The SVDKL's joint covariance (FusedObjective, by hand) against gpytorch's VariationalStrategy on the same
+    parameters (a model with elbo=gpytorch: GpytorchObjective), float32 both."""
+    space = WorldConfig().task_space()
+    raw = space.sample(60, np.random.default_rng(4))
+    effects = np.column_stack([0.1 * np.cos(raw[:, 0]), 0.05 * raw[:, 2]])
+    fused, reference = (EffectModel(space, ModelConfig(elbo=elbo)) for elbo in ("fused", "gpytorch"))
+    for model in (fused, reference):
+        model.add(raw, effects)
+    for _ in range(3):
+        fused.train_round()
+    for ours, theirs in zip(reference.modules(), fused.modules()):
+        ours.load_state_dict(theirs.state_dict())
+    rows = space.sample(80, np.random.default_rng(5))
+    by_hand, through_gpytorch = fused.joint_covariance(rows), reference.joint_covariance(rows)
+    np.testing.assert_allclose(by_hand.latent, through_gpytorch.latent, rtol=0,
+                               atol=1e-5 * np.abs(through_gpytorch.latent).max())
+    np.testing.assert_allclose(by_hand.noise, through_gpytorch.noise, rtol=1e-6)
 
 
 @pytest.fixture(scope="module")

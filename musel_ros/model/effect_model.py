@@ -6,7 +6,6 @@ import math
 import os
 import threading
 
-import gpytorch
 import numpy as np
 import torch
 
@@ -151,19 +150,11 @@ class EffectModel(TrainingSetViews):
 
     def joint_covariance(self, raw) -> JointCovariance:
         """The variational posterior's covariance of f at N raw input rows (per effect, its whitened SVGP:
-        k(x, x') - a(x)^T a(x') + a(x)^T S a(x'), a = L^-1 k(Z, x)), through gpytorch's own VariationalStrategy,
-        and the noise variances (effect units)."""
+        k(x, x') - a(x)^T a(x') + a(x)^T S a(x'), a = L^-1 k(Z, x); FusedObjective.joint_covariance) and the noise
+        variances, in effect units."""
         if self.n_samples == 0:
             raise RuntimeError("the model has no training data yet: add() experiences before predicting")
-        strategy = self._gp.variational_strategy.base_variational_strategy
-        self._gp.eval()  # as GpytorchObjective.predictive: eval mode for the posterior, train mode again after
-        try:
-            with torch.no_grad(), gpytorch.settings.variational_cholesky_jitter(
-                    float_value=self.config.cholesky_jitter, double_value=self.config.cholesky_jitter):
-                latent = strategy(self._features(self.encoded(raw))).covariance_matrix
-        finally:
-            self._gp.train()
-        noise = self._likelihood.task_noises.detach()
+        latent, noise = self.group.joint_covariance_scaled(self._row, self.encoded(raw))
         return JointCovariance(latent.numpy().astype(float), noise.numpy().astype(float)).in_units(self.scales.scale)
 
     def training_errors(self) -> np.ndarray:

@@ -193,6 +193,25 @@ class FusedObjective:
         variance = (post.variance + noise.unsqueeze(-1)).view(runs, n_outputs, -1).mT
         return mean, variance, post.failed
 
+    @torch.inference_mode()
+    def joint_covariance(self, inputs: torch.Tensor, jitters: Sequence[float], rows: Sequence[int]
+                         ) -> tuple[torch.Tensor, torch.Tensor, list[bool]]:
+        """R' x T x N x N latent covariance of q(f) at R' x N model inputs, k(x, x') - a(x)^T a(x') + a(x)^T S a(x')
+        with a = L^-1 k(Z, x) (its diagonal: the variance `predictive` gives, without the noise), for the models
+        `rows`; their R' x T noise variances; and which had a K_zz that was not positive definite."""
+        params = self._parameters(self.flat.values[list(rows)])
+        lengthscale, outputscale, noise = self._hyperparameters(params.raw_hyper)
+        post = _posterior(self._mlp(params, inputs)[-1], params, lengthscale.reciprocal(), outputscale, jitters)
+        points = post.points[:, post.interp.shape[1]:]                                  # G x N x D, scaled
+        sq_norms = points.square().sum(-1)
+        exponent = torch.baddbmm(sq_norms[:, :, None] + sq_norms[:, None, :], points, points.mT, beta=-0.5)
+        kernel = elementwise.exp_(exponent).mul_(outputscale.view(-1, 1, 1))
+        kernel.diagonal(dim1=-2, dim2=-1).add_(_jitter_tensors(jitters, self._n_outputs)[1])
+        factor = post.projected[:, 1:]                                                  # L_S^T A
+        covariance = kernel.sub_(post.interp.mT @ post.interp).add_(factor.mT @ factor)
+        runs, n = len(rows), inputs.shape[1]
+        return covariance.view(runs, self._n_outputs, n, n), noise.view(runs, self._n_outputs), post.failed
+
     @torch.inference_mode()  # no autograd bookkeeping at all: ~10% less overhead per operation
     def loss_and_gradient(self, inputs, targets, num_data: int, jitters: Sequence[float]
                           ) -> tuple[list[float], list[bool]]:
@@ -296,6 +315,22 @@ class GpytorchObjective:
         except NotPSDError:
             void = inputs.new_full((1, len(inputs[0]), self._likelihood.num_tasks), math.nan)
             return void, void.clone(), [True]
+        finally:
+            self._gp.train()
+
+    def joint_covariance(self, inputs: torch.Tensor, jitters: Sequence[float], rows: Sequence[int]
+                         ) -> tuple[torch.Tensor, torch.Tensor, list[bool]]:
+        """FusedObjective.joint_covariance through gpytorch's own VariationalStrategy (its covariance matrix)."""
+        strategy = self._gp.variational_strategy.base_variational_strategy
+        self._gp.eval()
+        try:
+            with torch.no_grad(), gpytorch.settings.variational_cholesky_jitter(float_value=jitters[0],
+                                                                                double_value=jitters[0]):
+                latent = strategy(self._features(inputs[0])).covariance_matrix
+            return latent.unsqueeze(0), self._likelihood.task_noises.detach().unsqueeze(0), [False]
+        except NotPSDError:
+            void = inputs.new_full((1, self._likelihood.num_tasks, len(inputs[0]), len(inputs[0])), math.nan)
+            return void, void[:, :, 0, 0].clone(), [True]
         finally:
             self._gp.train()
 

@@ -148,22 +148,32 @@ class ModelGroup:
         for i, x in enumerate(inputs):
             by_size.setdefault(len(x), []).append(i)
         for members in by_size.values():
-            stacked = torch.stack([inputs[i] for i in members])
-            chosen = [rows[i] for i in members]
-            attempts = [0] * len(members)
-            while True:
-                jitters = [self.config.cholesky_jitter * JITTER_GROWTH ** a for a in attempts]
-                mean, variance, failed = self.objective.predictive(stacked, jitters, chosen)
-                retry = [j for j, f in enumerate(failed) if f]
-                if not retry:
-                    break
-                if any(attempts[j] >= self.config.jitter_retries for j in retry):
-                    raise NotPSDError(f"K_zz is not positive definite even with jitter {max(jitters):.1e}")
-                for j in retry:
-                    attempts[j] += 1
+            mean, variance = self._with_jitter_retries(self.objective.predictive, torch.stack(
+                [inputs[i] for i in members]), [rows[i] for i in members])
             for j, i in enumerate(members):
                 results[i] = (mean[j], variance[j])
         return [results[i] for i in range(len(inputs))]
+
+    def joint_covariance_scaled(self, row: int, inputs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """T x N x N latent covariance of f and the T noise variances (scaled units) of model `row` at N model
+        inputs, with predict_scaled's retries."""
+        covariance, noise = self._with_jitter_retries(self.objective.joint_covariance, inputs.unsqueeze(0), [row])
+        return covariance[0], noise[0]
+
+    def _with_jitter_retries(self, compute: Callable, stacked: torch.Tensor, rows: list[int]) -> tuple:
+        """compute(stacked, jitters, rows) -> (*results, failed), a model whose K_zz failed retried with more
+        jitter; NotPSDError after jitter_retries."""
+        attempts = [0] * len(rows)
+        while True:
+            jitters = [self.config.cholesky_jitter * JITTER_GROWTH ** a for a in attempts]
+            *results, failed = compute(stacked, jitters, rows)
+            retry = [j for j, f in enumerate(failed) if f]
+            if not retry:
+                return results
+            if any(attempts[j] >= self.config.jitter_retries for j in retry):
+                raise NotPSDError(f"K_zz is not positive definite even with jitter {max(jitters):.1e}")
+            for j in retry:
+                attempts[j] += 1
 
     def predict(self, rows: Sequence[int], raws: Sequence[np.ndarray]) -> list:
         """EffectModel.predict of the models `rows` at their raw inputs, in one call where the sizes allow."""
