@@ -237,15 +237,17 @@ def test_a_completed_run_with_other_settings_is_refused(tiny_study):
 
 
 def test_a_record_made_before_the_failure_settings_existed_counts_as_made_with_their_defaults(tiny_study, tmp_path):
-    """field-one-sphere's records were made before settings, execution_retries, max_failure_share and unsettled
-    existed, when a run did what their defaults do: such a record is reused by a study that asks for the defaults
-    and refused by one that asks for another value."""
+    """field-one-sphere's records were made before settings, execution_retries, max_failure_share, unsettled and
+    the stopping settings (holdout, stop_set, stop_rule, stop_window, stop_threshold) existed, when a run did what
+    their defaults do: such a record is reused by a study that asks for the defaults and refused by one that asks
+    for another value."""
     study_dir, _ = tiny_study
     old = tmp_path / RUN_IDS[0]
     shutil.copytree(study_dir / "runs" / RUN_IDS[0], old, ignore=shutil.ignore_patterns("*.mcap"))
     config = yaml.safe_load((old / "config.yaml").read_text())
     planned = from_dict(RunConfig, config["run"])
-    for name in ("settings", "execution_retries", "max_failure_share", "unsettled"):
+    for name in ("settings", "execution_retries", "max_failure_share", "unsettled", "holdout", "stop_set", "stop_rule",
+                 "stop_window", "stop_threshold"):
         del config["run"][name]  # as a record made before they existed
     (old / "config.yaml").write_text(yaml.safe_dump(config))
     plan.check_finished(old, planned)
@@ -387,3 +389,14 @@ def test_a_study_of_your_own_task_runs_aggregates_and_draws_it_in_its_units(tmp_
     assert "normalised RMSE-AUC [x iterations]" in (study_dir / "leaderboard.md").read_text()
     assert cli("figures", "--study-dir", study_dir)[0] == 0
     assert {"rmse_throw.png", "rmse_throw_effects.png"} <= {p.name for p in (study_dir / "figures").iterdir()}
+
+
+@pytest.mark.parametrize("leg", ["field-one-sphere", "field-two-sphere", "field-box", "paper"])
+def test_the_committed_records_count_as_runs_of_their_presets(leg):
+    """A study extends a committed leg (more strategies, more seeds) only if its records count as the preset's
+    runs: every record in results/studies/<leg>, whatever settings existed when it was made."""
+    configs = {presets.run_id(c): c for c in presets.get_preset(leg).runs()}
+    records = sorted((REPO / "results" / "studies" / leg / "runs").iterdir())
+    assert records and {r.name for r in records} <= set(configs)
+    for run_dir in records:
+        plan.check_finished(run_dir, configs[run_dir.name])

@@ -17,6 +17,7 @@ from musel_ros.task import test_grid as test_grids
 from musel_ros.run.config import RunConfig
 from musel_ros.run.failures import UNSETTLED_LEARN
 from musel_ros.run.folder import COMPLETED, RunFolder
+from musel_ros.run.stopping import AUTO_RULE
 from musel_ros.run.task_kinds import grid_source, open_task
 from musel_ros.run.task_refs import is_spec
 from musel_ros.settings import to_dict
@@ -44,10 +45,14 @@ def _recorded_run(run_dir: Path) -> dict:
 # Run fields added after runs had been recorded, with the value that does what the code before them did: a run
 # recorded without one ran as with this value (settings: none; no execution could fail before execution_retries,
 # max_failure_share and unsettled existed, and a push that hit its settle cap was learned as it is; no run had a
-# budget). The values are
-# history, not today's defaults: a later change of a default must not make old records count as made with it.
+# budget; every run had a test grid and no holdout, and with a grid the `auto` stopping rule stops none; the stop
+# set is never executed and drawn from a stream of its own, so its size changes neither experiences nor
+# evaluations, only which stop-set columns a record has: the paper preset run again at a9620dc gave every
+# evaluation of its records made before it, docs/STUDIES.md). The values are history, not today's defaults: a later
+# change of a default must not make old records count as made with it.
 FORMER_BEHAVIOUR = {"settings": [], "execution_retries": 0, "max_failure_share": 0.5, "unsettled": UNSETTLED_LEARN,
-                    "budget_executions": 0, "budget_s": 0.0}
+                    "budget_executions": 0, "budget_s": 0.0, "holdout": 0, "stop_set": 500, "stop_rule": AUTO_RULE,
+                    "stop_window": 0, "stop_threshold": 0.0}
 
 
 def check_finished(run_dir: Path, config: RunConfig) -> None:
