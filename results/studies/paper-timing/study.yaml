@@ -1,0 +1,149 @@
+preset:
+  name: paper
+  description: 'The paper''s protocol (Sec. 4.1) as the paper ran it: 10 seeds, 3000
+    iterations, paper grids; one sphere with'
+  n_iter: 3000
+  eval_every: 100
+  grid: []
+  lp_log_every: 10
+  k: 1
+  plan:
+    one_sphere:
+      musel: 10
+      random: 10
+      sigma: 10
+      lp: 10
+      md: 10
+      musel-no-sigma: 10
+      musel-no-lp: 10
+      musel-no-md: 10
+    two_sphere:
+      random: 10
+      md: 10
+      musel: 10
+workers: 2
+group_size: 10
+ray: null
+runs:
+- one_sphere-musel-s0
+- one_sphere-musel-s1
+- one_sphere-musel-s2
+- one_sphere-musel-s3
+- one_sphere-musel-s4
+- one_sphere-musel-s5
+- one_sphere-musel-s6
+- one_sphere-musel-s7
+- one_sphere-musel-s8
+- one_sphere-musel-s9
+- one_sphere-random-s0
+- one_sphere-random-s1
+- one_sphere-random-s2
+- one_sphere-random-s3
+- one_sphere-random-s4
+- one_sphere-random-s5
+- one_sphere-random-s6
+- one_sphere-random-s7
+- one_sphere-random-s8
+- one_sphere-random-s9
+- one_sphere-sigma-s0
+- one_sphere-sigma-s1
+- one_sphere-sigma-s2
+- one_sphere-sigma-s3
+- one_sphere-sigma-s4
+- one_sphere-sigma-s5
+- one_sphere-sigma-s6
+- one_sphere-sigma-s7
+- one_sphere-sigma-s8
+- one_sphere-sigma-s9
+- one_sphere-lp-s0
+- one_sphere-lp-s1
+- one_sphere-lp-s2
+- one_sphere-lp-s3
+- one_sphere-lp-s4
+- one_sphere-lp-s5
+- one_sphere-lp-s6
+- one_sphere-lp-s7
+- one_sphere-lp-s8
+- one_sphere-lp-s9
+- one_sphere-md-s0
+- one_sphere-md-s1
+- one_sphere-md-s2
+- one_sphere-md-s3
+- one_sphere-md-s4
+- one_sphere-md-s5
+- one_sphere-md-s6
+- one_sphere-md-s7
+- one_sphere-md-s8
+- one_sphere-md-s9
+- one_sphere-musel-no-sigma-s0
+- one_sphere-musel-no-sigma-s1
+- one_sphere-musel-no-sigma-s2
+- one_sphere-musel-no-sigma-s3
+- one_sphere-musel-no-sigma-s4
+- one_sphere-musel-no-sigma-s5
+- one_sphere-musel-no-sigma-s6
+- one_sphere-musel-no-sigma-s7
+- one_sphere-musel-no-sigma-s8
+- one_sphere-musel-no-sigma-s9
+- one_sphere-musel-no-lp-s0
+- one_sphere-musel-no-lp-s1
+- one_sphere-musel-no-lp-s2
+- one_sphere-musel-no-lp-s3
+- one_sphere-musel-no-lp-s4
+- one_sphere-musel-no-lp-s5
+- one_sphere-musel-no-lp-s6
+- one_sphere-musel-no-lp-s7
+- one_sphere-musel-no-lp-s8
+- one_sphere-musel-no-lp-s9
+- one_sphere-musel-no-md-s0
+- one_sphere-musel-no-md-s1
+- one_sphere-musel-no-md-s2
+- one_sphere-musel-no-md-s3
+- one_sphere-musel-no-md-s4
+- one_sphere-musel-no-md-s5
+- one_sphere-musel-no-md-s6
+- one_sphere-musel-no-md-s7
+- one_sphere-musel-no-md-s8
+- one_sphere-musel-no-md-s9
+- two_sphere-random-s0
+- two_sphere-random-s1
+- two_sphere-random-s2
+- two_sphere-random-s3
+- two_sphere-random-s4
+- two_sphere-random-s5
+- two_sphere-random-s6
+- two_sphere-random-s7
+- two_sphere-random-s8
+- two_sphere-random-s9
+- two_sphere-md-s0
+- two_sphere-md-s1
+- two_sphere-md-s2
+- two_sphere-md-s3
+- two_sphere-md-s4
+- two_sphere-md-s5
+- two_sphere-md-s6
+- two_sphere-md-s7
+- two_sphere-md-s8
+- two_sphere-md-s9
+- two_sphere-musel-s0
+- two_sphere-musel-s1
+- two_sphere-musel-s2
+- two_sphere-musel-s3
+- two_sphere-musel-s4
+- two_sphere-musel-s5
+- two_sphere-musel-s6
+- two_sphere-musel-s7
+- two_sphere-musel-s8
+- two_sphere-musel-s9
+parts:
+- started: 2026-12-22T10:04:07+0000
+  workers: 2
+  group_size: 10
+  ray: null
+  to_run: 110
+  estimated_s: 7245.4
+  finished: 2026-12-22T12:06:32+0000
+  elapsed_s: 7345.2
+  ran: 110
+  failed: 0
+  interrupted: false
