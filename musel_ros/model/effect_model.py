@@ -11,8 +11,8 @@ import torch
 
 from musel_ros.model import checkpoints
 from musel_ros.model.config import SVDKL, ModelConfig
-from musel_ros.model.family import (JointCovariance, Prediction, RoundResult, TrainingData, TrainingSetViews,  # noqa: F401 (API)
-                                    prediction_in_units)
+from musel_ros.model.family import (JointCovariance, Prediction, RoundResult,  # noqa: F401 (API)
+                                    TrainingData, TrainingSetViews, prediction_in_units)
 from musel_ros.model.gp import DTYPE, EffectGP, build_feature_extractor, build_likelihood, set_task_noises
 from musel_ros.model.group import ModelGroup
 from musel_ros.model.scales import EffectScales

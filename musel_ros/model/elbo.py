@@ -92,6 +92,14 @@ def _jitter_tensors(jitters: Sequence[float], n_outputs: int) -> tuple[torch.Ten
     return double, double.to(DTYPE)
 
 
+def _rbf(a: torch.Tensor, sq_a: torch.Tensor, b: torch.Tensor, sq_b: torch.Tensor, outputscale) -> torch.Tensor:
+    """G x A x B RBF kernel s exp(-d^2 / 2) between scaled points a and b (their squared norms given), with the
+    exponent -|a|^2 / 2 - |b|^2 / 2 + a.b. (Not clamped to <= 0 as gpytorch clamps d^2 >= 0: rounding can only lift
+    k a hair above its scale at coinciding points.)"""
+    exponent = torch.baddbmm(sq_a[:, :, None] + sq_b[:, None, :], a, b.mT, beta=-0.5)
+    return elementwise.exp_(exponent).mul_(outputscale.view(-1, 1, 1))
+
+
 def _posterior(features, params: _Parameters, inv_lengthscale, outputscale, jitters: Sequence[float]) -> _Posterior:
     """q(f(z)) = N(c + A^T m, k(z,z) - A^T A + A^T S A) with A = L^-1 K_zx, S = L_S L_S^T (whitened SVGP, Hensman et
     al. 2015), as gpytorch's VariationalStrategy computes it, its jitter on k(z,z) included, for R models at once
@@ -103,11 +111,7 @@ def _posterior(features, params: _Parameters, inv_lengthscale, outputscale, jitt
     points = torch.cat([params.inducing, features.unsqueeze(1).expand(-1, n_outputs, -1, -1)], dim=2)
     points = points.view(n_groups, n_inducing + batch, dim).mul_(inv_lengthscale.view(-1, 1, 1))
     sq_norms = points.square().sum(-1)
-    # The RBF kernel's exponent -d^2 / 2 = -|a|^2 / 2 - |b|^2 / 2 + a.b, a: inducing, b: all points. (Not clamped to
-    # <= 0 as gpytorch clamps d^2 >= 0: rounding can only lift k a hair above its scale at coinciding points.)
-    exponent = torch.baddbmm(sq_norms[:, :n_inducing, None] + sq_norms[:, None, :], points[:, :n_inducing],
-                             points.mT, beta=-0.5)
-    kernel = elementwise.exp_(exponent).mul_(outputscale.view(-1, 1, 1))
+    kernel = _rbf(points[:, :n_inducing], sq_norms[:, :n_inducing], points, sq_norms, outputscale)
     jitter_double, jitter_single = _jitter_tensors(jitters, n_outputs)
     kzz = kernel[:, :, :n_inducing].to(CHOLESKY_DTYPE)
     kzz.diagonal(dim1=-2, dim2=-1).add_(jitter_double)
@@ -204,8 +208,7 @@ class FusedObjective:
         post = _posterior(self._mlp(params, inputs)[-1], params, lengthscale.reciprocal(), outputscale, jitters)
         points = post.points[:, post.interp.shape[1]:]                                  # G x N x D, scaled
         sq_norms = points.square().sum(-1)
-        exponent = torch.baddbmm(sq_norms[:, :, None] + sq_norms[:, None, :], points, points.mT, beta=-0.5)
-        kernel = elementwise.exp_(exponent).mul_(outputscale.view(-1, 1, 1))
+        kernel = _rbf(points, sq_norms, points, sq_norms, outputscale)
         kernel.diagonal(dim1=-2, dim2=-1).add_(_jitter_tensors(jitters, self._n_outputs)[1])
         factor = post.projected[:, 1:]                                                  # L_S^T A
         covariance = kernel.sub_(post.interp.mT @ post.interp).add_(factor.mT @ factor)
