@@ -15,7 +15,7 @@ from musel_ros.names import LEARNING_PROGRESS_TOPIC
 from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import RunFolder
 from musel_ros.settings import from_dict
-from musel_ros.selection.strategies import PAPER_STRATEGIES
+from musel_ros.selection.strategies import PAPER_STRATEGIES, STRATEGIES
 from musel_ros.run.group_timing import read_timing
 from musel_ros.study import StudyError, aggregate, analysis, estimate, figures, groups, plan, presets, progress, tables
 from musel_ros.world.config import WorldConfig
@@ -156,6 +156,13 @@ def test_a_study_with_a_peer_draws_the_boundary_counts_of_the_field(tiny_study, 
     assert [r for r in field if r["strategy"] == "musel"] == [r for r in table_1 if r["strategy"] == "musel"]
     paired = read_csv(tmp_path / "figures" / "boundary_field_paired.csv")
     assert [(r["a"], r["b"], r["n_seeds"]) for r in paired] == [("igs", "musel", "2")]
+
+
+def test_every_strategy_is_drawn_in_a_colour_of_its_own():
+    """The field's panels draw up to every strategy at once: a strategy without a colour would take one of
+    matplotlib's cycle, which another already has."""
+    colours = [figures.COLORS.get(s) for s in STRATEGIES]
+    assert None not in colours and len(set(colours)) == len(STRATEGIES)
 
 
 def test_boundary_distance_of_known_points():

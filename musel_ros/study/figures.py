@@ -34,7 +34,8 @@ VARIANT_STYLES = ("-", "--", ":", "-.")   # a strategy's variants: same colour, 
 VARIANT_MARKERS = ("o", "s", "^", "v", "D")
 COLORS = {"musel": "black", "random": "tab:gray", "sigma": "tab:red", "lp": "tab:green", "md": "tab:blue",
           "musel-no-sigma": "tab:orange", "musel-no-lp": "tab:purple", "musel-no-md": "tab:cyan",
-          "gsy": "tab:olive", "igs": "tab:brown", "lcmd": "tab:pink", "bait": "gold"}
+          "gsy": "tab:olive", "igs": "tab:brown", "lcmd": "tab:pink", "bait": "gold", "maxdet": "darkgreen",
+          "kmeanspp": "navy", "ivr": "crimson", "epig": "darkviolet"}
 
 
 def _pyplot():
@@ -321,7 +322,7 @@ def make_figures(study_dir: Path, out: Callable[[str], None] = print, band: floa
         _rmse_panel(study_dir, summary, "box", TWO_SPHERE_COMPARISON, "rmse_box",
                     "box, 4 inputs, 3 effects (beyond the paper): MUSEL vs MD and random", out),
         *(_rmse_panel(study_dir, summary, task, FIELD, f"rmse_{task}_field",
-                      f"{task}: MUSEL against the field (GSy, iGS, LCMD, BAIT; docs/FIELD.md)", out)
+                      f"{task}: MUSEL against the field (docs/FIELD.md)", out)
           for task in TASKS if any(r["task"] == task and parse_label(r["strategy"])[0] in PEER_STRATEGIES
                                    for r in summary)),
         *(panel for task in own for panel in (
