@@ -1,0 +1,168 @@
+preset:
+  name: field-one-sphere
+  description: 'MUSEL against the field on one sphere: random, md, musel, gsy, igs,
+    lcmd, bait, maxdet, kmeanspp, ivr, epig'
+  n_iter: 3000
+  eval_every: 100
+  grid: []
+  lp_log_every: 10
+  k: 1
+  plan:
+    one_sphere:
+      random: 10
+      md: 10
+      musel: 20
+      gsy: 10
+      igs: 20
+      lcmd: 10
+      bait: 10
+      maxdet: 10
+      kmeanspp: 10
+      ivr: 10
+      epig: 10
+workers: 2
+group_size: 10
+ray: null
+runs:
+- one_sphere-random-s0
+- one_sphere-random-s1
+- one_sphere-random-s2
+- one_sphere-random-s3
+- one_sphere-random-s4
+- one_sphere-random-s5
+- one_sphere-random-s6
+- one_sphere-random-s7
+- one_sphere-random-s8
+- one_sphere-random-s9
+- one_sphere-md-s0
+- one_sphere-md-s1
+- one_sphere-md-s2
+- one_sphere-md-s3
+- one_sphere-md-s4
+- one_sphere-md-s5
+- one_sphere-md-s6
+- one_sphere-md-s7
+- one_sphere-md-s8
+- one_sphere-md-s9
+- one_sphere-musel-s0
+- one_sphere-musel-s1
+- one_sphere-musel-s2
+- one_sphere-musel-s3
+- one_sphere-musel-s4
+- one_sphere-musel-s5
+- one_sphere-musel-s6
+- one_sphere-musel-s7
+- one_sphere-musel-s8
+- one_sphere-musel-s9
+- one_sphere-musel-s10
+- one_sphere-musel-s11
+- one_sphere-musel-s12
+- one_sphere-musel-s13
+- one_sphere-musel-s14
+- one_sphere-musel-s15
+- one_sphere-musel-s16
+- one_sphere-musel-s17
+- one_sphere-musel-s18
+- one_sphere-musel-s19
+- one_sphere-gsy-s0
+- one_sphere-gsy-s1
+- one_sphere-gsy-s2
+- one_sphere-gsy-s3
+- one_sphere-gsy-s4
+- one_sphere-gsy-s5
+- one_sphere-gsy-s6
+- one_sphere-gsy-s7
+- one_sphere-gsy-s8
+- one_sphere-gsy-s9
+- one_sphere-igs-s0
+- one_sphere-igs-s1
+- one_sphere-igs-s2
+- one_sphere-igs-s3
+- one_sphere-igs-s4
+- one_sphere-igs-s5
+- one_sphere-igs-s6
+- one_sphere-igs-s7
+- one_sphere-igs-s8
+- one_sphere-igs-s9
+- one_sphere-igs-s10
+- one_sphere-igs-s11
+- one_sphere-igs-s12
+- one_sphere-igs-s13
+- one_sphere-igs-s14
+- one_sphere-igs-s15
+- one_sphere-igs-s16
+- one_sphere-igs-s17
+- one_sphere-igs-s18
+- one_sphere-igs-s19
+- one_sphere-lcmd-s0
+- one_sphere-lcmd-s1
+- one_sphere-lcmd-s2
+- one_sphere-lcmd-s3
+- one_sphere-lcmd-s4
+- one_sphere-lcmd-s5
+- one_sphere-lcmd-s6
+- one_sphere-lcmd-s7
+- one_sphere-lcmd-s8
+- one_sphere-lcmd-s9
+- one_sphere-bait-s0
+- one_sphere-bait-s1
+- one_sphere-bait-s2
+- one_sphere-bait-s3
+- one_sphere-bait-s4
+- one_sphere-bait-s5
+- one_sphere-bait-s6
+- one_sphere-bait-s7
+- one_sphere-bait-s8
+- one_sphere-bait-s9
+- one_sphere-maxdet-s0
+- one_sphere-maxdet-s1
+- one_sphere-maxdet-s2
+- one_sphere-maxdet-s3
+- one_sphere-maxdet-s4
+- one_sphere-maxdet-s5
+- one_sphere-maxdet-s6
+- one_sphere-maxdet-s7
+- one_sphere-maxdet-s8
+- one_sphere-maxdet-s9
+- one_sphere-kmeanspp-s0
+- one_sphere-kmeanspp-s1
+- one_sphere-kmeanspp-s2
+- one_sphere-kmeanspp-s3
+- one_sphere-kmeanspp-s4
+- one_sphere-kmeanspp-s5
+- one_sphere-kmeanspp-s6
+- one_sphere-kmeanspp-s7
+- one_sphere-kmeanspp-s8
+- one_sphere-kmeanspp-s9
+- one_sphere-ivr-s0
+- one_sphere-ivr-s1
+- one_sphere-ivr-s2
+- one_sphere-ivr-s3
+- one_sphere-ivr-s4
+- one_sphere-ivr-s5
+- one_sphere-ivr-s6
+- one_sphere-ivr-s7
+- one_sphere-ivr-s8
+- one_sphere-ivr-s9
+- one_sphere-epig-s0
+- one_sphere-epig-s1
+- one_sphere-epig-s2
+- one_sphere-epig-s3
+- one_sphere-epig-s4
+- one_sphere-epig-s5
+- one_sphere-epig-s6
+- one_sphere-epig-s7
+- one_sphere-epig-s8
+- one_sphere-epig-s9
+parts:
+- started: 2026-12-22T13:30:05+0000
+  workers: 2
+  group_size: 10
+  ray: null
+  to_run: 60
+  estimated_s: 5993.7
+  finished: 2026-12-22T15:05:54+0000
+  elapsed_s: 5749.3
+  ran: 60
+  failed: 0
+  interrupted: false
