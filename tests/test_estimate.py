@@ -1,10 +1,14 @@
 """The study's time estimate (musel_ros.study.estimate) and its calibration's arithmetic (musel_ros.study.calibrate),
 against hand-worked values."""
+import dataclasses
+
+import numpy as np
 import pytest
 
 from musel_ros.run.config import RunConfig
 from musel_ros.study.calibrate import windows
-from musel_ros.study.estimate import GroupCost, estimate_study_s, group_cost, shared_cores_s, table_cost
+from musel_ros.study.estimate import (GroupCost, estimate_study_s, group_cost, peer_select_cpu_s, price_at,
+                                      shared_cores_s, table_cost)
 
 TABLE = {"5": {"100": 1.0, "300": 3.0}, "10": {"100": 2.0, "300": 5.0}}
 
@@ -35,7 +39,8 @@ def model(**changes):
     base = {"cores": 2, "start_s": 3.0, "efficiency": 1.0,
             "group_cpu_s": {"svdkl": {"10": {"1": 1.0, "5000": 1.0}}, "auto": {"10": {"1": 2.0, "5000": 2.0}}},
             "batched_cpu_s": {"svdkl": {"10": {"1": 0.4, "5000": 0.4}}, "auto": {"10": {"1": 1.0, "5000": 1.0}}},
-            "execute_cpu_s": {"one_sphere": 0.1}, "peer_select_s": {"lcmd": 0.3}, "peer_select_n": 3000}
+            "execute_cpu_s": {"one_sphere": 0.1},
+            "peer_select": {"svdkl": {"linear_s": {"lcmd": {"3000": 0.3}}, "fixed_s": {"ivr": {"3000": 0.01}}}}}
     return {**base, **changes}
 
 
@@ -47,6 +52,29 @@ def test_a_push_groups_pushes_overlap_its_members_own_work_but_not_its_batched_c
     # LCMD's own selection: 0.3 s at n = 3000, linear in n (n = 1..100 here: 0.3 x 5050 / 3000 in all)
     with_lcmd = group_cost([RunConfig(task="one_sphere", strategy="lcmd", n_iter=100)] + runs[1:], model())
     assert with_lcmd.cpu_s - cost.cpu_s == pytest.approx(0.3 * 5050 / 3000)
+
+
+def test_a_peers_price_is_linear_between_the_measured_n_and_held_beyond_them():
+    points = {"100": 1.0, "300": 3.0}
+    n = np.array([50.0, 200.0, 1000.0])
+    assert price_at(points, n, through_zero=True) == pytest.approx([0.5, 2.0, 3.0])  # below: to zero at n = 0
+    assert price_at(points, n, through_zero=False) == pytest.approx([1.0, 2.0, 3.0])  # below: held
+
+
+def test_auto_prices_the_peers_as_its_exact_gp_while_it_offers_one_and_as_the_svdkl_beyond():
+    prices = {"svdkl": {"linear_s": {"maxdet": {"3000": 0.3}}},
+              "exact_gp": {"linear_s": {"maxdet": {"100": 1.0}}, "fixed_s": {"ivr": {"100": 0.5, "300": 1.5}}}}
+    auto = [RunConfig(task="examples/throw.py:TASK", strategy=strategy, n_iter=100, settings=("auto_exact_max=50",))
+            for strategy in ("maxdet", "ivr", "musel")]
+    n = np.arange(1.0, 101.0)
+    cost = peer_select_cpu_s(auto, n, model(peer_select=prices))
+    # n <= 50 on the exact GP: maxdet n / 100 x 1.0, IVR held below its least n at 0.5; beyond, the SVDKL prices
+    # maxdet at 0.3 n / 3000 and has no IVR price; musel is no peer
+    expected = np.where(n <= 50, n / 100 + 0.5, 0.3 * n / 3000)
+    assert cost == pytest.approx(expected)
+    # a family the benchmark did not measure is priced as the SVDKL
+    exact = [dataclasses.replace(c, settings=("model=exact_gp",)) for c in auto]
+    assert peer_select_cpu_s(exact, n, model(peer_select={"svdkl": prices["svdkl"]})) == pytest.approx(0.3 * n / 3000)
 
 
 def test_a_task_of_your_own_executes_in_the_groups_process_at_its_measured_cost():

@@ -73,8 +73,9 @@ def windows(rows: Sequence[dict], executions_per_round: float, own_execute_s: fl
 def fit(groups: Sequence[Sequence[RunConfig]], timings: Sequence[list[dict]], walls: Sequence[float],
         own_s: dict, previous: dict) -> dict:
     """The cost model from the calibration groups' timing rows and process walls (efficiency not yet set)."""
-    model = {"cores": os.cpu_count(), "group_cpu_s": {}, "batched_cpu_s": {}, "execute_cpu_s": {},
-             **{key: previous[key] for key in estimate.PEER_SELECT_KEYS if key in previous}}
+    model = {"cores": os.cpu_count(), "group_cpu_s": {}, "batched_cpu_s": {}, "execute_cpu_s": {}}
+    if estimate.PEER_SELECT_KEY in previous:
+        model[estimate.PEER_SELECT_KEY] = previous[estimate.PEER_SELECT_KEY]
     starts = []
     for configs, rows, wall in zip(groups, timings, walls):
         first = configs[0]

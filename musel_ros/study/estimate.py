@@ -9,11 +9,16 @@ it in the batched computations (`batched_cpu_s`: the training round, the trainin
 which the other members wait), and per push task the CPU seconds of one execution in its world process
 (`execute_cpu_s`). Between measured R the costs are interpolated, beyond them
 extrapolated, linearly in R (a batched computation costs a part per group and a part per member); between measured
-n linearly, held beyond the last. The peers' own selection adds `peer_select_s` per run at n = 3000, linear in n,
-and `peer_select_fixed_s` per run whatever n (IVR and EPIG: the learner's joint covariance over the candidates and
-reference inputs does not grow with the training set), both measured by scripts/bench/bench_selection.py
---cost-model; a task of your own executes in the group's process at the cost the study measured by executing it
-(`execute_s`).
+n linearly, held beyond the last. The peers' own selection (`peer_select`, per model family, measured at one or
+more n by scripts/bench/bench_selection.py --cost-model --family F --n N) adds per run and round its price at the
+round's n: linear between the measured n and held beyond the last; below the first, `linear_s` falls linearly to
+zero (the kernel-batch peers: features and distances over the n training rows) and `fixed_s` is held (IVR and EPIG:
+on the SVDKL the joint covariance over the candidates and reference inputs does not grow with the training set).
+Each n is priced by the family that serves there: a run's own, and for auto its exact GP while auto offers one
+(n <= auto_exact_max: it serves the first rounds, and all 90 auto runs of results/studies/field-examples ended on
+it; its random Fourier features make LCMD, BAIT, maxdet and k-means++ dearer than the SVDKL's 32 features do) and
+the SVDKL beyond; a family not measured is priced as the SVDKL. A task of your own executes in the group's process
+at the cost the study measured by executing it (`execute_s`).
 
 From costs to wall time. A group alone on the machine's cores overlaps its pushes (world processes: musel_ros.world
 .process) with its members' own work, but not with its batched computations:
@@ -34,7 +39,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from musel_ros.model.config import SVDKL
+from musel_ros.model.config import AUTO, EXACT_GP, SVDKL
 from musel_ros.run.config import RunConfig
 
 COST_MODEL_FILE = Path(__file__).with_name("cost_model.json")
@@ -58,8 +63,10 @@ def table_cost(table: Mapping, group_size: int, n: np.ndarray) -> np.ndarray:
     weight = (group_size - r0) / (r1 - r0)
     return np.maximum(curves[r0] * (1 - weight) + curves[r1] * weight, 0.0)
 
-# What scripts/bench/bench_selection.py --cost-model writes into the model (the calibration carries them over).
-PEER_SELECT_KEYS = ("peer_select_s", "peer_select_fixed_s", "peer_select_n", "peer_select_by")
+# What scripts/bench/bench_selection.py --cost-model writes into the model (the calibration carries it over):
+# {family: {"linear_s": {strategy: {n: s}}, "fixed_s": {strategy: {n: s}}, "by": {n: how it was measured}}}.
+PEER_SELECT_KEY = "peer_select"
+
 
 @dataclass(frozen=True)
 class GroupCost:
@@ -79,9 +86,7 @@ def group_cost(configs: Sequence[RunConfig], model: dict | None = None,
     family = model_family(first, model)
     group_cpu = table_cost(model["group_cpu_s"][family], size, n)
     batched = np.minimum(table_cost(model["batched_cpu_s"][family], size, n), group_cpu)
-    peers, fixed = model.get("peer_select_s", {}), model.get("peer_select_fixed_s", {})
-    own = group_cpu - batched + sum(peers.get(c.strategy, 0.0) for c in configs) * n / model["peer_select_n"] \
-        + sum(fixed.get(c.strategy, 0.0) for c in configs)
+    own = group_cpu - batched + peer_select_cpu_s(configs, n, model)
     executions = size * first.k
     if first.task in model["execute_cpu_s"]:  # a push task: its pushes in world processes, beside the group's work
         pushes = np.full_like(n, executions * model["execute_cpu_s"][first.task])
@@ -91,6 +96,39 @@ def group_cost(configs: Sequence[RunConfig], model: dict | None = None,
         rounds = batched + own + pushes
     start = model["start_s"]
     return GroupCost(start + float(rounds.sum()), start + float((batched + own + pushes).sum()))
+
+
+def peer_select_cpu_s(configs: Sequence[RunConfig], n: np.ndarray, model: dict) -> np.ndarray:
+    """CPU seconds of the group's peers' own selection per round at training-set sizes n, each n priced by the
+    family that serves there (served_family)."""
+    prices = model.get(PEER_SELECT_KEY, {})
+    serving = served_family(configs[0], n)
+    cost = np.zeros_like(n)
+    for family in np.unique(serving):
+        price, rows = prices.get(family, prices.get(SVDKL, {})), serving == family
+        for kind, through_zero in (("linear_s", True), ("fixed_s", False)):
+            for config in configs:
+                if config.strategy in price.get(kind, {}):
+                    cost[rows] += price_at(price[kind][config.strategy], n[rows], through_zero)
+    return cost
+
+
+def price_at(points: Mapping[str, float], n: np.ndarray, through_zero: bool) -> np.ndarray:
+    """A price measured at some n ({n: seconds}) at sizes n: linear between them, held beyond the last; below the
+    first, linear to zero at n = 0 (through_zero) or held."""
+    sizes, seconds = zip(*sorted((int(k), v) for k, v in points.items()))
+    if through_zero:
+        sizes, seconds = (0, *sizes), (0.0, *seconds)
+    return np.interp(n, sizes, seconds)
+
+
+def served_family(config: RunConfig, n: np.ndarray) -> np.ndarray:
+    """The family that serves the run at training-set sizes n: its own; auto's exact GP while auto offers one
+    (n <= auto_exact_max), its SVDKL beyond."""
+    settings = config.model_config().for_task(config.task)
+    if settings.model != AUTO:
+        return np.full(n.shape, settings.model)
+    return np.where(n <= settings.auto_exact_max, EXACT_GP, SVDKL)
 
 
 def model_family(config: RunConfig, model: dict) -> str:

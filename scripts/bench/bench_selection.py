@@ -2,6 +2,11 @@
 """Benchmark one selection of every strategy side by side at the paper's end of run: n training samples (3000),
 C candidates (500, the paper's m_cand), k = 1 and k = 10, on one core; prints a table and writes JSON.
 
+--family picks the learner whose answers the strategies rank: svdkl (the paper's) or exact_gp (what auto serves on
+a task of your own while n <= auto_exact_max), whose features for the kernel-batch peers are its random Fourier
+features (ModelConfig.fourier_features per effect) instead of the SVDKL's 32; --n the training-set size (default:
+3000, the paper's end of run, on svdkl; auto_exact_max, the most auto serves an exact GP at, on exact_gp).
+
 What is timed is Selector.finish (the ranking, MD and LP at the candidates), given the learner's answers: sigma
 and the predicted effects for every strategy, for the kernel-batch peers the deep-kernel features of the
 candidates and of the training set, and for IVR and EPIG the joint covariance over the candidates and the R
@@ -12,13 +17,13 @@ rounds on a smooth synthetic effect so that its predictions and features are not
 The 1-minute load average is recorded, because other processes on the machine slow the timings; compare the
 strategies' ratios to musel's within one run.
 
-With --cost-model the peers' prices in the study estimate's cost model (musel_ros/study/cost_model.json,
-musel_ros.study.estimate) are set from this run: each peer's median at k = 1 plus the learner's share, minus
-musel's, as `peer_select_s` (growing linearly with n) or, for IVR and EPIG, `peer_select_fixed_s` (whatever n: the
-covariance is over C + R rows).
+With --cost-model the family's peer prices in the study estimate's cost model (musel_ros/study/cost_model.json,
+`peer_select`, musel_ros.study.estimate) are set from this run: each peer's median at k = 1 plus the learner's
+share, minus musel's, at this n, as `linear_s` (falling to zero with n below the least n measured) or, for IVR and EPIG,
+`fixed_s` (held: on the SVDKL the covariance is over C + R rows whatever n).
 
-Usage: .venv/bin/python scripts/bench/bench_selection.py [--repeats 30] [--out results/bench_selection.json]
-       [--cost-model]
+Usage: .venv/bin/python scripts/bench/bench_selection.py [--family svdkl|exact_gp] [--n N] [--repeats 30]
+       [--out results/bench_selection.json (svdkl at 3000), results/bench_selection_<family>_<n>.json] [--cost-model]
 """
 from __future__ import annotations
 
@@ -33,15 +38,16 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from musel_ros.model.config import ModelConfig
-from musel_ros.model.effect_model import EffectModel
+from musel_ros.model import families
+from musel_ros.model.config import EXACT_GP, SVDKL, ModelConfig
 from musel_ros.selection.selector import Selector, needs_covariance, needs_features
 from musel_ros.selection.strategies import PEER_STRATEGIES, STRATEGIES
 from musel_ros.study import estimate
 from musel_ros.world.synthetic import TASK, smooth_effect
 
 SEED = 0
-N_TRAIN, N_CANDIDATES = 3000, 500
+N_TRAIN = {SVDKL: 3000, EXACT_GP: ModelConfig().auto_exact_max}
+N_CANDIDATES = 500
 BATCHES = (1, 10)
 TRAINING_ROUNDS = 5
 TARGET_MS = 20.0  # issue 21: a peer's selection should cost about what musel's does
@@ -54,16 +60,24 @@ def median_and_p90_ms(seconds: list[float]) -> dict:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--family", choices=tuple(N_TRAIN), default=SVDKL,
+                        help="the learner whose answers the strategies rank")
+    parser.add_argument("--n", type=int, help="training samples (default: 3000 on svdkl, auto_exact_max on "
+                                              "exact_gp)")
     parser.add_argument("--repeats", type=int, default=30)
-    parser.add_argument("--out", type=Path, default=Path("results/bench_selection.json"))
+    parser.add_argument("--out", type=Path, help="default: results/bench_selection.json for svdkl at 3000, "
+                                                 "results/bench_selection_<family>_<n>.json for another")
     parser.add_argument("--cost-model", action="store_true",
-                        help="set the peers' selection costs in musel_ros/study/cost_model.json from this run")
+                        help="set the family's peer selection costs in musel_ros/study/cost_model.json")
     args = parser.parse_args()
+    n_train = args.n or N_TRAIN[args.family]
+    out = args.out or Path("results", "bench_selection.json" if (args.family, n_train) == (SVDKL, N_TRAIN[SVDKL])
+                           else f"bench_selection_{args.family}_{n_train}.json")
     torch.set_num_threads(1)
     load_before = os.getloadavg()[0]
 
-    model = EffectModel(TASK, ModelConfig(seed=SEED))
-    train = TASK.sample(N_TRAIN, np.random.default_rng(SEED))
+    model = families.build(TASK, ModelConfig(seed=SEED, model=args.family))
+    train = TASK.sample(n_train, np.random.default_rng(SEED))
     model.add(train, smooth_effect(train))
     for _ in range(TRAINING_ROUNDS):
         model.train_round()
@@ -115,16 +129,18 @@ def main() -> None:
                 "MLP over C + n rows (the kernel-batch peers need it, a Features call on the graph); "
                 "joint_covariance_ms: the learner's joint covariance over C + R rows (ivr and epig, a "
                 "JointCovariance call on the graph)",
-        "n_train": N_TRAIN, "n_candidates": N_CANDIDATES, "reference_inputs": len(reference),
+        "family": args.family, "n_train": n_train, "n_candidates": N_CANDIDATES,
+        "feature_dim": int(features[0].shape[1]), "reference_inputs": len(reference),
         "repeats": args.repeats, "target_median_ms": TARGET_MS,
         "selection": results, "features_ms": median_and_p90_ms(feature_seconds),
         "joint_covariance_ms": median_and_p90_ms(covariance_seconds),
         "machine": {"platform": platform.platform(), "processor": platform.processor(), "cpus": os.cpu_count(),
                     "load_1min_start": load_before, "load_1min_end": os.getloadavg()[0]},
     }
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(report, indent=2) + "\n")
-    print(f"selection at n={N_TRAIN}, C={N_CANDIDATES}, one thread (median / p90 ms, ratio to musel):")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(report, indent=2) + "\n")
+    print(f"selection on {args.family}'s answers at n={n_train}, C={N_CANDIDATES}, one thread (median / p90 ms, "
+          "ratio to musel):")
     for batch, timings in results.items():
         for strategy, t in timings.items():
             mark = "" if t["median_ms"] <= TARGET_MS else f"  over the {TARGET_MS:g} ms target"
@@ -135,14 +151,14 @@ def main() -> None:
     c = report["joint_covariance_ms"]
     print(f"  joint covariance of C + R rows (the learner's share for ivr and epig): {c['median_ms']:.2f} / "
           f"{c['p90_ms']:.2f}")
-    print(f"wrote {args.out}")
+    print(f"wrote {out}")
     if args.cost_model:
-        write_peer_costs(report, args.out)
+        write_peer_costs(report, out)
 
 
 def write_peer_costs(report: dict, source: Path) -> None:
-    """The peers' selection costs (seconds per selection beyond musel's, the learner's share included) into the
-    study estimate's cost model."""
+    """The family's peer selection costs (seconds per selection beyond musel's, the learner's share included) into
+    the study estimate's cost model."""
     timings, musel = report["selection"]["k=1"], report["selection"]["k=1"]["musel"]["median_ms"]
     linear, fixed = {}, {}
     for strategy in PEER_STRATEGIES:
@@ -152,11 +168,15 @@ def write_peer_costs(report: dict, source: Path) -> None:
             share = report["features_ms"]["median_ms"] if needs_features(strategy) else 0.0
             linear[strategy] = (timings[strategy]["median_ms"] + share - musel) / 1e3
     model = json.loads(estimate.COST_MODEL_FILE.read_text())
-    model.update(peer_select_s={s: round(v, 5) for s, v in linear.items()},
-                 peer_select_fixed_s={s: round(v, 5) for s, v in fixed.items()}, peer_select_n=report["n_train"],
-                 peer_select_by=f"scripts/bench/bench_selection.py --cost-model ({source}, {report['date']}): median "
-                                f"finish() at n={report['n_train']}, C={report['n_candidates']}, k=1, plus the "
-                                "learner's features or joint covariance, minus musel's")
+    family, n = model.setdefault(estimate.PEER_SELECT_KEY, {}).setdefault(report["family"], {}), str(report["n_train"])
+    for kind, prices in (("linear_s", linear), ("fixed_s", fixed)):
+        for strategy, seconds in prices.items():
+            points = {**family.setdefault(kind, {}).get(strategy, {}), n: round(seconds, 5)}
+            family[kind][strategy] = dict(sorted(points.items(), key=lambda point: int(point[0])))
+    family.setdefault("by", {})[n] = (
+        f"scripts/bench/bench_selection.py --cost-model --family {report['family']} --n {n} ({source}, "
+        f"{report['date']}): median finish() at C={report['n_candidates']}, k=1, plus the learner's features or "
+        "joint covariance, minus musel's")
     estimate.COST_MODEL_FILE.write_text(json.dumps(model, indent=1) + "\n")
     print(f"wrote the peers' selection costs into {estimate.COST_MODEL_FILE}")
 

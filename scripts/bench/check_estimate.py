@@ -38,6 +38,11 @@ STUDIES = {
                                                     "--strategies", "random", "md", "musel", "gsy", "igs",
                                                     "--seeds", "5", "--n-iter", "300", "--eval-every", "50",
                                                     "--workers", "1"]),
+    "throw-peers-300": ("the peers that rank on the learner's features or joint covariance (maxdet, kmeanspp, ivr, "
+                        "epig) on a task of your own, where auto serves an exact GP: the field-examples leg's "
+                        "settings", ["--preset", "quick", "--tasks", "examples/throw.py:TASK", "--strategies",
+                                     "maxdet", "kmeanspp", "ivr", "epig", "--seeds", "2", "--n-iter", "300",
+                                     "--eval-every", "50"]),
 }
 
 
