@@ -9,12 +9,41 @@ preset:
   k: 1
   plan:
     two_sphere:
+      random: 10
+      md: 10
       musel: 20
+      gsy: 10
       igs: 20
+      lcmd: 10
+      bait: 10
+      maxdet: 10
+      kmeanspp: 10
+      ivr: 10
+      epig: 10
 workers: 2
 group_size: 10
 ray: null
 runs:
+- two_sphere-random-s0
+- two_sphere-random-s1
+- two_sphere-random-s2
+- two_sphere-random-s3
+- two_sphere-random-s4
+- two_sphere-random-s5
+- two_sphere-random-s6
+- two_sphere-random-s7
+- two_sphere-random-s8
+- two_sphere-random-s9
+- two_sphere-md-s0
+- two_sphere-md-s1
+- two_sphere-md-s2
+- two_sphere-md-s3
+- two_sphere-md-s4
+- two_sphere-md-s5
+- two_sphere-md-s6
+- two_sphere-md-s7
+- two_sphere-md-s8
+- two_sphere-md-s9
 - two_sphere-musel-s0
 - two_sphere-musel-s1
 - two_sphere-musel-s2
@@ -35,6 +64,16 @@ runs:
 - two_sphere-musel-s17
 - two_sphere-musel-s18
 - two_sphere-musel-s19
+- two_sphere-gsy-s0
+- two_sphere-gsy-s1
+- two_sphere-gsy-s2
+- two_sphere-gsy-s3
+- two_sphere-gsy-s4
+- two_sphere-gsy-s5
+- two_sphere-gsy-s6
+- two_sphere-gsy-s7
+- two_sphere-gsy-s8
+- two_sphere-gsy-s9
 - two_sphere-igs-s0
 - two_sphere-igs-s1
 - two_sphere-igs-s2
@@ -55,6 +94,66 @@ runs:
 - two_sphere-igs-s17
 - two_sphere-igs-s18
 - two_sphere-igs-s19
+- two_sphere-lcmd-s0
+- two_sphere-lcmd-s1
+- two_sphere-lcmd-s2
+- two_sphere-lcmd-s3
+- two_sphere-lcmd-s4
+- two_sphere-lcmd-s5
+- two_sphere-lcmd-s6
+- two_sphere-lcmd-s7
+- two_sphere-lcmd-s8
+- two_sphere-lcmd-s9
+- two_sphere-bait-s0
+- two_sphere-bait-s1
+- two_sphere-bait-s2
+- two_sphere-bait-s3
+- two_sphere-bait-s4
+- two_sphere-bait-s5
+- two_sphere-bait-s6
+- two_sphere-bait-s7
+- two_sphere-bait-s8
+- two_sphere-bait-s9
+- two_sphere-maxdet-s0
+- two_sphere-maxdet-s1
+- two_sphere-maxdet-s2
+- two_sphere-maxdet-s3
+- two_sphere-maxdet-s4
+- two_sphere-maxdet-s5
+- two_sphere-maxdet-s6
+- two_sphere-maxdet-s7
+- two_sphere-maxdet-s8
+- two_sphere-maxdet-s9
+- two_sphere-kmeanspp-s0
+- two_sphere-kmeanspp-s1
+- two_sphere-kmeanspp-s2
+- two_sphere-kmeanspp-s3
+- two_sphere-kmeanspp-s4
+- two_sphere-kmeanspp-s5
+- two_sphere-kmeanspp-s6
+- two_sphere-kmeanspp-s7
+- two_sphere-kmeanspp-s8
+- two_sphere-kmeanspp-s9
+- two_sphere-ivr-s0
+- two_sphere-ivr-s1
+- two_sphere-ivr-s2
+- two_sphere-ivr-s3
+- two_sphere-ivr-s4
+- two_sphere-ivr-s5
+- two_sphere-ivr-s6
+- two_sphere-ivr-s7
+- two_sphere-ivr-s8
+- two_sphere-ivr-s9
+- two_sphere-epig-s0
+- two_sphere-epig-s1
+- two_sphere-epig-s2
+- two_sphere-epig-s3
+- two_sphere-epig-s4
+- two_sphere-epig-s5
+- two_sphere-epig-s6
+- two_sphere-epig-s7
+- two_sphere-epig-s8
+- two_sphere-epig-s9
 parts:
 - started: 2026-12-22T12:47:11+0000
   workers: 2
@@ -65,5 +164,16 @@ parts:
   finished: 2026-12-22T13:10:56+0000
   elapsed_s: 1424.5
   ran: 20
+  failed: 0
+  interrupted: false
+- started: 2026-12-24T19:37:14+0000
+  workers: 2
+  group_size: 10
+  ray: null
+  to_run: 40
+  estimated_s: 4859.6
+  finished: 2026-12-24T21:18:38+0000
+  elapsed_s: 6084.2
+  ran: 40
   failed: 0
   interrupted: false
