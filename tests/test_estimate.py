@@ -8,7 +8,7 @@ import pytest
 from musel_ros.run.config import RunConfig
 from musel_ros.study.calibrate import windows
 from musel_ros.study.estimate import (GroupCost, estimate_study_s, group_cost, peer_select_cpu_s, price_at,
-                                      shared_cores_s, table_cost)
+                                      prices_for_effects, shared_cores_s, table_cost)
 
 TABLE = {"5": {"100": 1.0, "300": 3.0}, "10": {"100": 2.0, "300": 5.0}}
 
@@ -40,7 +40,7 @@ def model(**changes):
             "group_cpu_s": {"svdkl": {"10": {"1": 1.0, "5000": 1.0}}, "auto": {"10": {"1": 2.0, "5000": 2.0}}},
             "batched_cpu_s": {"svdkl": {"10": {"1": 0.4, "5000": 0.4}}, "auto": {"10": {"1": 1.0, "5000": 1.0}}},
             "execute_cpu_s": {"one_sphere": 0.1},
-            "peer_select": {"svdkl": {"linear_s": {"lcmd": {"3000": 0.3}}, "fixed_s": {"ivr": {"3000": 0.01}}}}}
+            "peer_select": {"svdkl": {"2": {"linear_s": {"lcmd": {"3000": 0.3}}, "fixed_s": {"ivr": {"3000": 0.01}}}}}}
     return {**base, **changes}
 
 
@@ -62,8 +62,8 @@ def test_a_peers_price_is_linear_between_the_measured_n_and_held_beyond_them():
 
 
 def test_auto_prices_the_peers_as_its_exact_gp_while_it_offers_one_and_as_the_svdkl_beyond():
-    prices = {"svdkl": {"linear_s": {"maxdet": {"3000": 0.3}}},
-              "exact_gp": {"linear_s": {"maxdet": {"100": 1.0}}, "fixed_s": {"ivr": {"100": 0.5, "300": 1.5}}}}
+    prices = {"svdkl": {"3": {"linear_s": {"maxdet": {"3000": 0.3}}}},
+              "exact_gp": {"3": {"linear_s": {"maxdet": {"100": 1.0}}, "fixed_s": {"ivr": {"100": 0.5, "300": 1.5}}}}}
     auto = [RunConfig(task="examples/throw.py:TASK", strategy=strategy, n_iter=100, settings=("auto_exact_max=50",))
             for strategy in ("maxdet", "ivr", "musel")]
     n = np.arange(1.0, 101.0)
@@ -75,6 +75,22 @@ def test_auto_prices_the_peers_as_its_exact_gp_while_it_offers_one_and_as_the_sv
     # a family the benchmark did not measure is priced as the SVDKL
     exact = [dataclasses.replace(c, settings=("model=exact_gp",)) for c in auto]
     assert peer_select_cpu_s(exact, n, model(peer_select={"svdkl": prices["svdkl"]})) == pytest.approx(0.3 * n / 3000)
+
+
+def test_the_peers_are_priced_at_the_tasks_number_of_effects_or_the_nearest_scaled_to_it():
+    # the box has three effects (dx, dy, turn), one_sphere two; prices measured at two and at four effects
+    prices = {"exact_gp": {"2": {"linear_s": {"maxdet": {"100": 1.0}}}, "4": {"linear_s": {"maxdet": {"100": 3.0}}}},
+              "svdkl": {"2": {"linear_s": {"maxdet": {"100": 0.1}}}}}
+    n = np.array([100.0])
+
+    def maxdet(task):
+        runs = [RunConfig(task=task, strategy="maxdet", n_iter=1, settings=("model=exact_gp",))]
+        return peer_select_cpu_s(runs, n, model(peer_select=prices))[0]
+    assert maxdet("one_sphere") == pytest.approx(1.0)           # measured at its two effects
+    assert maxdet("box") == pytest.approx(3.0 * 3 / 4)          # 2 and 4 are as near: the larger, scaled by 3/4
+    assert prices_for_effects(prices["exact_gp"], 1) == (prices["exact_gp"]["2"], 0.5)
+    assert prices_for_effects(prices["exact_gp"], 7) == (prices["exact_gp"]["4"], 1.75)
+    assert prices_for_effects(prices["exact_gp"], None) == (prices["exact_gp"]["2"], 1.0)  # unknown: as measured
 
 
 def test_a_task_of_your_own_executes_in_the_groups_process_at_its_measured_cost():

@@ -9,11 +9,16 @@ it in the batched computations (`batched_cpu_s`: the training round, the trainin
 which the other members wait), and per push task the CPU seconds of one execution in its world process
 (`execute_cpu_s`). Between measured R the costs are interpolated, beyond them
 extrapolated, linearly in R (a batched computation costs a part per group and a part per member); between measured
-n linearly, held beyond the last. The peers' own selection (`peer_select`, per model family, measured at one or
-more n by scripts/bench/bench_selection.py --cost-model --family F --n N) adds per run and round its price at the
-round's n: linear between the measured n and held beyond the last; below the first, `linear_s` falls linearly to
-zero (the kernel-batch peers: features and distances over the n training rows) and `fixed_s` is held (IVR and EPIG:
-on the SVDKL the joint covariance over the candidates and reference inputs does not grow with the training set).
+n linearly, held beyond the last. The peers' own selection (`peer_select`, per model family and number of a task's
+effects, measured at one or more n by scripts/bench/bench_selection.py --cost-model --family F --effects E --n N)
+adds per run and round its price at the round's n: linear between the measured n and held beyond the last; below
+the first, `linear_s` falls linearly to zero (the kernel-batch peers: features and distances over the n training
+rows) and `fixed_s` is held (IVR and EPIG: on the SVDKL the joint covariance over the candidates and reference
+inputs does not grow with the training set). The number of effects matters where the features are per effect: the
+exact GP's random Fourier features are ModelConfig.fourier_features per effect, and maxdet on the box's three
+effects spent twice what the two-effect benchmark had priced (results/group_timing_box/). A task with a number of
+effects not measured is priced at the nearest measured number (the larger on a tie), scaled in proportion to its
+effects (an approximation that underprices the methods whose cost grows faster than the feature width).
 Each n is priced by the family that serves there: a run's own, and for auto its exact GP while auto offers one
 (n <= auto_exact_max: it serves the first rounds, and all 90 auto runs of results/studies/field-examples ended on
 it; its random Fourier features make LCMD, BAIT, maxdet and k-means++ dearer than the SVDKL's 32 features do) and
@@ -64,7 +69,7 @@ def table_cost(table: Mapping, group_size: int, n: np.ndarray) -> np.ndarray:
     return np.maximum(curves[r0] * (1 - weight) + curves[r1] * weight, 0.0)
 
 # What scripts/bench/bench_selection.py --cost-model writes into the model (the calibration carries it over):
-# {family: {"linear_s": {strategy: {n: s}}, "fixed_s": {strategy: {n: s}}, "by": {n: how it was measured}}}.
+# {family: {effects: {"linear_s": {strategy: {n: s}}, "fixed_s": {strategy: {n: s}}, "by": {n: how measured}}}}.
 PEER_SELECT_KEY = "peer_select"
 
 
@@ -100,17 +105,38 @@ def group_cost(configs: Sequence[RunConfig], model: dict | None = None,
 
 def peer_select_cpu_s(configs: Sequence[RunConfig], n: np.ndarray, model: dict) -> np.ndarray:
     """CPU seconds of the group's peers' own selection per round at training-set sizes n, each n priced by the
-    family that serves there (served_family)."""
+    family that serves there (served_family), at the task's number of effects (prices_for_effects)."""
     prices = model.get(PEER_SELECT_KEY, {})
     serving = served_family(configs[0], n)
+    effects = task_effects(configs[0])
     cost = np.zeros_like(n)
     for family in np.unique(serving):
-        price, rows = prices.get(family, prices.get(SVDKL, {})), serving == family
+        price, scale = prices_for_effects(prices.get(family, prices.get(SVDKL, {})), effects)
+        rows = serving == family
         for kind, through_zero in (("linear_s", True), ("fixed_s", False)):
             for config in configs:
                 if config.strategy in price.get(kind, {}):
-                    cost[rows] += price_at(price[kind][config.strategy], n[rows], through_zero)
+                    cost[rows] += scale * price_at(price[kind][config.strategy], n[rows], through_zero)
     return cost
+
+
+def prices_for_effects(by_effects: Mapping[str, dict], effects: int | None) -> tuple[dict, float]:
+    """A family's peer prices for a task of `effects` effects: those measured at the nearest number of effects
+    (the larger on a tie) and the factor effects / that number; unknown effects (None): the least measured, as
+    measured."""
+    if not by_effects:
+        return {}, 1.0
+    measured = sorted(int(e) for e in by_effects)
+    if effects is None:
+        return by_effects[str(measured[0])], 1.0
+    nearest = min(measured, key=lambda e: (abs(e - effects), -e))
+    return by_effects[str(nearest)], effects / nearest
+
+
+def task_effects(config: RunConfig) -> int | None:
+    """The number of effects of the run's task (None for the task the graph serves: unknown before it runs)."""
+    space = config.task_ref().space()
+    return None if space is None else len(space.effects)
 
 
 def price_at(points: Mapping[str, float], n: np.ndarray, through_zero: bool) -> np.ndarray:
