@@ -146,12 +146,16 @@ def preset_field_lp() -> Preset:
                   description=_first_line(preset_field_lp))
 
 
-BOX_FIELD_STRATEGIES = ("random", "md", "musel", "igs", "lcmd", "maxdet", "kmeanspp", "ivr", "epig")
+# The box leg's first five were recorded when every task learned with the SVDKL (their records predate the `model`
+# setting); the box's default is now `auto`, so the selectors added since name the SVDKL, or they would rank against
+# another model than the five they join (`model=svdkl` on the box gives bitwise the records' evaluations).
+BOX_FIELD_STRATEGIES = ("random", "md", "musel", "igs", "lcmd", "maxdet@model=svdkl", "kmeanspp@model=svdkl",
+                        "ivr@model=svdkl", "epig@model=svdkl")
 
 
 def preset_field_box() -> Preset:
-    """The field on the box (4 inputs, 3 effects): random, md, musel, igs, lcmd, maxdet, kmeanspp, ivr, epig x 10
-    seeds, 1000 iterations, eval every 50 (the box preset's budget): 90 runs."""
+    """The field on the box (4 inputs, 3 effects), every run on the SVDKL: random, md, musel, igs, lcmd, maxdet,
+    kmeanspp, ivr, epig x 10 seeds, 1000 iterations, eval every 50 (the box preset's budget): 90 runs."""
     return Preset("field-box", {"box": {s: FIELD_SEEDS for s in BOX_FIELD_STRATEGIES}}, n_iter=1000,
                   eval_every=50, description=_first_line(preset_field_box))
 
