@@ -1,0 +1,137 @@
+preset:
+  name: field-box
+  description: 'The field on the box (4 inputs, 3 effects), every run on the SVDKL:
+    random, md, musel, igs, lcmd, maxdet,'
+  n_iter: 1000
+  eval_every: 50
+  grid: []
+  lp_log_every: 10
+  k: 1
+  plan:
+    box:
+      random: 10
+      md: 10
+      musel: 10
+      igs: 10
+      lcmd: 10
+      maxdet@model=svdkl: 10
+      kmeanspp@model=svdkl: 10
+      ivr@model=svdkl: 10
+      epig@model=svdkl: 10
+workers: 2
+group_size: 10
+ray: null
+runs:
+- box-random-s0
+- box-random-s1
+- box-random-s2
+- box-random-s3
+- box-random-s4
+- box-random-s5
+- box-random-s6
+- box-random-s7
+- box-random-s8
+- box-random-s9
+- box-md-s0
+- box-md-s1
+- box-md-s2
+- box-md-s3
+- box-md-s4
+- box-md-s5
+- box-md-s6
+- box-md-s7
+- box-md-s8
+- box-md-s9
+- box-musel-s0
+- box-musel-s1
+- box-musel-s2
+- box-musel-s3
+- box-musel-s4
+- box-musel-s5
+- box-musel-s6
+- box-musel-s7
+- box-musel-s8
+- box-musel-s9
+- box-igs-s0
+- box-igs-s1
+- box-igs-s2
+- box-igs-s3
+- box-igs-s4
+- box-igs-s5
+- box-igs-s6
+- box-igs-s7
+- box-igs-s8
+- box-igs-s9
+- box-lcmd-s0
+- box-lcmd-s1
+- box-lcmd-s2
+- box-lcmd-s3
+- box-lcmd-s4
+- box-lcmd-s5
+- box-lcmd-s6
+- box-lcmd-s7
+- box-lcmd-s8
+- box-lcmd-s9
+- box-maxdet@model=svdkl-s0
+- box-maxdet@model=svdkl-s1
+- box-maxdet@model=svdkl-s2
+- box-maxdet@model=svdkl-s3
+- box-maxdet@model=svdkl-s4
+- box-maxdet@model=svdkl-s5
+- box-maxdet@model=svdkl-s6
+- box-maxdet@model=svdkl-s7
+- box-maxdet@model=svdkl-s8
+- box-maxdet@model=svdkl-s9
+- box-kmeanspp@model=svdkl-s0
+- box-kmeanspp@model=svdkl-s1
+- box-kmeanspp@model=svdkl-s2
+- box-kmeanspp@model=svdkl-s3
+- box-kmeanspp@model=svdkl-s4
+- box-kmeanspp@model=svdkl-s5
+- box-kmeanspp@model=svdkl-s6
+- box-kmeanspp@model=svdkl-s7
+- box-kmeanspp@model=svdkl-s8
+- box-kmeanspp@model=svdkl-s9
+- box-ivr@model=svdkl-s0
+- box-ivr@model=svdkl-s1
+- box-ivr@model=svdkl-s2
+- box-ivr@model=svdkl-s3
+- box-ivr@model=svdkl-s4
+- box-ivr@model=svdkl-s5
+- box-ivr@model=svdkl-s6
+- box-ivr@model=svdkl-s7
+- box-ivr@model=svdkl-s8
+- box-ivr@model=svdkl-s9
+- box-epig@model=svdkl-s0
+- box-epig@model=svdkl-s1
+- box-epig@model=svdkl-s2
+- box-epig@model=svdkl-s3
+- box-epig@model=svdkl-s4
+- box-epig@model=svdkl-s5
+- box-epig@model=svdkl-s6
+- box-epig@model=svdkl-s7
+- box-epig@model=svdkl-s8
+- box-epig@model=svdkl-s9
+parts:
+- started: 2026-12-24T22:43:36+0000
+  workers: 2
+  group_size: 10
+  ray: null
+  to_run: 20
+  estimated_s: 3057.0
+  finished: 2026-12-24T22:48:59+0000
+  elapsed_s: 323.3
+  ran: 0
+  failed: 0
+  interrupted: true
+- started: 2026-12-24T22:50:16+0000
+  workers: 2
+  group_size: 10
+  ray: null
+  to_run: 40
+  estimated_s: 626.0
+  finished: 2026-12-24T23:08:23+0000
+  elapsed_s: 1086.3
+  ran: 40
+  failed: 0
+  interrupted: false

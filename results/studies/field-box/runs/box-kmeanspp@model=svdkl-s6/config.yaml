@@ -1,0 +1,224 @@
+run:
+  task: box
+  strategy: kmeanspp
+  seed: 6
+  n_iter: 1000
+  m_init: 1
+  m_cand: 500
+  k: 1
+  eval_every: 50
+  grid: []
+  holdout: 0
+  stop_set: 500
+  stop_rule: auto
+  stop_window: 0
+  stop_threshold: 0.0
+  grid_workers: 1
+  arm_mode: full
+  lp_log_every: 10
+  marker_candidates: 50
+  execution_retries: 0
+  max_failure_share: 0.5
+  unsettled: learn
+  budget_executions: 0
+  budget_s: 0.0
+  settings:
+  - model=svdkl
+mode: in-process
+task_name: box
+world:
+  task: box
+  arm_mode: full
+  arena_x:
+  - 0.34
+  - 0.8
+  arena_y:
+  - -0.26
+  - 0.26
+  diagonal_leg: 0.18
+  wall_height: 0.08
+  wall_thickness: 0.02
+  sphere_radius: 0.03
+  sphere_mass: 0.1
+  second_sphere_xy:
+  - 0.66
+  - -0.06
+  box_half_size: 0.03
+  box_mass: 0.2
+  max_contact_offset: 0.02
+  pusher_radius: 0.012
+  pusher_length: 0.08
+  push_distance: 0.07
+  wall_clearance: 0.01
+  alpha_range:
+  - -1.0471975511965976
+  - 1.0471975511965976
+  time_step: 0.004166666666666667
+  solver_iterations: 50
+  lateral_friction: 0.3
+  rolling_friction: 0.002
+  spinning_friction: 0.001
+  sphere_restitution: 0.6
+  wall_restitution: 0.8
+  hold_time: 0.05
+  strike_time: 0.5
+  withdraw_height: 0.08
+  withdraw_time: 0.1
+  motor_force: 300.0
+  position_gain: 0.3
+  ik_iterations: 100
+  ik_residual: 1.0e-06
+  motion_ik_iterations: 3
+  fast_ik_stride: 8
+  rest_speed: 0.001
+  rest_steps: 10
+  max_settle_time: 10.0
+world_hash: 994e7d8ece990d6d
+test_grid: /root/.cache/musel/grid-box-994e7d8ece990d6d-9x12x12x5.npz
+test_points: 5715
+numerics:
+  pinned: true
+  MKL_CBWR: COMPATIBLE
+  NPY_DISABLE_CPU_FEATURES: X86_V3 X86_V4 AVX512_ICL AVX512_SPR
+  ATEN_CPU_CAPABILITY: avx2
+  GLIBC_TUNABLES: glibc.cpu.hwcaps=-AVX,-AVX2,-FMA,-FMA4
+  MUSEL_NATIVE_NUMERICS: ''
+code:
+  version: 0.1.0
+  commit: 491fac7fd922761b0cfd064b8c126d1fcf363b99
+  modified: false
+command:
+- /work/main/musel_ros/orchestrator.py
+- --group
+- /work/main/studies/field-box/logs/group-1.yaml
+- --runs-dir
+- /work/main/studies/field-box/runs
+- --no-progress
+- --timing
+- /work/main/studies/field-box/logs/group-1.timing.csv
+started: 2026-12-24T22:50:19+0000
+torch_threads: 1
+lockstep_group:
+  size: 10
+  runs:
+  - box-kmeanspp@model=svdkl-s0
+  - box-kmeanspp@model=svdkl-s1
+  - box-kmeanspp@model=svdkl-s2
+  - box-kmeanspp@model=svdkl-s3
+  - box-kmeanspp@model=svdkl-s4
+  - box-kmeanspp@model=svdkl-s5
+  - box-kmeanspp@model=svdkl-s6
+  - box-kmeanspp@model=svdkl-s7
+  - box-kmeanspp@model=svdkl-s8
+  - box-kmeanspp@model=svdkl-s9
+  world_processes: true
+model:
+  model: svdkl
+  hidden_sizes:
+  - 32
+  - 64
+  - 32
+  n_inducing: 20
+  learning_rate: 0.005
+  m_train: 2000
+  batch_size: 64
+  effect_scale: 0.0
+  initial_noise_std: 0.0
+  cholesky_jitter: 0.0001
+  jitter_retries: 3
+  elbo: fused
+  sigma_source: predictive
+  kernel: matern52
+  exact_noise_floor: 1.0e-06
+  refit_growth: 0.1
+  refit_iterations: 50
+  fit_max_samples: 500
+  exact_max_samples: 4000
+  fourier_features: 256
+  auto_kernels:
+  - matern52
+  - rbf
+  auto_every: 10
+  auto_window: 50
+  auto_min_scored: 10
+  auto_exact_max: 1500
+  seed: 6
+selector:
+  lp_bins:
+  - 7
+  lp_window: 10
+  lp_floor: 0.0001
+  lp_normalization: none
+  lp_history: every_round
+  lp_min_history: 2
+  md_space: unit_box
+  reference_inputs: 100
+task_space:
+  inputs:
+  - name: alpha
+    unit: rad
+    kind: angle
+    lower: -1.0471975511965976
+    upper: 1.0471975511965976
+  - name: pos_x
+    unit: m
+    kind: linear
+    lower: 0.452
+    upper: 0.6880000000000001
+  - name: pos_y
+    unit: m
+    kind: linear
+    lower: -0.14800000000000002
+    upper: 0.14800000000000002
+  - name: offset
+    unit: m
+    kind: linear
+    lower: -0.02
+    upper: 0.02
+  effects:
+  - name: dx
+    unit: m
+    scale: 0.1
+  - name: dy
+    unit: m
+    scale: 0.1
+  - name: turn
+    unit: m
+    scale: 0.1
+  region:
+    dims:
+    - pos_x
+    - pos_y
+    polygon:
+    - - 0.452
+      - -0.14800000000000002
+    - - 0.6880000000000001
+      - -0.14800000000000002
+    - - 0.6880000000000001
+      - 0.03360808101421342
+    - - 0.5736080810142135
+      - 0.14800000000000002
+    - - 0.452
+      - 0.14800000000000002
+    excluded_disks: []
+    note: minus the corner cut off by the diagonal wall
+    keep_out_note: the second sphere
+effect_scales:
+  dx:
+    scale: 0.1
+    initial_noise_std: 0.01
+    source: task
+    unit: m
+  dy:
+    scale: 0.1
+    initial_noise_std: 0.01
+    source: task
+    unit: m
+  turn:
+    scale: 0.1
+    initial_noise_std: 0.01
+    source: task
+    unit: m
+stopping: none
+run_uuid: caeacdb387ef4f11891c96f8ca0fd929
+measure: grid
