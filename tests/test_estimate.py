@@ -93,6 +93,13 @@ def test_the_peers_are_priced_at_the_tasks_number_of_effects_or_the_nearest_scal
     assert prices_for_effects(prices["exact_gp"], None) == (prices["exact_gp"]["2"], 1.0)  # unknown: as measured
 
 
+def test_a_push_task_the_calibration_did_not_run_pushes_beside_the_groups_work_at_its_measured_cost():
+    box = [RunConfig(task="box", seed=s, n_iter=100, settings=("model=svdkl",)) for s in range(10)]
+    # unpriced, its pushes would cost nothing; measured at 0.1 s a push, they overlap as one_sphere's do (above)
+    assert group_cost(box, model(), execute_s={"box": 0.1}) == group_cost(
+        [RunConfig(task="one_sphere", seed=s, n_iter=100) for s in range(10)], model())
+
+
 def test_a_task_of_your_own_executes_in_the_groups_process_at_its_measured_cost():
     runs = [RunConfig(task="examples/throw.py:TASK", seed=s, n_iter=100) for s in range(10)]
     cost = group_cost(runs, model(), execute_s={"examples/throw.py:TASK": 0.05})

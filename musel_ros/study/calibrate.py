@@ -28,9 +28,10 @@ import numpy as np
 
 from musel_ros.run.config import RunConfig
 from musel_ros.run.group_timing import PROGRESS_EVERY, read_timing
+from musel_ros.run.task_refs import is_spec
 from musel_ros.study import StudyError, estimate
 from musel_ros.study.groups import timing_path
-from musel_ros.study.plan import own_execution_s, prepare_grids
+from musel_ros.study.plan import execution_s, prepare_grids
 from musel_ros.study.presets import customize, get_preset, run_config
 
 REPO = Path(__file__).resolve().parents[2]
@@ -125,7 +126,7 @@ def calibrate(n_iter: int = 3000, workers: int = 2, out_path: Path = estimate.CO
                          f"got {n_iter} and {workers}")
     groups = calibration_groups(n_iter)
     prepare_grids([g[0] for g in groups], workers)
-    own_s = own_execution_s([g[0] for g in groups])
+    own_s = execution_s([g[0] for g in groups if is_spec(g[0].task)])  # the push tasks' pushes: measured here
     out(f"calibrating the study estimate: {len(groups)} lockstep groups "
         f"({', '.join(f'{label} x {runs}' for label, runs in CALIBRATION_GROUPS)}) on {workers} workers, "
         f"{n_iter} iterations")

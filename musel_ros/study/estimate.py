@@ -23,7 +23,9 @@ Each n is priced by the family that serves there: a run's own, and for auto its 
 (n <= auto_exact_max: it serves the first rounds, and all 90 auto runs of results/studies/field-examples ended on
 it; its random Fourier features make LCMD, BAIT, maxdet and k-means++ dearer than the SVDKL's 32 features do) and
 the SVDKL beyond; a family not measured is priced as the SVDKL. A task of your own executes in the group's process
-at the cost the study measured by executing it (`execute_s`).
+at the cost the study measured by executing it (`execute_s`); a push task the calibration did not run (the box)
+pushes in world processes at the cost the study measured by pushing in it (without it, the box's pushes went
+unpriced and field-box's last 40 runs, 18:06, were estimated at 10:26).
 
 From costs to wall time. A group alone on the machine's cores overlaps its pushes (world processes: musel_ros.world
 .process) with its members' own work, but not with its batched computations:
@@ -46,6 +48,7 @@ import numpy as np
 
 from musel_ros.model.config import AUTO, EXACT_GP, SVDKL
 from musel_ros.run.config import RunConfig
+from musel_ros.run.task_refs import is_spec
 
 COST_MODEL_FILE = Path(__file__).with_name("cost_model.json")
 
@@ -83,8 +86,9 @@ class GroupCost:
 
 def group_cost(configs: Sequence[RunConfig], model: dict | None = None,
                execute_s: Mapping[str, float] | None = None) -> GroupCost:
-    """What a lockstep group (runs sharing n_iter, m_init, k) costs; execute_s: seconds per execution of a task of
-    your own, by task name (measured by the study; a push task's are in the model)."""
+    """What a lockstep group (runs sharing n_iter, m_init, k) costs; execute_s: seconds per execution by task name,
+    measured by the study (musel_ros.study.plan.execution_s) for a task the model does not price: a task of your
+    own, or a push task the calibration did not run."""
     model = model or cost_model()
     first, size = configs[0], len(configs)
     n = np.arange(first.m_init, first.m_init + first.n_iter * first.k, first.k, dtype=float)
@@ -92,13 +96,12 @@ def group_cost(configs: Sequence[RunConfig], model: dict | None = None,
     group_cpu = table_cost(model["group_cpu_s"][family], size, n)
     batched = np.minimum(table_cost(model["batched_cpu_s"][family], size, n), group_cpu)
     own = group_cpu - batched + peer_select_cpu_s(configs, n, model)
-    executions = size * first.k
-    if first.task in model["execute_cpu_s"]:  # a push task: its pushes in world processes, beside the group's work
-        pushes = np.full_like(n, executions * model["execute_cpu_s"][first.task])
-        rounds = batched + np.maximum(own, (own + pushes) / model["cores"])
-    else:  # a task of your own executes in the group's process
-        pushes = np.full_like(n, executions * (execute_s or {}).get(first.task, 0.0))
+    per_execution = model["execute_cpu_s"].get(first.task, (execute_s or {}).get(first.task, 0.0))
+    pushes = np.full_like(n, size * first.k * per_execution)
+    if is_spec(first.task):  # a task of your own executes in the group's process
         rounds = batched + own + pushes
+    else:  # a push task: its pushes in world processes, beside the group's work
+        rounds = batched + np.maximum(own, (own + pushes) / model["cores"])
     start = model["start_s"]
     return GroupCost(start + float(rounds.sum()), start + float((batched + own + pushes).sum()))
 

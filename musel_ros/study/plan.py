@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Iterable
+from typing import Container, Iterable
 
 import numpy as np
 import yaml
@@ -25,7 +25,8 @@ from musel_ros.study import StudyError
 from musel_ros.study.presets import Preset, run_id
 from musel_ros.study.tables import RUNS_DIR
 
-EXECUTION_PROBES = 5  # executions that price a task of your own (own_execution_s)
+EXECUTION_PROBES = 5  # executions that price a task of your own (execution_s)
+PUSH_PROBES = 20  # pushes that price a push task the calibration did not run: a push lasts as long as the sphere rolls
 
 
 def run_record(config: RunConfig) -> dict:
@@ -67,14 +68,17 @@ def check_finished(run_dir: Path, config: RunConfig) -> None:
         raise StudyError(f"{run_dir} was run with {', '.join(diff)}; use another --study-dir or remove it")
 
 
-def own_execution_s(configs: Iterable[RunConfig], probes: int = EXECUTION_PROBES) -> dict[str, float]:
-    """Seconds per execution of each task of your own among these runs (a study's estimate prices it so; a push
-    task's cost is in the cost model), timed on an instance of its own: `probes` random inputs one at a time, after
-    one to warm up. A study's tasks of your own are simulations executed in-process (a robot runs on the graph)."""
+def execution_s(configs: Iterable[RunConfig], priced: Container[str] = ()) -> dict[str, float]:
+    """Seconds per execution of each task among these runs whose executions `priced` (the cost model's
+    execute_cpu_s) does not price, timed on an instance of its own, one random input at a time after one to warm up:
+    a task of your own (a study executes it in the group's process; a robot runs on the graph, not in a study) in
+    EXECUTION_PROBES executions, a push task the calibration did not run (its pushes run in world processes, the
+    same simulation as timed here in this one) in PUSH_PROBES pushes."""
     seconds: dict[str, float] = {}
     for config in configs:
-        if config.task in seconds or not is_spec(config.task):
+        if config.task in seconds or config.task in priced:
             continue
+        probes = EXECUTION_PROBES if is_spec(config.task) else PUSH_PROBES
         task = open_task(config.task_ref(), own=True)
         try:
             inputs = task.task_space.sample(probes + 1, np.random.default_rng(0))

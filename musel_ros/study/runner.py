@@ -19,10 +19,10 @@ from typing import Callable, Sequence
 from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import COMPLETED, RunFolder
 from musel_ros.study import StudyError
-from musel_ros.study.estimate import estimate_study_s, format_duration
+from musel_ros.study.estimate import cost_model, estimate_study_s, format_duration
 from musel_ros.study.groups import RUN_ENV, form_groups
 from musel_ros.study.local_pool import LocalGroups
-from musel_ros.study.plan import grid_pushes_needed, own_execution_s, plan_study, prepare_grids
+from musel_ros.study.plan import execution_s, grid_pushes_needed, plan_study, prepare_grids
 from musel_ros.study.presets import DEFAULT_GROUP_SIZE, Preset, run_id
 from musel_ros.study.progress import PROGRESS_INTERVAL_S, Progress
 from musel_ros.study.tables import RUNS_DIR, read_study_file, write_study_file
@@ -56,7 +56,7 @@ def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[
     result = StudyResult([run_id(c) for c in configs], skipped=[run_id(c) for c in done])
     groups = form_groups(todo, group_size, workers)
     estimate = result.estimated_s = estimate_study_s(groups, workers, grid_pushes_needed(todo),
-                                                     execute_s=own_execution_s(todo))
+                                                     execute_s=execution_s(todo, cost_model()["execute_cpu_s"]))
     where = f"on Ray ({ray_address})" if ray_address else f"with {workers} workers"
     out(f"study {study_dir} (preset {preset.name}): {len(configs)} runs, {len(done)} completed before, "
         f"{len(todo)} to run in {len(groups)} lockstep groups of up to {group_size} {where}, "
