@@ -81,10 +81,12 @@ def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[
     tracker = Progress(len(configs), len(done), sum(c.n_iter for c in todo), out)
     _run_groups(groups, executor, len(groups) if ray_address else workers, tracker, result, runs_dir, out)
     result.elapsed_s = tracker.elapsed()
-    _finish_record(study_dir, result, time.monotonic() - began)
-    if not result.interrupted:
+    wall_s = time.monotonic() - began
+    _finish_record(study_dir, result, wall_s)
+    if not result.interrupted:  # the wall time as the estimate prices it: test grids included
         out(f"study {study_dir}: {len(result.ran)} ran, {len(result.skipped)} skipped (completed before), "
-            f"{len(result.failed)} failed, in {format_duration(result.elapsed_s)}")
+            f"{len(result.failed)} failed, in {format_duration(wall_s)} (the groups {format_duration(result.elapsed_s)},"
+            f" estimated {format_duration(estimate)})")
     return result
 
 

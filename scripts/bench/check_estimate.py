@@ -43,6 +43,10 @@ STUDIES = {
                         "settings", ["--preset", "quick", "--tasks", "examples/throw.py:TASK", "--strategies",
                                      "maxdet", "kmeanspp", "ivr", "epig", "--seeds", "2", "--n-iter", "300",
                                      "--eval-every", "50"]),
+    "two-sphere-peers-1000": ("the same peers on the SVDKL (features and covariance from the deep kernel) on a push "
+                              "task, as field-two-sphere runs them", ["--preset", "field-two-sphere", "--strategies",
+                                                                      "maxdet", "kmeanspp", "ivr", "epig", "--seeds",
+                                                                      "2", "--n-iter", "1000"]),
 }
 
 
