@@ -15,8 +15,8 @@ adds per run and round its price at the round's n: linear between the measured n
 the first, `linear_s` falls linearly to zero (the kernel-batch peers: features and distances over the n training
 rows) and `fixed_s` is held (IVR and EPIG: on the SVDKL the joint covariance over the candidates and reference
 inputs does not grow with the training set). The number of effects matters where the features are per effect: the
-exact GP's random Fourier features are ModelConfig.fourier_features per effect, and maxdet on the box's three
-effects spent twice what the two-effect benchmark had priced (results/group_timing_box/). A task with a number of
+exact GP's random Fourier features are ModelConfig.fourier_features per effect, and on three effects BAIT and
+MaxDet cost 2.3-2.9x their two-effect price (results/bench_selection_exact_gp_*_3effects.json). A task with a number of
 effects not measured is priced at the nearest measured number (the larger on a tie), scaled in proportion to its
 effects (an approximation that underprices the methods whose cost grows faster than the feature width).
 Each n is priced by the family that serves there: a run's own, and for auto its exact GP while auto offers one
