@@ -43,6 +43,11 @@ STUDIES = {
                         "settings", ["--preset", "quick", "--tasks", "examples/throw.py:TASK", "--strategies",
                                      "maxdet", "kmeanspp", "ivr", "epig", "--seeds", "2", "--n-iter", "300",
                                      "--eval-every", "50"]),
+    "examples-peers-300": ("the field-examples leg's second part as it ran (maxdet, kmeanspp, ivr, epig on both "
+                           "example tasks, 5 seeds: 40 runs on auto's exact GPs, three effects)",
+                           ["--preset", "quick", "--tasks", "examples/throw.py:TASK", "examples/planar_arm.py:TASK",
+                            "--strategies", "maxdet", "kmeanspp", "ivr", "epig", "--seeds", "5", "--n-iter", "300",
+                            "--eval-every", "50"]),
     "two-sphere-peers-1000": ("the same peers on the SVDKL (features and covariance from the deep kernel) on a push "
                               "task, as field-two-sphere runs them", ["--preset", "field-two-sphere", "--strategies",
                                                                       "maxdet", "kmeanspp", "ivr", "epig", "--seeds",
