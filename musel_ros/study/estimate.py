@@ -24,8 +24,7 @@ Each n is priced by the family that serves there: a run's own, and for auto its 
 it; its random Fourier features make LCMD, BAIT, maxdet and k-means++ dearer than the SVDKL's 32 features do) and
 the SVDKL beyond; a family not measured is priced as the SVDKL. A task of your own executes in the group's process
 at the cost the study measured by executing it (`execute_s`); a push task the calibration did not run (the box)
-pushes in world processes at the cost the study measured by pushing in it (without it, the box's pushes went
-unpriced and field-box's last 40 runs, 18:06, were estimated at 10:26).
+pushes in world processes at the cost the study measured by pushing in it (musel_ros.study.plan.execution_s).
 
 From costs to wall time. A group alone on the machine's cores overlaps its pushes (world processes: musel_ros.world
 .process) with its members' own work, but not with its batched computations:
