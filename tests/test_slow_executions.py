@@ -1,7 +1,8 @@
 """A task's execution time sets the graph's Execute timeout (musel_ros.task.space.execute_timeout): a task that takes 2 s
-per execution and says so runs under a call timeout of 6 s with k = 4 (8 s per Execute); the same task not saying
+per execution and says so runs under a call timeout of 10 s with k = 6 (12 s per Execute); the same task not saying
 it times out; one that hangs past its time is a lost node, as a sim that went away. (The call timeout is every
-call's: 6 s leaves the learner's first training round room on a loaded machine, where 3 s did not.)"""
+call's: 10 s leaves the learner's first training round room on a loaded machine, where 3 s and 6 s did not: at 6 s
+the first Train timed out before the Execute under test, in a fresh-clone suite with 1027 s of busy CPU.)"""
 import os
 import subprocess
 
@@ -12,8 +13,8 @@ from musel_ros.run.folder import RunFolder
 from musel_ros.task.space import execute_timeout
 
 TASK = str(REPO / "tests" / "tasks" / "slow.py")
-CALL_TIMEOUT_S = 6
-K = 4  # K x 2 s per Execute: over CALL_TIMEOUT_S
+CALL_TIMEOUT_S = 10
+K = 6  # K x 2 s per Execute: over CALL_TIMEOUT_S
 
 
 def test_the_timeout_is_the_call_timeout_plus_each_rows_time():
