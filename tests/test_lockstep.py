@@ -14,7 +14,7 @@ from runutil import musel_run, musel_run_here
 from musel_ros.run import load_run
 from musel_ros.run.folder import RunFolder
 from musel_ros.run.group_timing import read_timing
-from musel_ros.run.lockstep import Rendezvous
+from musel_ros.run.lockstep import Rendezvous, Turns
 
 N_ITER = 60
 COMMON = {"n_iter": N_ITER, "eval_every": 20, "grid": [2, 3, 3]}
@@ -172,3 +172,23 @@ def test_a_failed_computation_reaches_every_member_and_stop_interrupts_waiting_o
     threading.Timer(0.3, rendezvous.stop).start()
     outcomes = _members(rendezvous, lambda m: rendezvous.call(m, "train", None, dict) if m else time.sleep(1))
     assert isinstance(outcomes[1], KeyboardInterrupt) and isinstance(outcomes[2], KeyboardInterrupt)
+
+
+def test_members_take_turns_and_give_them_up_while_they_wait():
+    turns, order, entered = Turns(), [], threading.Event()
+    turns.take()  # this thread is a member at work
+
+    def other_member():
+        turns.take()
+        order.append("the other runs")
+        entered.set()
+        turns.give()
+    thread = threading.Thread(target=other_member)
+    thread.start()
+    assert not entered.wait(0.3)  # it waits while this member holds its turn
+    with turns.given_up():        # this member waits (at the rendezvous, for its push): the other gets the turn
+        assert entered.wait(10)
+    order.append("this one is back")
+    turns.give()
+    thread.join()
+    assert order == ["the other runs", "this one is back"]

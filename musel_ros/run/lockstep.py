@@ -11,6 +11,7 @@ group; the others go on.
 """
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import sys
 import threading
@@ -25,6 +26,7 @@ from musel_ros.run.execute import EXIT_FAILED, RunOptions, execute
 from musel_ros.run.group_timing import PROGRESS_EVERY, TimingWriter
 from musel_ros.run.in_process import InProcessBackend
 from musel_ros.run.task_kinds import open_task
+from musel_ros.run.task_refs import is_spec
 from musel_ros.task.test_grid import TestGrid
 
 
@@ -90,22 +92,64 @@ class Rendezvous:
         self._condition.notify_all()
 
 
+class Turns:
+    """The members run their own code one at a time, each holding its turn until it waits.
+
+    Python runs one thread at a time anyway (the GIL), but threads that share it op by op pay for every handover:
+    each torch or numpy call releases the GIL and takes it back, and with several threads runnable every handover
+    is a context switch. Small torch ops in 4-10 threads cost 1.6-1.9x the CPU all at once that they cost taking
+    turns (results/bench_turns.json). So a member holds its turn while it computes and gives it up only while it
+    waits: for the others at the rendezvous, and for its push in its world process. What each member computes is
+    unchanged, so a group still gives bitwise the runs alone (tests/test_lockstep.py)."""
+
+    def __init__(self):
+        self._lock = threading.Lock()
+
+    def take(self) -> None:
+        """Wait for the turn (a member starts its run with it)."""
+        self._lock.acquire()
+
+    def give(self) -> None:
+        self._lock.release()
+
+    @contextlib.contextmanager
+    def given_up(self):
+        """Around a wait for others or for a world process: another member runs meanwhile."""
+        self.give()
+        try:
+            yield
+        finally:
+            self.take()
+
+
 class MemberBackend(InProcessBackend):
-    """An InProcessBackend whose model computations go through its group's rendezvous."""
+    """An InProcessBackend whose model computations go through its group's rendezvous, and which gives up its
+    turn while it waits (Turns)."""
 
     def __init__(self, group: LockstepGroup, member: int, config: RunConfig, world_process: bool):
         self._group, self._member = group, member
+        self._pushes_elsewhere = world_process and not is_spec(config.task)  # a task of your own executes here
         super().__init__(open_task(config.task_ref(), own=True, world_process=world_process), config.model_config(),
                          config.selector_config())
 
+    def execute(self, raw):
+        if not self._pushes_elsewhere:
+            return super().execute(raw)
+        with self._group.turns.given_up():
+            return super().execute(raw)
+
+    def _meet(self, kind: str, payload, compute: Callable[[dict], dict]):
+        with self._group.turns.given_up():
+            return self._group.rendezvous.call(self._member, kind, payload, compute)
+
     def _train_round(self):
-        return self._group.rendezvous.call(self._member, "train", None, self._group.train)
+        return self._meet("train", None, self._group.train)
 
     def _training_errors(self):
-        return self._group.rendezvous.call(self._member, "training errors", None, self._group.training_errors)
+        return self._meet("training errors", None, self._group.training_errors)
 
     def _predict(self, raw):
-        return self._group.rendezvous.call(self._member, "predict", raw, self._group.predict)
+        return self._meet("predict", raw, self._group.predict)
 
 
 class LockstepGroup:
@@ -124,6 +168,7 @@ class LockstepGroup:
                              "grid and the model's settings (all but its seed)")
         self.configs = list(configs)
         self.rendezvous = Rendezvous(len(configs))
+        self.turns = Turns()
         self.backends: list[MemberBackend] = []
         self._out = out
         self._model_group = None
@@ -208,6 +253,7 @@ def run_group(configs: Sequence[RunConfig], grid: TestGrid | None, records: Sequ
     statuses = [EXIT_FAILED] * len(configs)
 
     def member(index: int) -> None:
+        group.turns.take()
         try:
             record = {**records[index], "lockstep_group": {"size": len(configs), "runs": names,
                                                            "world_processes": world_processes}}
@@ -216,6 +262,7 @@ def run_group(configs: Sequence[RunConfig], grid: TestGrid | None, records: Sequ
         except BaseException:  # noqa: BLE001: the run fails alone; its traceback goes to the log
             print(f"run {names[index]} failed:\n{traceback.format_exc()}", file=sys.stderr)
         finally:
+            group.turns.give()
             group.rendezvous.leave(index)
             with lock:
                 finished.append(index)

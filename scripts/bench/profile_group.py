@@ -20,7 +20,7 @@ removed afterwards.
 How it times: each wrapper records (time.perf_counter, time.thread_time, label) into its thread's arrays when a
 call begins and ends, so each thread of the group process (the main thread and one per run) is at every instant in
 one state: the innermost wrapped call it is in, `waiting` (in Rendezvous.call, the batched call computed by another
-member; the main thread waiting for its runs) or ended. The parent measures the process from spawn to exit.
+member; in Turns.take, another member's turn, musel_ros.run.lockstep; the main thread waiting for its runs) or ended. The parent measures the process from spawn to exit.
 
 How the wall clock is shared (the critical path): at every instant, the wall time is shared equally among the
 threads that are not waiting; with n such threads, c of them in label L, L gets dt * c / n. So
@@ -77,7 +77,7 @@ CALIBRATION_CALLS = 20000
 
 ENDED = "(ended)"                                         # label 0: a thread before its first or after its last call
 EVALUATION = "evaluation: RMSE and the rest"
-WAITING = ("rendezvous: waiting", "process: main thread waits for the runs")
+WAITING = ("rendezvous: waiting", "process: main thread waits for the runs", "turn: waiting for it")
 IN_EVALUATION = {"select: sigma predict (batched)": "evaluation: predict (batched: test grid, stop set)"}
 INTERPRETER_START, SAVING, EXIT = "process: interpreter start", "profiler: saving events", "process: exit"
 WAKE_UP, NOBODY = "rendezvous: nobody active (wake-ups)", "unaccounted: no thread active"
@@ -120,6 +120,7 @@ HOOKS = (
     ("musel_ros.run.lockstep", "LockstepGroup.close", "process: close worlds"),
     ("musel_ros.run.lockstep", "Rendezvous.call", WAITING[0]),
     ("musel_ros.run.lockstep", "run_group", WAITING[1]),
+    ("musel_ros.run.lockstep", "Turns.take", WAITING[2]),
 )
 
 
