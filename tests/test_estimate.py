@@ -7,8 +7,8 @@ import pytest
 
 from musel_ros.run.config import RunConfig
 from musel_ros.study.calibrate import windows
-from musel_ros.study.estimate import (GroupCost, estimate_study_s, group_cost, peer_select_cpu_s, price_at,
-                                      prices_for_effects, shared_cores_s, table_cost)
+from musel_ros.study.estimate import (Floor, GroupCost, estimate_study_s, group_cost, peer_select_cpu_s, price_at,
+                                      prices_for_effects, shared_cores_s, study_floor, table_cost)
 
 TABLE = {"5": {"100": 1.0, "300": 3.0}, "10": {"100": 2.0, "300": 5.0}}
 
@@ -48,7 +48,8 @@ def test_a_push_groups_pushes_overlap_its_members_own_work_but_not_its_batched_c
     runs = [RunConfig(task="one_sphere", seed=s, n_iter=100) for s in range(10)]
     cost = group_cost(runs, model())
     # a round: batched 0.4 s, own 0.6 s, 10 pushes of 0.1 s: 0.4 + max(0.6, (0.6 + 1.0) / 2) = 1.2 s
-    assert cost == GroupCost(alone_s=pytest.approx(3.0 + 100 * 1.2), cpu_s=pytest.approx(3.0 + 100 * 2.0))
+    assert cost == GroupCost(alone_s=pytest.approx(3.0 + 100 * 1.2), cpu_s=pytest.approx(3.0 + 100 * 2.0),
+                             executions_cpu_s=pytest.approx(100 * 1.0))
     # LCMD's own selection: 0.3 s at n = 3000, linear in n (n = 1..100 here: 0.3 x 5050 / 3000 in all)
     with_lcmd = group_cost([RunConfig(task="one_sphere", strategy="lcmd", n_iter=100)] + runs[1:], model())
     assert with_lcmd.cpu_s - cost.cpu_s == pytest.approx(0.3 * 5050 / 3000)
@@ -104,7 +105,8 @@ def test_a_task_of_your_own_executes_in_the_groups_process_at_its_measured_cost(
     runs = [RunConfig(task="examples/throw.py:TASK", seed=s, n_iter=100) for s in range(10)]
     cost = group_cost(runs, model(), execute_s={"examples/throw.py:TASK": 0.05})
     # auto's round: batched 1.0 + own 1.0 + 10 executions of 0.05 s, one after another
-    assert cost == GroupCost(alone_s=pytest.approx(3.0 + 100 * 2.5), cpu_s=pytest.approx(3.0 + 100 * 2.5))
+    assert cost == GroupCost(alone_s=pytest.approx(3.0 + 100 * 2.5), cpu_s=pytest.approx(3.0 + 100 * 2.5),
+                             executions_cpu_s=pytest.approx(100 * 0.5))
 
 
 def test_the_study_estimate_adds_the_test_grids_and_scales_by_the_efficiency():
@@ -113,6 +115,15 @@ def test_the_study_estimate_adds_the_test_grids_and_scales_by_the_efficiency():
     assert alone == pytest.approx(3.0 + 120.0)
     with_grid = estimate_study_s([group], workers=2, grid_pushes={"one_sphere": 1000}, model=model(efficiency=1.1))
     assert with_grid == pytest.approx(1.1 * (1000 * 0.1 / 2 + alone))
+
+
+def test_the_floor_is_the_studys_cpu_and_its_executions_cpu_spread_over_every_core():
+    groups = [[RunConfig(task="one_sphere", seed=s, n_iter=100) for s in range(10)]] * 3
+    floor = study_floor(groups, grid_pushes={"one_sphere": 1000}, model=model())
+    # each group: 3 s to start, 100 rounds of 2.0 s of CPU, 1.0 s of it in 10 pushes; the grid 1000 pushes of 0.1 s;
+    # all over 2 cores, however the estimate says the groups overlap (and whatever its efficiency)
+    assert floor == Floor(cpu_s=pytest.approx((100 + 3 * 203) / 2), executions_s=pytest.approx((100 + 3 * 100) / 2))
+    assert estimate_study_s(groups, workers=2, grid_pushes={"one_sphere": 1000}, model=model()) > floor.cpu_s
 
 
 def test_calibration_windows_price_a_round_and_a_push_from_two_timing_rows():

@@ -77,10 +77,21 @@ PEER_SELECT_KEY = "peer_select"
 
 @dataclass(frozen=True)
 class GroupCost:
-    """One group's wall time alone on the machine and the CPU seconds it spends (both in seconds)."""
+    """One group's wall time alone on the machine, the CPU seconds it spends, and the part of them in its executions
+    (the pushes in its world processes, or a task of your own's executions; all in seconds)."""
 
     alone_s: float
     cpu_s: float
+    executions_cpu_s: float = 0.0
+
+
+@dataclass(frozen=True)
+class Floor:
+    """The least wall time a study's CPU allows on the machine's cores, however well its work overlapped: all of it
+    (test grids, groups), and its executions alone (grids and runs): the physics a study cannot do without."""
+
+    cpu_s: float
+    executions_s: float
 
 
 def group_cost(configs: Sequence[RunConfig], model: dict | None = None,
@@ -102,7 +113,7 @@ def group_cost(configs: Sequence[RunConfig], model: dict | None = None,
     else:  # a push task: its pushes in world processes, beside the group's work
         rounds = batched + np.maximum(own, (own + pushes) / model["cores"])
     start = model["start_s"]
-    return GroupCost(start + float(rounds.sum()), start + float((batched + own + pushes).sum()))
+    return GroupCost(start + float(rounds.sum()), start + float((batched + own + pushes).sum()), float(pushes.sum()))
 
 
 def peer_select_cpu_s(configs: Sequence[RunConfig], n: np.ndarray, model: dict) -> np.ndarray:
@@ -168,16 +179,31 @@ def model_family(config: RunConfig, model: dict) -> str:
 def estimate_study_s(groups: Sequence[Sequence[RunConfig]], workers: int, grid_pushes: Mapping[str, int] | None = None,
                      model: dict | None = None, execute_s: Mapping[str, float] | None = None) -> float:
     """Wall time of the groups, in this order, on `workers` processes (each takes the next group when its last one
-    ends), after the test grids still to simulate (executions by task, on `workers` processes; a task the model
-    and execute_s do not price at the dearest push)."""
+    ends), after the test grids still to simulate (grid_cpu_s, on `workers` processes)."""
     model = model or cost_model()
     cores = model["cores"]
-    per_execution = {**{task: max(model["execute_cpu_s"].values()) for task in grid_pushes or {}},
-                     **(execute_s or {}), **model["execute_cpu_s"]}
-    grid_cpu = sum(count * per_execution[task] for task, count in (grid_pushes or {}).items())
-    grid_s = grid_cpu / min(max(1, workers), cores)
+    grid_s = grid_cpu_s(grid_pushes, model, execute_s) / min(max(1, workers), cores)
     costs = [group_cost(g, model, execute_s) for g in groups]
     return model["efficiency"] * (grid_s + shared_cores_s(costs, max(1, workers), cores))
+
+
+def study_floor(groups: Sequence[Sequence[RunConfig]], grid_pushes: Mapping[str, int] | None = None,
+                model: dict | None = None, execute_s: Mapping[str, float] | None = None) -> Floor:
+    """The least wall time the study's CPU allows on the model's cores (Floor): what no overlap can beat, and no
+    change that keeps every experience bitwise can take below its executions' part."""
+    model = model or cost_model()
+    costs = [group_cost(g, model, execute_s) for g in groups]
+    grid_cpu = grid_cpu_s(grid_pushes, model, execute_s)
+    return Floor((grid_cpu + sum(c.cpu_s for c in costs)) / model["cores"],
+                 (grid_cpu + sum(c.executions_cpu_s for c in costs)) / model["cores"])
+
+
+def grid_cpu_s(grid_pushes: Mapping[str, int] | None, model: dict, execute_s: Mapping[str, float] | None) -> float:
+    """CPU seconds of the test grids still to simulate (executions by task; a task the model and execute_s do not
+    price at the dearest push)."""
+    per_execution = {**{task: max(model["execute_cpu_s"].values()) for task in grid_pushes or {}},
+                     **(execute_s or {}), **model["execute_cpu_s"]}
+    return sum(count * per_execution[task] for task, count in (grid_pushes or {}).items())
 
 
 def shared_cores_s(costs: Sequence[GroupCost], workers: int, cores: float) -> float:

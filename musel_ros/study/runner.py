@@ -19,7 +19,7 @@ from typing import Callable, Sequence
 from musel_ros.run.config import RunConfig
 from musel_ros.run.folder import COMPLETED, RunFolder
 from musel_ros.study import StudyError
-from musel_ros.study.estimate import cost_model, estimate_study_s, format_duration
+from musel_ros.study.estimate import cost_model, estimate_study_s, format_duration, study_floor
 from musel_ros.study.groups import RUN_ENV, form_groups
 from musel_ros.study.local_pool import LocalGroups
 from musel_ros.study.plan import execution_s, grid_pushes_needed, plan_study, prepare_grids
@@ -55,12 +55,14 @@ def run_study(study_dir: Path, preset: Preset, workers: int = 2, out: Callable[[
     configs, done, todo = plan_study(study_dir, preset)
     result = StudyResult([run_id(c) for c in configs], skipped=[run_id(c) for c in done])
     groups = form_groups(todo, group_size, workers)
-    estimate = result.estimated_s = estimate_study_s(groups, workers, grid_pushes_needed(todo),
-                                                     execute_s=execution_s(todo, cost_model()["execute_cpu_s"]))
+    grids, executions = grid_pushes_needed(todo), execution_s(todo, cost_model()["execute_cpu_s"])
+    estimate = result.estimated_s = estimate_study_s(groups, workers, grids, execute_s=executions)
+    floor = study_floor(groups, grids, execute_s=executions)
     where = f"on Ray ({ray_address})" if ray_address else f"with {workers} workers"
     out(f"study {study_dir} (preset {preset.name}): {len(configs)} runs, {len(done)} completed before, "
         f"{len(todo)} to run in {len(groups)} lockstep groups of up to {group_size} {where}, "
-        f"estimated {format_duration(estimate)}")
+        f"estimated {format_duration(estimate)}; its CPU alone takes {format_duration(floor.cpu_s)} on "
+        f"{cost_model()['cores']} cores, its executions alone {format_duration(floor.executions_s)}")
     if dry_run or not todo:
         return result
     began = time.monotonic()
