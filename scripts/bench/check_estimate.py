@@ -75,7 +75,7 @@ def plot(report: dict, path: Path) -> None:
     names = list(report["studies"])
     estimated = [report["studies"][n]["estimated_s"] / 60 for n in names]
     measured = [report["studies"][n]["measured_s"] / 60 for n in names]
-    fig = Figure(figsize=(6.5, 3.6))
+    fig = Figure(figsize=(9.0, 3.8))
     ax = fig.subplots()
     x = np.arange(len(names))
     ax.bar(x - 0.2, estimated, 0.4, label="estimated (--dry-run)")
@@ -83,9 +83,10 @@ def plot(report: dict, path: Path) -> None:
     for i, (e, m) in enumerate(zip(estimated, measured)):
         ax.text(i, max(e, m) * 1.02, f"x{e / m:.2f}", ha="center", fontsize=8)
     ax.set_ylim(0, 1.15 * max(estimated + measured))
-    ax.set_xticks(x, names, fontsize=8)
+    ax.set_xticks(x, [f"{n}\n{report['studies'][n]['cost_model']['measured']}" for n in names], fontsize=7)
     ax.set_ylabel("wall time [min]")
-    ax.set_title("the study estimate against the measured wall time (this machine)", fontsize=9)
+    ax.set_title("the study estimate against the measured wall time (under each: its cost model's date)",
+                 fontsize=9)
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -106,10 +107,9 @@ def main(argv=None) -> int:
     from musel_ros.study.estimate import cost_model, format_duration
 
     report = json.loads(args.out.read_text()) if args.out.exists() else {}
-    report.update({"what": "the study estimate (musel-study run --dry-run) against the measured wall time of the same "
-                           "study run alone on this machine (scripts/bench/check_estimate.py)",
-                   "machine": {"cpus": os.cpu_count(), "platform": platform.platform()},
-                   "cost_model": {"measured": cost_model()["measured"], "code": cost_model()["code"]}})
+    report["what"] = ("the study estimate (musel-study run --dry-run) against the measured wall time of the same "
+                      "study run alone on the machine it was calibrated on (scripts/bench/check_estimate.py); each "
+                      "study names its machine and the cost model that priced it")
     studies = report.setdefault("studies", {})
     for name in args.only or list(STUDIES):
         what, arguments = STUDIES[name]
@@ -126,7 +126,9 @@ def main(argv=None) -> int:
             print(result.stdout[-2000:] + result.stderr[-2000:], file=sys.stderr)
             return 1
         studies[name] = {"what": what, "command": shlex.join(["musel-study", "run", *arguments]),
-                         "code": code_record(), "estimated_s": round(estimate, 1), "measured_s": round(measured, 1),
+                         "code": code_record(), "machine": {"cpus": os.cpu_count(), "platform": platform.platform()},
+                         "cost_model": {"measured": cost_model()["measured"], "code": cost_model()["code"]},
+                         "estimated_s": round(estimate, 1), "measured_s": round(measured, 1),
                          "estimate_over_measured": round(estimate / measured, 3), "load_1min_start": load,
                          "last_lines": result.stdout.strip().splitlines()[-2:]}
         print(f"{name}: estimated {format_duration(estimate)}, measured {format_duration(measured)} "
