@@ -26,8 +26,8 @@ from musel_ros.run.execute import EXIT_FAILED, RunOptions, execute
 from musel_ros.run.group_timing import PROGRESS_EVERY, TimingWriter
 from musel_ros.run.in_process import InProcessBackend
 from musel_ros.run.task_kinds import open_task
-from musel_ros.run.task_refs import is_spec
 from musel_ros.task.test_grid import TestGrid
+from musel_ros.world.process import WorldProcess
 
 
 
@@ -128,9 +128,9 @@ class MemberBackend(InProcessBackend):
 
     def __init__(self, group: LockstepGroup, member: int, config: RunConfig, world_process: bool):
         self._group, self._member = group, member
-        self._pushes_elsewhere = world_process and not is_spec(config.task)  # a task of your own executes here
         super().__init__(open_task(config.task_ref(), own=True, world_process=world_process), config.model_config(),
                          config.selector_config())
+        self._pushes_elsewhere = isinstance(self.world, WorldProcess)  # a task of your own executes here
 
     def execute(self, raw):
         if not self._pushes_elsewhere:
