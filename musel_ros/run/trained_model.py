@@ -10,12 +10,14 @@ the command line and over ROS.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import yaml
 
-from musel_ros.model import families
-from musel_ros.model.family import EffectLearner
 from musel_ros.run.folder import MISSING, RunFolder
+
+if TYPE_CHECKING:
+    from musel_ros.model.family import EffectLearner
 
 
 def load_run(folder: str | Path) -> EffectLearner:
@@ -31,4 +33,6 @@ def load_run(folder: str | Path) -> EffectLearner:
     if not run.model_path.is_file():
         raise ValueError(f"{run.path}: the run kept no model ({run.model_path.name} is missing: it ended before "
                          "its first experience, or ran before runs kept their model)")
+    from musel_ros.model import families  # torch: only once the folder is a run with a model (a refusal is quick)
+
     return families.load(run.model_path)
