@@ -19,14 +19,15 @@ from musel_ros.selection.strategies import PAPER_STRATEGIES, STRATEGIES
 from musel_ros.run.group_timing import read_timing
 from musel_ros.study import StudyError, aggregate, analysis, estimate, figures, groups, plan, presets, progress, tables
 from musel_ros.world.config import WorldConfig
-from studyutil import RUN_IDS, TINY, cli, metrics, read_csv, run_tiny_study
+from studyutil import RUN_IDS, TINY, cli, metrics, read_csv, shared_tiny_study
 
 STAMP = "%Y-%m-%dT%H:%M:%S%z"  # study.yaml's times
 
 
 @pytest.fixture(scope="module")
 def tiny_study(tmp_path_factory):
-    return run_tiny_study(tmp_path_factory.mktemp("study"))
+    """A copy of the session's tiny study: tests here rerun it and remove its files."""
+    return shared_tiny_study(tmp_path_factory, copy_to=tmp_path_factory.mktemp("copy") / "study")
 
 
 def test_every_planned_run_completes_with_the_study_settings(tiny_study):

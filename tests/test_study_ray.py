@@ -12,7 +12,7 @@ import pytest
 from conftest import VENV_BIN
 from musel_ros.run.folder import RunFolder
 from musel_ros.study import ray_cluster
-from studyutil import RUN_IDS, TINY, cli, metrics, run_tiny_study
+from studyutil import RUN_IDS, TINY, cli, metrics, shared_tiny_study
 
 RAY_AUTH_ENV = ("RAY_AUTH_MODE", "RAY_AUTH_TOKEN", "RAY_AUTH_TOKEN_PATH")  # a local Ray instance sets RAY_AUTH_MODE
 RAY_START_TIMEOUT_S, STUDY_TIMEOUT_S, POLL_S = 60, 300, 0.2
@@ -20,7 +20,8 @@ RAY_START_TIMEOUT_S, STUDY_TIMEOUT_S, POLL_S = 60, 300, 0.2
 
 @pytest.fixture(scope="module")
 def tiny_study(tmp_path_factory):
-    return run_tiny_study(tmp_path_factory.mktemp("study"))
+    """The session's tiny study, which these tests only read."""
+    return shared_tiny_study(tmp_path_factory)
 
 
 def assert_same_runs(study_dir, local_dir):
