@@ -16,13 +16,15 @@ from musel_ros.run.stopping import StopRule
 from runutil import musel_run_here
 from tasks.robot import QUICK
 
-ROBOT_TASK = "tests/tasks/robot.py:QUICK"
-COMMON = ("--in-process", "--task", ROBOT_TASK, "--no-progress")
+COMMON = ("--in-process", "--no-progress")
+# The robot task's default model (auto) with one exact GP and short hyperparameter fits, a third of the default's
+# cost (as tests/test_families.py): these tests are of the measures, budgets and rules, not of the model.
+ROBOT = ("--task", "tests/tasks/robot.py:QUICK", "--settings", "auto_kernels=rbf", "refit_iterations=10")
 INPUTS = ("u", "v")
 
 
-def run(runs, name, *args) -> RunFolder:
-    done = musel_run_here(*COMMON, *args, "--runs-dir", runs, "--run-id", name)
+def run(runs, name, *args, task=ROBOT) -> RunFolder:
+    done = musel_run_here(*COMMON, *task, *args, "--runs-dir", runs, "--run-id", name)
     assert done.returncode == 0, done.stderr
     return RunFolder(runs / name)
 
@@ -128,7 +130,7 @@ def test_without_a_held_out_set_the_run_measures_its_prequential_error_and_stops
 
 def test_a_push_task_with_its_grid_keeps_its_grid_run_and_adds_the_held_out_rmse(runs):
     args = ("--task", "one_sphere", "--n-iter", "4", "--eval-every", "2", "--grid", "2", "3", "3")
-    plain, held = run(runs, "plain", *args), run(runs, "held", *args, "--holdout", "3")
+    plain, held = run(runs, "plain", *args, task=()), run(runs, "held", *args, "--holdout", "3", task=())
     assert held.summary()["measure"] == "grid" and held.config()["stopping"] == "none"  # auto with a grid
     assert all(e.measure == "grid" and math.isfinite(e.holdout_rmse) for e in held.evaluations())
     # the held-out pushes are made on their own stream: the run learns and is measured as it is without them
@@ -143,5 +145,5 @@ def test_a_push_task_with_its_grid_keeps_its_grid_run_and_adds_the_held_out_rmse
     (("--stop-rule", "soon"), "stop_rule must be one of auto, none, holdout_plateau"),
 ])
 def test_a_rule_the_run_cannot_apply_is_one_line(runs, args, says):
-    done = musel_run_here(*COMMON, "--n-iter", "3", *args, "--runs-dir", runs)
+    done = musel_run_here(*COMMON, *ROBOT, "--n-iter", "3", *args, "--runs-dir", runs)
     assert done.returncode != 0 and says in done.stderr and len(done.stderr.strip().splitlines()) == 1
