@@ -136,9 +136,8 @@ def test_a_run_of_a_task_given_by_a_path_is_named_after_the_task(tmp_path):
     weird.write_text((REPO / "examples" / "planar_arm.py").read_text().replace('name = "planar_arm"',
                                                                                'name = "planar arm/v2"'))
     runs = tmp_path / "runs"
-    result = subprocess.run([str(VENV_BIN / "musel-run"), "--in-process", "--task", f"{weird}:TASK", "--n-iter", "2",
-                             "--grid", "3", "3", "--no-progress", "--runs-dir", str(runs)],
-                            capture_output=True, text=True, timeout=300)
+    result = musel_run_here("--in-process", "--task", f"{weird}:TASK", "--n-iter", "2", "--grid", "3", "3",
+                            "--no-progress", "--runs-dir", runs)
     assert result.returncode == 0, result.stderr
     (folder,) = runs.iterdir()
     assert re.fullmatch(r"\d{8}-\d{6}-planar_arm_v2-musel-s0", folder.name), folder.name
