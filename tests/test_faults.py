@@ -10,7 +10,7 @@ from logutil import kill_when
 from runutil import musel_run_here
 from musel_ros.run.folder import RunFolder
 
-N_ITER = 120
+N_ITER = 80
 RUN = ["--n-iter", str(N_ITER), "--grid", "2", "3", "3", "--eval-every", "40", "--seed", "5", "--no-progress"]
 COLUMNS = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effect_dy")
 

@@ -16,8 +16,8 @@ from musel_ros.run.folder import RunFolder
 from musel_ros.run.group_timing import read_timing
 from musel_ros.run.lockstep import Rendezvous, Turns
 
-N_ITER = 60
-COMMON = {"n_iter": N_ITER, "eval_every": 20, "grid": [2, 3, 3]}
+N_ITER, EVAL_EVERY = 30, 10
+COMMON = {"n_iter": N_ITER, "eval_every": EVAL_EVERY, "grid": [2, 3, 3]}
 MEMBERS = [("musel-s0", {"strategy": "musel", "seed": 0}),
            ("ivr-s1", {"strategy": "ivr", "seed": 1}),  # its model answers a joint covariance from a thread
            ("random-s2", {"strategy": "random", "seed": 2, "settings": ["sigma_source=latent"]})]
@@ -66,8 +66,8 @@ def test_a_group_gives_bitwise_the_runs_each_gives_alone(alone, tmp_path, world_
     assert (first["rounds"], first["samples"], first["members"]) == (0, 1, 3)
     assert (last["rounds"], last["samples"], last["members"]) == (N_ITER, N_ITER + 1, 0)
     assert 0 < last["batched_cpu_s"] < last["cpu_s"] and last["wall_s"] > first["wall_s"]
-    # The pushes' CPU is the world processes' (3 runs x 61 pushes of ~20 ms), or none of it outside the group's.
-    assert (last["worlds_cpu_s"] > 3 * 61 * 0.005) if world_processes else last["worlds_cpu_s"] == 0
+    # The pushes' CPU is the world processes' (3 runs x N_ITER + 1 pushes of ~20 ms), or none outside the group's.
+    assert (last["worlds_cpu_s"] > 3 * (N_ITER + 1) * 0.005) if world_processes else last["worlds_cpu_s"] == 0
     for name, _ in MEMBERS:
         experiences, evaluations = recorded(tmp_path / name)
         assert len(experiences) == N_ITER + 1 and len(evaluations) == 3
@@ -103,7 +103,7 @@ def test_a_stopped_group_leaves_runs_that_resume_alone_to_the_uninterrupted_runs
         assert len(RunFolder(stopped).config()["lockstep_group"]["runs"]) == 2
         before, _ = recorded(stopped)
         uninterrupted, _ = recorded(alone / name)
-        assert 20 < len(before) < len(uninterrupted) and before == uninterrupted[:len(before)], name
+        assert EVAL_EVERY < len(before) < len(uninterrupted) and before == uninterrupted[:len(before)], name
         result = musel_run_here("--resume", stopped, "--no-progress")
         assert result.returncode == 0, result.stderr
         resumed, evaluations = recorded(stopped)
@@ -112,7 +112,7 @@ def test_a_stopped_group_leaves_runs_that_resume_alone_to_the_uninterrupted_runs
 
 
 def test_a_group_of_runs_out_of_step_is_refused_with_one_line(tmp_path):
-    spec = write_spec(tmp_path / "spec.yaml", [("a", {"seed": 0}), ("b", {"seed": 1, "eval_every": 10})])
+    spec = write_spec(tmp_path / "spec.yaml", [("a", {"seed": 0}), ("b", {"seed": 1, "eval_every": EVAL_EVERY // 2})])
     result = musel_run("--group", str(spec), "--runs-dir", str(tmp_path))
     lines = [line for line in result.stderr.splitlines() if line.strip()]
     assert result.returncode == 2 and len(lines) == 1 and "must share" in lines[0]

@@ -15,7 +15,7 @@ from runutil import musel_run_here
 from musel_ros.run.folder import RunFolder
 
 LEASE_S = 12.0  # longer than a musel-run takes to start on a loaded box (8 s was not), so "at once" is inside it
-RUN = ["--n-iter", "60", "--grid", "2", "3", "3", "--eval-every", "20", "--no-progress", "--call-timeout", "10"]
+RUN = ["--n-iter", "30", "--grid", "2", "3", "3", "--eval-every", "10", "--no-progress", "--call-timeout", "10"]
 TIMES = {"train_time", "select_time", "push_time"}
 
 

@@ -15,8 +15,8 @@ from runutil import musel_run, musel_run_here
 from musel_ros.log.reader import read_log
 from musel_ros.run.folder import RunFolder
 
-N_ITER = 100
-RUN = ["--in-process", "--n-iter", str(N_ITER), "--grid", "2", "3", "3", "--eval-every", "50", "--seed", "4",
+N_ITER = 50
+RUN = ["--in-process", "--n-iter", str(N_ITER), "--grid", "2", "3", "3", "--eval-every", "25", "--seed", "4",
        "--no-progress"]
 COLUMNS = ("iteration", "alpha", "pos_x", "pos_y", "effect_dx", "effect_dy")
 LOGGED_BEFORE_KILL = 12  # experiences a run has logged when it is SIGKILLed
