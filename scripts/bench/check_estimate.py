@@ -4,10 +4,13 @@ then run with `musel-study run` (a fresh study folder, the paper grids cached be
 time is set beside the estimate (issue 39, item 2).
 
     .venv/bin/python scripts/bench/check_estimate.py [--only NAME ...] [--out results/estimate_check.json] [--plot]
+    .venv/bin/python scripts/bench/check_estimate.py --only paper --from-study STUDY_DIR
 
 Run it alone on the machine, after `musel-study calibrate` (the estimate prices what the cost model measured on
-this machine; another load makes every study slower). Each study takes a few minutes to a quarter of an hour here;
-the JSON gets each study's entry as it finishes (earlier entries of other studies kept).
+this machine; another load makes every study slower). Each study takes a few minutes to a quarter of an hour here,
+but `paper`, the paper preset itself, about 2.3 h: run that one as users do (`musel-study run --preset paper`, in a
+fresh clone) and give its folder with --from-study, which takes the measured wall time from its study.yaml. The
+JSON gets each study's entry as it finishes (earlier entries of other studies kept).
 """
 from __future__ import annotations
 
@@ -48,6 +51,7 @@ STUDIES = {
                            ["--preset", "quick", "--tasks", "examples/throw.py:TASK", "examples/planar_arm.py:TASK",
                             "--strategies", "maxdet", "kmeanspp", "ivr", "epig", "--seeds", "5", "--n-iter", "300",
                             "--eval-every", "50"]),
+    "paper": ("the paper preset itself: 110 runs of 3000 iterations in 12 groups", ["--preset", "paper"]),
     "two-sphere-peers-1000": ("the same peers on the SVDKL (features and covariance from the deep kernel) on a push "
                               "task, as field-two-sphere runs them", ["--preset", "field-two-sphere", "--strategies",
                                                                       "maxdet", "kmeanspp", "ivr", "epig", "--seeds",
@@ -57,6 +61,15 @@ STUDIES = {
 
 def estimated_s(arguments: list[str], study_dir: Path) -> float:
     """The estimate `--dry-run` prints (musel_ros.study.runner.run_study's)."""
+    return dry_run(arguments, study_dir).estimated_s
+
+
+def planned_runs(arguments: list[str], study_dir: Path) -> list[str]:
+    return dry_run(arguments, study_dir).planned
+
+
+def dry_run(arguments: list[str], study_dir: Path):
+    """`musel-study run ARGUMENTS --dry-run` on study_dir: its StudyResult (the plan and the estimate)."""
     from musel_ros.study.cli import build_parser
     from musel_ros.study.presets import customize, get_preset
     from musel_ros.study.runner import run_study
@@ -65,7 +78,38 @@ def estimated_s(arguments: list[str], study_dir: Path) -> float:
     preset = customize(get_preset(args.preset), tasks=args.tasks, strategies=args.strategies, seeds=args.seeds,
                        n_iter=args.n_iter, eval_every=args.eval_every, grid=args.grid)
     return run_study(study_dir, preset, workers=args.workers, out=lambda line: None, dry_run=True,
-                     group_size=args.group_size).estimated_s
+                     group_size=args.group_size)
+
+
+def run_here(arguments: list[str], name: str) -> tuple[subprocess.CompletedProcess, float]:
+    """`musel-study run ARGUMENTS` in a fresh study folder: (its result, its wall time)."""
+    with tempfile.TemporaryDirectory(prefix=f"check-estimate-{name}-") as tmp:
+        command = [MUSEL_STUDY, "run", *arguments, "--study-dir", str(Path(tmp) / "study"), "--no-progress"]
+        started = time.monotonic()
+        result = subprocess.run(command, cwd=REPO, capture_output=True, text=True)
+        return result, time.monotonic() - started
+
+
+def measured_apart(study_dir: Path, arguments: list[str]) -> tuple[float, dict]:
+    """(the wall time, the code) of the study that `musel-study run ARGUMENTS` ran whole in study_dir: its
+    study.yaml's one part (nothing completed before it, nothing failed, not interrupted), its runs those the
+    arguments plan, its code that of its runs' config.yaml. ValueError, one line, for a folder that is not that."""
+    import yaml
+
+    from musel_ros.run.folder import RunFolder
+
+    record = yaml.safe_load((study_dir / "study.yaml").read_text())
+    parts = record.get("parts", [])
+    with tempfile.TemporaryDirectory() as tmp:
+        planned = planned_runs(arguments, Path(tmp) / "study")
+    if record.get("runs") != planned:
+        raise ValueError(f"{study_dir} planned other runs than musel-study run {shlex.join(arguments)}")
+    if len(parts) != 1 or parts[0].get("ran") != len(planned) or parts[0]["failed"] or parts[0]["interrupted"]:
+        raise ValueError(f"{study_dir} did not run its {len(planned)} runs whole in one invocation: {parts}")
+    codes = {repr(RunFolder(study_dir / "runs" / name).config()["code"]) for name in planned}
+    if len(codes) != 1:
+        raise ValueError(f"{study_dir}'s runs were made by {len(codes)} versions of the code")
+    return parts[0]["elapsed_s"], RunFolder(study_dir / "runs" / planned[0]).config()["code"]
 
 
 def plot(report: dict, path: Path) -> None:
@@ -98,7 +142,12 @@ def main(argv=None) -> int:
     parser.add_argument("--out", type=Path, default=REPO / "results" / "estimate_check.json",
                         help="the JSON; its figure beside it (.png)")
     parser.add_argument("--plot", action="store_true", help="only draw the figure of the JSON there is")
+    parser.add_argument("--from-study", type=Path, metavar="STUDY_DIR",
+                        help="with one --only NAME: NAME's measured wall time from a study folder where musel-study "
+                             "ran it whole, alone on this machine, instead of running it here")
     args = parser.parse_args(argv)
+    if args.from_study and len(args.only or ()) != 1:
+        parser.error("--from-study takes exactly one --only NAME")
     if args.plot:
         plot(json.loads(args.out.read_text()), args.out.with_suffix(".png"))
         print(f"wrote {args.out.with_suffix('.png')}")
@@ -114,23 +163,29 @@ def main(argv=None) -> int:
     for name in args.only or list(STUDIES):
         what, arguments = STUDIES[name]
         with tempfile.TemporaryDirectory(prefix=f"check-estimate-{name}-") as tmp:
-            study_dir = Path(tmp) / "study"
-            estimate = estimated_s(arguments, study_dir)
-            command = [MUSEL_STUDY, "run", *arguments, "--study-dir", str(study_dir), "--no-progress"]
-            print(f"{name}: estimated {format_duration(estimate)}; running {shlex.join(command[1:])}", flush=True)
+            estimate = estimated_s(arguments, Path(tmp) / "study")
+        entry = {"what": what, "command": shlex.join(["musel-study", "run", *arguments]),
+                 "machine": {"cpus": os.cpu_count(), "platform": platform.platform()},
+                 "cost_model": {"measured": cost_model()["measured"], "code": cost_model()["code"]},
+                 "estimated_s": round(estimate, 1)}
+        if args.from_study:
+            try:
+                measured, code = measured_apart(args.from_study, arguments)
+            except (OSError, ValueError, KeyError) as exc:
+                parser.exit(2, f"check_estimate: {exc}\n")
+            entry |= {"code": code, "measured_in": str(args.from_study)}
+        else:
+            print(f"{name}: estimated {format_duration(estimate)}; running musel-study run {shlex.join(arguments)}",
+                  flush=True)
             load = os.getloadavg()[0]
-            started = time.monotonic()
-            result = subprocess.run(command, cwd=REPO, capture_output=True, text=True)
-            measured = time.monotonic() - started
-        if result.returncode != 0:
-            print(result.stdout[-2000:] + result.stderr[-2000:], file=sys.stderr)
-            return 1
-        studies[name] = {"what": what, "command": shlex.join(["musel-study", "run", *arguments]),
-                         "code": code_record(), "machine": {"cpus": os.cpu_count(), "platform": platform.platform()},
-                         "cost_model": {"measured": cost_model()["measured"], "code": cost_model()["code"]},
-                         "estimated_s": round(estimate, 1), "measured_s": round(measured, 1),
-                         "estimate_over_measured": round(estimate / measured, 3), "load_1min_start": load,
-                         "last_lines": result.stdout.strip().splitlines()[-2:]}
+            result, measured = run_here(arguments, name)
+            if result.returncode != 0:
+                print(result.stdout[-2000:] + result.stderr[-2000:], file=sys.stderr)
+                return 1
+            entry |= {"code": code_record(), "load_1min_start": load,
+                      "last_lines": result.stdout.strip().splitlines()[-2:]}
+        studies[name] = entry | {"measured_s": round(measured, 1),
+                                 "estimate_over_measured": round(estimate / measured, 3)}
         print(f"{name}: estimated {format_duration(estimate)}, measured {format_duration(measured)} "
               f"(x{estimate / measured:.3f})", flush=True)
         args.out.parent.mkdir(parents=True, exist_ok=True)
