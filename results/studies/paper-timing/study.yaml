@@ -136,14 +136,14 @@ runs:
 - two_sphere-musel-s8
 - two_sphere-musel-s9
 parts:
-- started: 2026-12-22T10:04:07+0000
+- started: 2026-12-25T05:12:09+0000
   workers: 2
   group_size: 10
   ray: null
   to_run: 110
-  estimated_s: 7245.4
-  finished: 2026-12-22T12:06:32+0000
-  elapsed_s: 7345.2
+  estimated_s: 8482.7
+  finished: 2026-12-25T07:21:05+0000
+  elapsed_s: 7736.6
   ran: 110
   failed: 0
   interrupted: false

@@ -84,18 +84,18 @@ numerics:
   MUSEL_NATIVE_NUMERICS: ''
 code:
   version: 0.1.0
-  commit: a9620dcbc304e1a3bbab86f25220c29982566fe0
+  commit: 5b4e4c74bbcd08fb81d78b4959bd23b633b61ead
   modified: false
 command:
-- /work/paper/musel_ros/orchestrator.py
+- /work/ptime/musel_ros/orchestrator.py
 - --group
-- /work/paper/studies/paper-timing/logs/group-3.yaml
+- /work/ptime/studies/paper/logs/group-3.yaml
 - --runs-dir
-- /work/paper/studies/paper-timing/runs
+- /work/ptime/studies/paper/runs
 - --no-progress
 - --timing
-- /work/paper/studies/paper-timing/logs/group-3.timing.csv
-started: 2026-12-22T10:32:22+0000
+- /work/ptime/studies/paper/logs/group-3.timing.csv
+started: 2026-12-25T05:37:13+0000
 torch_threads: 1
 lockstep_group:
   size: 10
@@ -142,7 +142,7 @@ model:
   auto_min_scored: 10
   auto_exact_max: 1500
   seed: 2
-learning_progress:
+selector:
   lp_bins:
   - 7
   lp_window: 10
@@ -151,6 +151,7 @@ learning_progress:
   lp_history: every_round
   lp_min_history: 2
   md_space: unit_box
+  reference_inputs: 100
 task_space:
   inputs:
   - name: alpha
@@ -205,5 +206,5 @@ effect_scales:
     source: task
     unit: m
 stopping: none
-run_uuid: 5e4e162f3bf2475a87a767507e4055c0
+run_uuid: eb4390978bf94fb4984d15c7d95c1c78
 measure: grid

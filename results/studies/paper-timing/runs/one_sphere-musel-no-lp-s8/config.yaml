@@ -84,18 +84,18 @@ numerics:
   MUSEL_NATIVE_NUMERICS: ''
 code:
   version: 0.1.0
-  commit: a9620dcbc304e1a3bbab86f25220c29982566fe0
+  commit: 5b4e4c74bbcd08fb81d78b4959bd23b633b61ead
   modified: false
 command:
-- /work/paper/musel_ros/orchestrator.py
+- /work/ptime/musel_ros/orchestrator.py
 - --group
-- /work/paper/studies/paper-timing/logs/group-6.yaml
+- /work/ptime/studies/paper/logs/group-6.yaml
 - --runs-dir
-- /work/paper/studies/paper-timing/runs
+- /work/ptime/studies/paper/runs
 - --no-progress
 - --timing
-- /work/paper/studies/paper-timing/logs/group-6.timing.csv
-started: 2026-12-22T11:12:21+0000
+- /work/ptime/studies/paper/logs/group-6.timing.csv
+started: 2026-12-25T06:22:29+0000
 torch_threads: 1
 lockstep_group:
   size: 10
@@ -142,7 +142,7 @@ model:
   auto_min_scored: 10
   auto_exact_max: 1500
   seed: 8
-learning_progress:
+selector:
   lp_bins:
   - 7
   lp_window: 10
@@ -151,6 +151,7 @@ learning_progress:
   lp_history: every_round
   lp_min_history: 2
   md_space: unit_box
+  reference_inputs: 100
 task_space:
   inputs:
   - name: alpha
@@ -205,5 +206,5 @@ effect_scales:
     source: task
     unit: m
 stopping: none
-run_uuid: 2c1f955ebbd74be1848a852c65d7e6f5
+run_uuid: 17a296147f0f462a99630868b361abac
 measure: grid

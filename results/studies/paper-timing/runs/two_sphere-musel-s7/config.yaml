@@ -84,18 +84,18 @@ numerics:
   MUSEL_NATIVE_NUMERICS: ''
 code:
   version: 0.1.0
-  commit: a9620dcbc304e1a3bbab86f25220c29982566fe0
+  commit: 5b4e4c74bbcd08fb81d78b4959bd23b633b61ead
   modified: false
 command:
-- /work/paper/musel_ros/orchestrator.py
+- /work/ptime/musel_ros/orchestrator.py
 - --group
-- /work/paper/studies/paper-timing/logs/group-9.yaml
+- /work/ptime/studies/paper/logs/group-9.yaml
 - --runs-dir
-- /work/paper/studies/paper-timing/runs
+- /work/ptime/studies/paper/runs
 - --no-progress
 - --timing
-- /work/paper/studies/paper-timing/logs/group-9.timing.csv
-started: 2026-12-22T11:34:27+0000
+- /work/ptime/studies/paper/logs/group-9.timing.csv
+started: 2026-12-25T06:45:06+0000
 torch_threads: 1
 lockstep_group:
   size: 8
@@ -140,7 +140,7 @@ model:
   auto_min_scored: 10
   auto_exact_max: 1500
   seed: 7
-learning_progress:
+selector:
   lp_bins:
   - 7
   lp_window: 10
@@ -149,6 +149,7 @@ learning_progress:
   lp_history: every_round
   lp_min_history: 2
   md_space: unit_box
+  reference_inputs: 100
 task_space:
   inputs:
   - name: alpha
@@ -206,5 +207,5 @@ effect_scales:
     source: task
     unit: m
 stopping: none
-run_uuid: ad38c4cb9a2d437bb51b341b35086e82
+run_uuid: 150e88428a6e4a22b1491101c6b70918
 measure: grid
