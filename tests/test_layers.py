@@ -79,6 +79,12 @@ def test_musel_run_help_loads_no_heavy_module():
     assert "musel_ros" in modules and not modules & set(HEAVY), sorted(modules & set(HEAVY))
 
 
+def test_musel_model_refuses_what_is_not_a_run_before_it_loads_a_heavy_module(tmp_path):
+    """Its one line for a folder without a run comes before the model families (torch) load."""
+    modules = imported_modules("-m", "musel_ros.run.model_cli", "describe", str(tmp_path))
+    assert "musel_ros" in modules and not modules & set(HEAVY), sorted(modules & set(HEAVY))
+
+
 @pytest.fixture
 def finished_study(tmp_path):
     """A study folder with one completed run, written as the run folder's layout says (no log needed)."""
