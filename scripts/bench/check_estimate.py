@@ -59,17 +59,8 @@ STUDIES = {
 }
 
 
-def estimated_s(arguments: list[str], study_dir: Path) -> float:
-    """The estimate `--dry-run` prints (musel_ros.study.runner.run_study's)."""
-    return dry_run(arguments, study_dir).estimated_s
-
-
-def planned_runs(arguments: list[str], study_dir: Path) -> list[str]:
-    return dry_run(arguments, study_dir).planned
-
-
 def dry_run(arguments: list[str], study_dir: Path):
-    """`musel-study run ARGUMENTS --dry-run` on study_dir: its StudyResult (the plan and the estimate)."""
+    """`musel-study run ARGUMENTS --dry-run` on study_dir: its StudyResult (the plan, and the estimate it prints)."""
     from musel_ros.study.cli import build_parser
     from musel_ros.study.presets import customize, get_preset
     from musel_ros.study.runner import run_study
@@ -90,18 +81,16 @@ def run_here(arguments: list[str], name: str) -> tuple[subprocess.CompletedProce
         return result, time.monotonic() - started
 
 
-def measured_apart(study_dir: Path, arguments: list[str]) -> tuple[float, dict]:
+def measured_apart(study_dir: Path, arguments: list[str], planned: list[str]) -> tuple[float, dict]:
     """(the wall time, the code) of the study that `musel-study run ARGUMENTS` ran whole in study_dir: its
-    study.yaml's one part (nothing completed before it, nothing failed, not interrupted), its runs those the
-    arguments plan, its code that of its runs' config.yaml. ValueError, one line, for a folder that is not that."""
+    study.yaml's one part (nothing completed before it, nothing failed, not interrupted), its runs `planned` (the
+    arguments' plan), its code that of its runs' config.yaml. ValueError, one line, for a folder that is not that."""
     import yaml
 
     from musel_ros.run.folder import RunFolder
 
     record = yaml.safe_load((study_dir / "study.yaml").read_text())
     parts = record.get("parts", [])
-    with tempfile.TemporaryDirectory() as tmp:
-        planned = planned_runs(arguments, Path(tmp) / "study")
     if record.get("runs") != planned:
         raise ValueError(f"{study_dir} planned other runs than musel-study run {shlex.join(arguments)}")
     if len(parts) != 1 or parts[0].get("ran") != len(planned) or parts[0]["failed"] or parts[0]["interrupted"]:
@@ -163,14 +152,15 @@ def main(argv=None) -> int:
     for name in args.only or list(STUDIES):
         what, arguments = STUDIES[name]
         with tempfile.TemporaryDirectory(prefix=f"check-estimate-{name}-") as tmp:
-            estimate = estimated_s(arguments, Path(tmp) / "study")
+            plan = dry_run(arguments, Path(tmp) / "study")
+        estimate = plan.estimated_s
         entry = {"what": what, "command": shlex.join(["musel-study", "run", *arguments]),
                  "machine": {"cpus": os.cpu_count(), "platform": platform.platform()},
                  "cost_model": {"measured": cost_model()["measured"], "code": cost_model()["code"]},
                  "estimated_s": round(estimate, 1)}
         if args.from_study:
             try:
-                measured, code = measured_apart(args.from_study, arguments)
+                measured, code = measured_apart(args.from_study, arguments, plan.planned)
             except (OSError, ValueError, KeyError) as exc:
                 parser.exit(2, f"check_estimate: {exc}\n")
             entry |= {"code": code, "measured_in": str(args.from_study)}
